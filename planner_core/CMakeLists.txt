@@ -1,0 +1,22 @@
+# planner_core: the mathematics of graspd (models, grasp analysis, Q-distance, LPs).
+# A plain library: no threads, no I/O, no DDS, no drivers.
+add_library(planner_core
+  src/contact.cpp
+  src/dense_simplex.cpp
+  src/force_closure.cpp
+  src/friction_cone.cpp
+  src/glpk_lp.cpp
+  src/grasp_analysis.cpp
+  src/grasp_matrix.cpp
+  src/grasp_properties.cpp
+  src/hand_jacobian.cpp
+  src/primitive_wrenches.cpp
+  src/q_distance.cpp
+  src/q_set.cpp
+  src/quality_measures.cpp
+  src/wrench_hull.cpp
+)
+target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(planner_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE Qhull::qhull_r glpk::glpk)

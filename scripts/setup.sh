@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs graspd's build and test dependencies from Debian 12's archive. Idempotent: packages
+# already present are not reinstalled, and apt's lists are only refreshed when something is
+# missing. Run as root (or with sudo available).
+set -euo pipefail
+
+# Why each package is here:
+packages=(
+  build-essential      # g++ 12 and make: the compiler and build driver
+  cmake                # the build system (3.25 on Debian 12)
+  libeigen3-dev        # Eigen 3.4: every matrix and vector in planner_core
+  libqhull-dev         # qhull (reentrant qhull_r): 6-D convex hulls of wrench sets (ε, volume, facets)
+  libglpk-dev          # GLPK: the general LP backend and the test oracle of the dense simplex
+  nlohmann-json3-dev   # JSON documents of graspctl (requests in, analyses out)
+  libspdlog-dev        # logging in the daemon and tools (product dependency)
+  libnlopt-cxx-dev     # NLopt SLSQP: the offline posture optimiser (product dependency)
+  catch2               # Catch2 v2: unit and integration tests, registered with CTest
+  libbenchmark-dev     # Google Benchmark: bench/ (performance targets are measured there)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} dependencies present"
+  exit 0
+fi
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "setup: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

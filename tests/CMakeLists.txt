@@ -1,0 +1,32 @@
+# Catch2 v2 tests, one executable per area, every TEST_CASE registered with CTest.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(test_support STATIC support/test_main.cpp support/random_grasps.cpp support/lp_oracles.cpp)
+target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_support PUBLIC planner_core Catch2::Catch2)
+
+function(graspd_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE test_support)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+graspd_test(test_contact_models test_friction_cone.cpp test_primitive_wrenches.cpp test_input_validation.cpp)
+graspd_test(test_grasp_matrices test_grasp_matrix.cpp test_hand_jacobian.cpp)
+graspd_test(test_dense_simplex test_dense_simplex.cpp)
+graspd_test(test_q_distance test_q_distance.cpp test_q_distance_gradient.cpp)
+graspd_test(test_force_closure test_force_closure.cpp test_wrench_hull.cpp)
+graspd_test(test_quality_measures test_quality_measures.cpp)
+graspd_test(test_graspctl test_graspctl_analyze.cpp)
+target_link_libraries(test_graspctl PRIVATE graspctl_commands)
+
+# The real binary, end to end: the demo grasp analyses, a bad document fails with a clear line.
+add_test(NAME "graspctl: analyze the seed cylinder grasp"
+         COMMAND graspctl analyze ${PROJECT_SOURCE_DIR}/config/grasps/seed_cylinder_five_finger.json)
+set_tests_properties("graspctl: analyze the seed cylinder grasp" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\"force_closure\": true")
+add_test(NAME "graspctl: analyze rejects a bad friction with a named field"
+         COMMAND sh -c "echo '{\"contacts\": [], \"friction\": -1}' | $<TARGET_FILE:graspctl> analyze - ; test $? -eq 1")
+set_tests_properties("graspctl: analyze rejects a bad friction with a named field" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "graspctl analyze: contacts")

@@ -1,0 +1,28 @@
+// Independent reference computations for tests, through GLPK's general LP (not DenseSimplex)
+// or plain enumeration, so they share no code with what they check.
+#pragma once
+
+#include <vector>
+
+#include "planner_core/contact.hpp"
+#include "planner_core/friction_cone.hpp"
+#include "planner_core/wrench_types.hpp"
+
+namespace graspd::testing {
+
+// d_Q⁺(p, co(W)) with GLPK (eq. 3.1 as a general LP).
+double glpkQDistancePlus(const planner::Matrix6X& w, const planner::Matrix6X& q, const planner::Vector6& p);
+// d_Q⁻(p, co(W)) with GLPK, max over k of −max{ρ : p + ρ q_k ∈ co(W)}; +inf if p ∉ co(W).
+double glpkQDistanceMinus(const planner::Matrix6X& w, const planner::Matrix6X& q, const planner::Vector6& p);
+// max{ρ ≥ 0 : ρ u ∈ co(W)} (ray shooting from the origin), −1 if the origin is outside.
+double glpkRayShoot(const planner::Matrix6X& w, const planner::Vector6& u);
+// Distance from the origin to the nearest facet plane of co(W), by enumerating every 6-subset
+// of the columns, keeping supporting hyperplanes. Exponential: small W only. Negative when the
+// origin is outside; 0 when co(W) is not full-dimensional.
+double bruteForceEpsilon(const planner::Matrix6X& w);
+// min Σ f_n over contact forces in the linearised cones (half-space form, contact-frame
+// variables) with Σ G_i f_i = −external (hard finger, torque about `center`, SI). −1 if infeasible.
+double glpkMinNormalForceHalfSpace(const std::vector<planner::Contact>& contacts, double mu, int edges,
+                                   const planner::Vector3& center, const planner::Vector6& external);
+
+}  // namespace graspd::testing

@@ -1,0 +1,26 @@
+// `graspctl analyze`: one JSON grasp description in, one JSON analysis out.
+// The document format is specified in docs/graspctl-analyze.md.
+#pragma once
+
+#include <iosfwd>
+
+#include "json_fields.hpp"
+#include "planner_core/grasp_analysis.hpp"
+
+namespace graspd::graspctl {
+
+// Parses and validates a request document (throws planner::InvalidInput naming the field).
+planner::GraspAnalysisRequest parseAnalyzeRequest(const Json& document);
+struct AnalyzeOutputOptions {
+  bool include_wrenches = true;  // "primitive_wrenches" (N × 6 numbers)
+};
+
+// The output document for an analysis.
+Json analysisToJson(const planner::GraspAnalysisRequest& request, const planner::GraspAnalysis& analysis,
+                    const AnalyzeOutputOptions& options = {});
+
+// Reads a document from `in`, writes the analysis to `out`, or one line to `err`.
+// Returns the process exit code: 0 success, 1 bad input.
+int runAnalyze(std::istream& in, std::ostream& out, std::ostream& err, const AnalyzeOutputOptions& options = {});
+
+}  // namespace graspd::graspctl
