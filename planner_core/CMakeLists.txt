@@ -4,6 +4,8 @@ add_library(planner_core
   src/contact.cpp
   src/dense_simplex.cpp
   src/force_closure.cpp
+  src/force_optimizer.cpp
+  src/force_verification.cpp
   src/friction_cone.cpp
   src/glpk_lp.cpp
   src/grasp_analysis.cpp
@@ -12,8 +14,11 @@ add_library(planner_core
   src/hand_jacobian.cpp
   src/primitive_wrenches.cpp
   src/q_distance.cpp
+  src/q_distance_reference.cpp
   src/q_set.cpp
   src/quality_measures.cpp
+  src/robust_force_problem.cpp
+  src/simplicial_hull.cpp
   src/wrench_hull.cpp
 )
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

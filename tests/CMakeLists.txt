@@ -5,6 +5,9 @@ include(Catch)
 add_library(test_support STATIC support/test_main.cpp support/random_grasps.cpp support/lp_oracles.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_support PUBLIC planner_core Catch2::Catch2)
+# Catch2's runner instantiates libstdc++'s <regex>, where g++ 12 with sanitizers reports a false
+# -Wmaybe-uninitialized inside std::function; it is not our code.
+set_source_files_properties(support/test_main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 function(graspd_test name)
   add_executable(${name} ${ARGN})
@@ -16,7 +19,7 @@ graspd_test(test_contact_models test_friction_cone.cpp test_primitive_wrenches.c
 graspd_test(test_grasp_matrices test_grasp_matrix.cpp test_hand_jacobian.cpp)
 graspd_test(test_dense_simplex test_dense_simplex.cpp)
 graspd_test(test_q_distance test_q_distance.cpp test_q_distance_gradient.cpp)
-graspd_test(test_force_closure test_force_closure.cpp test_wrench_hull.cpp)
+graspd_test(test_force_closure test_force_closure.cpp test_wrench_hull.cpp test_simplicial_hull.cpp)
 graspd_test(test_quality_measures test_quality_measures.cpp)
 graspd_test(test_graspctl test_graspctl_analyze.cpp)
 target_link_libraries(test_graspctl PRIVATE graspctl_commands)

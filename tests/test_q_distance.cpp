@@ -5,6 +5,7 @@
 
 #include "planner_core/primitive_wrenches.hpp"
 #include "planner_core/q_distance.hpp"
+#include "planner_core/q_distance_reference.hpp"
 #include "planner_core/wrench_hull.hpp"
 #include "support/lp_oracles.hpp"
 #include "support/random_grasps.hpp"
@@ -73,11 +74,11 @@ TEST_CASE("dense Q-distance equals the GLPK formulation on random grasps and ran
     const QDistanceResult d = simplex_q.distance(w.wrenches, p);
     REQUIRE(d.solved);
     if (d.inside) {
-      REQUIRE(d.value == Approx(graspd::testing::glpkQDistanceMinus(w.wrenches, simplex_q.qSet().vertices(), p))
+      REQUIRE(d.value == Approx(referenceQDistanceMinus(w.wrenches, simplex_q.qSet().vertices(), p))
                              .margin(1e-9));
       ++inside;
     } else {
-      REQUIRE(d.value == Approx(graspd::testing::glpkQDistancePlus(w.wrenches, simplex_q.qSet().vertices(), p))
+      REQUIRE(d.value == Approx(referenceQDistancePlus(w.wrenches, simplex_q.qSet().vertices(), p))
                              .margin(1e-9));
       REQUIRE(d.value > 0.0);
       ++outside;

@@ -192,7 +192,10 @@ DenseSimplex::Status DenseSimplex::iterate(Phase phase) {
         best_ratio = std::min(best_ratio, ratio);
       }
     }
-    if (leave < 0) return Status::Unbounded;
+    if (leave < 0) {
+      unbounded_column_ = enter;  // u_ still holds B⁻¹A_enter: the ray is (e_enter, −u)
+      return Status::Unbounded;
+    }
 
     degenerate_run = best_ratio <= tol_.primal ? degenerate_run + 1 : 0;
     pivot(leave, enter);
@@ -274,6 +277,15 @@ DenseSimplex::Status DenseSimplex::finishPhaseTwo() {
     computeDuals(Phase::Two);
   }
   return status_ = st;
+}
+
+void DenseSimplex::unboundedRay(Eigen::Ref<Eigen::VectorXd> ray) const {
+  ray.setZero();
+  if (status_ != Status::Unbounded || unbounded_column_ < 0) return;
+  ray[unbounded_column_] = 1.0;
+  for (int r = 0; r < m_; ++r) {
+    if (!isArtificial(basis_[r])) ray[basis_[r]] = std::max(0.0, -u_[r]);
+  }
 }
 
 double DenseSimplex::objective() const {

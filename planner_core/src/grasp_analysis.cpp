@@ -37,7 +37,7 @@ GraspAnalysis analyzeGrasp(const GraspAnalysisRequest& request) {
   out.verdicts.hull = forceClosureByHull(hull);
   out.verdicts.q_distance = forceClosureByQDistance(out.q_distance);
   out.force_closure = out.verdicts.q_distance;
-  out.epsilon = out.force_closure ? hull.epsilon() : 0.0;
+  out.epsilon = out.force_closure ? ferrariCannyEpsilon(out.wrenches.wrenches) : 0.0;
 
   const Eigen::MatrixXd g = graspMatrix(contacts, resolved.center, resolved.model);
   out.sigma_min_g = smallestSingularValue(scaleTorqueRows(g, out.wrenches.torque_scale));

@@ -1,6 +1,8 @@
 // qhull adapter for the 6-D wrench hull.
 #include "planner_core/wrench_hull.hpp"
 
+#include "planner_core/simplicial_hull.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -96,6 +98,16 @@ WrenchHull computeWrenchHull(const Matrix6X& w) {
   int curlong, totlong;
   qh_memfreeshort(qh, &curlong, &totlong);
   return hull;
+}
+
+double ferrariCannyEpsilon(const Matrix6X& w) {
+  if (w.cols() <= SimplicialHull::kMaxPoints) {
+    // One workspace per thread: its facet buffers (thousands of facets) are then allocated and
+    // paged in once, not on every call. Per-thread, so no lock and no shared state.
+    thread_local SimplicialHull hull;
+    return hull.compute(w) ? hull.epsilon() : 0.0;
+  }
+  return computeWrenchHull(w).epsilon();
 }
 
 }  // namespace graspd::planner

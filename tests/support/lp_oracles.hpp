@@ -1,5 +1,6 @@
 // Independent reference computations for tests, through GLPK's general LP (not DenseSimplex)
-// or plain enumeration, so they share no code with what they check.
+// or plain enumeration, so they share no code with what they check. (The Q-distance oracle is
+// planner_core's q_distance_reference.hpp, which bench/ uses as its baseline too.)
 #pragma once
 
 #include <vector>
@@ -10,10 +11,6 @@
 
 namespace graspd::testing {
 
-// d_Q⁺(p, co(W)) with GLPK (eq. 3.1 as a general LP).
-double glpkQDistancePlus(const planner::Matrix6X& w, const planner::Matrix6X& q, const planner::Vector6& p);
-// d_Q⁻(p, co(W)) with GLPK, max over k of −max{ρ : p + ρ q_k ∈ co(W)}; +inf if p ∉ co(W).
-double glpkQDistanceMinus(const planner::Matrix6X& w, const planner::Matrix6X& q, const planner::Vector6& p);
 // max{ρ ≥ 0 : ρ u ∈ co(W)} (ray shooting from the origin), −1 if the origin is outside.
 double glpkRayShoot(const planner::Matrix6X& w, const planner::Vector6& u);
 // Distance from the origin to the nearest facet plane of co(W), by enumerating every 6-subset

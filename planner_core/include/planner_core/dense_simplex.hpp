@@ -71,6 +71,11 @@ class DenseSimplex {
   // c_j − A_jᵀ y for structural j (0 for basic j).
   double reducedCost(int j) const;
 
+  // After Status::Unbounded: a ray d ≥ 0 with A d = 0 and cᵀd < 0 along which the objective
+  // falls without bound (size cols()). In a dual LP this is the Farkas certificate of primal
+  // infeasibility.
+  void unboundedRay(Eigen::Ref<Eigen::VectorXd> ray) const;
+
   // Degeneracy diagnostics of an optimal basis:
   // smallest basic value (an artificial left in the basis counts as 0)...
   double smallestBasicValue() const;
@@ -104,6 +109,7 @@ class DenseSimplex {
   Tolerances tol_;
   int max_iterations_ = 0;            // 0: automatic, 20·(rows + cols) + 100
   int iterations_ = 0;
+  int unbounded_column_ = -1;         // entering column when Unbounded was detected
   int pivots_since_refactor_ = 0;
   Status status_ = Status::NotSolved;
 };

@@ -35,4 +35,8 @@ struct WrenchHull {
 
 WrenchHull computeWrenchHull(const Matrix6X& w);
 
+// Ferrari–Canny ε of co(W) (0 unless the origin is strictly inside), the fast way: SimplicialHull
+// for up to 64 wrenches (within ~1e-9 × the largest coordinate of qhull's value), qhull beyond.
+double ferrariCannyEpsilon(const Matrix6X& w);
+
 }  // namespace graspd::planner

@@ -1,0 +1,225 @@
+// Robust internal-force LP; see force_optimizer.hpp for the formulation.
+#include "planner_core/force_optimizer.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/SVD>
+
+#include "planner_core/contact.hpp"
+#include "planner_core/friction_cone.hpp"
+#include "planner_core/grasp_properties.hpp"
+
+namespace graspd::planner {
+
+double reducedFriction(double mu, double contact_uncertainty, double curvature_radius) {
+  if (contact_uncertainty <= 0.0) return mu;
+  const double theta = 2.0 * std::asin(contact_uncertainty / (2.0 * curvature_radius));
+  return std::tan(std::atan(mu) - theta);
+}
+
+namespace {
+
+// The LP rows in contact-force space: coefficient g (3n_c) and bound h of g·f ≥ h, plus which
+// constraint it is. The margins are folded into g (they are linear in the normal forces).
+struct ForceRows {
+  Eigen::MatrixXd g;  // R × 3n_c
+  Eigen::VectorXd h;  // R
+  std::vector<ForceConstraint> id;
+};
+
+struct Decomposition {
+  int rank = 0;
+  Eigen::MatrixXd pinv;       // G⁺, 3n_c × 6
+  Eigen::MatrixXd null_space; // E, 3n_c × (3n_c − rank)
+  Eigen::VectorXd kappa;      // κ_i per contact (7.15 without Σ f_n)
+};
+
+Eigen::MatrixXd forceGraspMatrix(const RobustForceProblem& p) {
+  const int nc = static_cast<int>(p.contacts.size());
+  Eigen::MatrixXd g(6, 3 * nc);
+  for (int i = 0; i < nc; ++i) {
+    g.block<3, 3>(0, 3 * i).setIdentity();
+    g.block<3, 3>(3, 3 * i) = crossMatrix(p.contacts[i].position - p.center_of_mass);
+  }
+  return g;
+}
+
+Decomposition decompose(const RobustForceProblem& p, const Eigen::MatrixXd& g) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(g, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const auto& s = svd.singularValues();
+  Decomposition d;
+  while (d.rank < s.size() && s[d.rank] > kRankTolerance * s[0]) ++d.rank;
+  const int n = static_cast<int>(g.cols());
+  d.pinv = svd.matrixV().leftCols(d.rank) * s.head(d.rank).cwiseInverse().asDiagonal() *
+           svd.matrixU().leftCols(d.rank).transpose();
+  d.null_space = svd.matrixV().rightCols(n - d.rank);
+  const int nc = n / 3;
+  d.kappa.resize(nc);
+  const double scale = p.contact_uncertainty * std::sqrt(1.0 + p.friction * p.friction);
+  for (int i = 0; i < nc; ++i) {
+    const Eigen::Matrix3d block = d.pinv.block<3, 3>(3 * i, 3);  // Ξ_i G⁺ [0; I]
+    d.kappa[i] = Eigen::JacobiSVD<Eigen::Matrix3d>(block).singularValues()[0] * scale;
+  }
+  return d;
+}
+
+ForceRows buildRows(const RobustForceProblem& p, double mu_reduced, const Decomposition& d) {
+  const int nc = static_cast<int>(p.contacts.size());
+  const int n = 3 * nc;
+  int rows = 0;
+  for (const FingerContact& c : p.contacts) rows += p.cone_edges + 2 * static_cast<int>(c.jacobian.cols());
+  ForceRows out{Eigen::MatrixXd::Zero(rows, n), Eigen::VectorXd::Zero(rows), {}};
+  out.id.reserve(rows);
+  Eigen::VectorXd normals(n);  // Σ_k f_n,k = normalsᵀ f
+  for (int i = 0; i < nc; ++i) normals.segment<3>(3 * i) = p.contacts[i].normal;
+  const double dp = p.contact_uncertainty;
+  const double sqrt_mu = std::sqrt(1.0 + p.friction * p.friction);
+  const Eigen::MatrixX3d faces = FrictionCone::faceInequalities(mu_reduced, p.cone_edges);
+
+  int r = 0;
+  for (int i = 0; i < nc; ++i) {
+    const FingerContact& c = p.contacts[i];
+    const Matrix3 rot = ContactFrame::fromNormal(c.normal).rotation();
+    for (int j = 0; j < p.cone_edges; ++j) {
+      // a_j·Rᵀ(f_i − n_i m_i) ≥ 0 with m_i = κ_i normalsᵀf and a_j·Rᵀn_i = a_j(0).
+      const Vector3 gj = rot * faces.row(j).transpose();
+      out.g.row(r) = -faces(j, 0) * d.kappa[i] * normals.transpose();
+      out.g.block<1, 3>(r, 3 * i) += gj.transpose();
+      out.id.push_back({ForceConstraint::Kind::Friction, i, j, 0});
+      ++r;
+    }
+    for (int k = 0; k < c.jacobian.cols(); ++k) {
+      // ±J_kᵀ f_i + √(1+μ²) δp n_iᵀ f_i + ‖J_k‖ κ_i normalsᵀ f ≤ τ_max  (as −(…) ≥ −τ_max).
+      const Vector3 jk = c.jacobian.col(k);
+      for (const double sign : {1.0, -1.0}) {
+        out.g.row(r) = -jk.norm() * d.kappa[i] * normals.transpose();
+        out.g.block<1, 3>(r, 3 * i) -= (sign * jk + sqrt_mu * dp * c.normal).transpose();
+        out.h[r] = -c.torque_limits[k];
+        out.id.push_back({sign > 0 ? ForceConstraint::Kind::TorqueUpper : ForceConstraint::Kind::TorqueLower, i, k, 0});
+        ++r;
+      }
+    }
+  }
+  return out;
+}
+
+WrenchForces forcesFor(const RobustForceProblem& p, const Decomposition& d, const Eigen::VectorXd& f) {
+  const int nc = static_cast<int>(p.contacts.size());
+  const double dp = p.contact_uncertainty;
+  const double sqrt_mu = std::sqrt(1.0 + p.friction * p.friction);
+  WrenchForces w;
+  w.forces = Eigen::Map<const Matrix3X>(f.data(), 3, nc);
+  for (int i = 0; i < nc; ++i) w.sum_normal_force += p.contacts[i].normal.dot(w.forces.col(i));
+  w.force_margins = d.kappa * w.sum_normal_force;
+  for (int i = 0; i < nc; ++i) {
+    const FingerContact& c = p.contacts[i];
+    w.torques.push_back(c.jacobian.transpose() * w.forces.col(i));
+    const double fn = c.normal.dot(w.forces.col(i));
+    Eigen::VectorXd margin(c.jacobian.cols());
+    for (int k = 0; k < c.jacobian.cols(); ++k) {
+      margin[k] = sqrt_mu * dp * fn + c.jacobian.col(k).norm() * w.force_margins[i];
+    }
+    w.torque_margins.push_back(margin);
+  }
+  return w;
+}
+
+}  // namespace
+
+ForceOptimizer::ForceOptimizer() = default;
+
+RobustForceResult ForceOptimizer::solve(const RobustForceProblem& p) {
+  validateRobustForceProblem(p);
+  RobustForceResult out;
+  out.theta_max = p.contact_uncertainty > 0 ? 2.0 * std::asin(p.contact_uncertainty / (2.0 * p.curvature_radius)) : 0.0;
+  out.reduced_friction = reducedFriction(p.friction, p.contact_uncertainty, p.curvature_radius);
+  if (!(out.reduced_friction > 0.0)) {
+    out.status = RobustForceResult::Status::FrictionTooLow;
+    out.reason = "contact uncertainty " + std::to_string(p.contact_uncertainty) + " m on curvature radius " +
+                 std::to_string(p.curvature_radius) + " m tilts the normal by more than the friction angle: μ′ ≤ 0";
+    return out;
+  }
+
+  const Eigen::MatrixXd g = forceGraspMatrix(p);
+  const Decomposition d = decompose(p, g);
+  const int nc = static_cast<int>(p.contacts.size());
+  const int L = static_cast<int>(p.wrenches.cols());
+  const Eigen::MatrixXd particular = -d.pinv * p.wrenches;  // 3n_c × L, −G⁺w_l
+
+  // Each wrench must be balanced by contact forces at all (rank G < 6 leaves some unbalanced).
+  const double wrench_scale = 1.0 + p.wrenches.cwiseAbs().maxCoeff();
+  for (int l = 0; l < L; ++l) {
+    if ((g * particular.col(l) + p.wrenches.col(l)).norm() > 1e-9 * wrench_scale) {
+      out.status = RobustForceResult::Status::CannotBalance;
+      out.reason = "wrench " + std::to_string(l) + " cannot be balanced by any contact forces (rank G = " +
+                   std::to_string(d.rank) + " < 6)";
+      return out;
+    }
+  }
+
+  ForceRows rows = buildRows(p, out.reduced_friction, d);
+  const int R = static_cast<int>(rows.h.size());
+  // Worst wrench per row: g·(f0_l + Eλ) ≥ h for all l  ⇔  (gE)λ ≥ h − min_l g·f0_l.
+  const Eigen::MatrixXd along = rows.g * particular;  // R × L
+  Eigen::VectorXd b(R);
+  for (int r = 0; r < R; ++r) {
+    Eigen::Index worst;
+    b[r] = rows.h[r] - along.row(r).minCoeff(&worst);
+    rows.id[r].wrench = static_cast<int>(worst);
+  }
+  const Eigen::MatrixXd a = rows.g * d.null_space;  // R × dim N(G)
+  Eigen::VectorXd normals(3 * nc);
+  for (int i = 0; i < nc; ++i) normals.segment<3>(3 * i) = p.contacts[i].normal;
+  const Eigen::VectorXd c = d.null_space.transpose() * normals;  // Σ f_n = cᵀλ + const
+
+  // Dual standard form: min −bᵀy  s.t.  Aᵀy = c,  y ≥ 0;  then λ = −(simplex multipliers).
+  const int dim = static_cast<int>(a.cols());
+  if (!lp_ || lp_->maxRows() != dim || lp_->maxCols() != R) {
+    lp_ = std::make_unique<DenseSimplex>(dim, R);
+    previous_basis_.resize(0);
+  }
+  lp_->setProblem(a.transpose(), c, -b);
+  DenseSimplex::Status st;
+  if (previous_basis_.size() == dim) {
+    lp_->setBasis(previous_basis_);
+    st = lp_->resolve();
+  } else {
+    st = lp_->solve();
+  }
+  out.lp_iterations = lp_->iterations();
+
+  if (st == DenseSimplex::Status::Unbounded) {
+    Eigen::VectorXd ray(R);
+    lp_->unboundedRay(ray);
+    out.status = RobustForceResult::Status::Infeasible;
+    out.reason = "no internal force satisfies together:";
+    for (int r = 0; r < R; ++r) {
+      if (ray[r] <= 1e-12) continue;
+      out.conflicting.push_back(rows.id[r]);
+      out.reason += (out.conflicting.size() > 1 ? "; " : " ") + describe(rows.id[r]);
+    }
+    previous_basis_.resize(0);
+    return out;
+  }
+  if (st != DenseSimplex::Status::Optimal) {
+    out.status = RobustForceResult::Status::SolverFailure;
+    out.reason = "the force LP did not converge";
+    previous_basis_.resize(0);
+    return out;
+  }
+  previous_basis_ = lp_->basis();
+  out.status = RobustForceResult::Status::Feasible;
+  out.internal_force = -lp_->duals();
+  for (int r = 0; r < R; ++r) {
+    if (lp_->value(r) > 1e-12) out.active.push_back(rows.id[r]);
+  }
+  const Eigen::VectorXd internal = d.null_space * out.internal_force;
+  for (int l = 0; l < L; ++l) {
+    out.per_wrench.push_back(forcesFor(p, d, particular.col(l) + internal));
+    out.sum_normal_force = std::max(out.sum_normal_force, out.per_wrench.back().sum_normal_force);
+  }
+  return out;
+}
+
+}  // namespace graspd::planner

@@ -1,0 +1,64 @@
+// Exact-cone verification of robust forces.
+#include "planner_core/force_verification.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+namespace graspd::planner {
+
+namespace {
+
+// κ_i of eq. 7.15, recomputed here from a complete orthogonal decomposition (the optimiser uses
+// the SVD), so a wrong margin in either shows up as a violation.
+Eigen::VectorXd marginCoefficients(const RobustForceProblem& p) {
+  const int nc = static_cast<int>(p.contacts.size());
+  Eigen::MatrixXd g(6, 3 * nc);
+  for (int i = 0; i < nc; ++i) {
+    g.block<3, 3>(0, 3 * i).setIdentity();
+    g.block<3, 3>(3, 3 * i) = crossMatrix(p.contacts[i].position - p.center_of_mass);
+  }
+  const Eigen::MatrixXd pinv = g.completeOrthogonalDecomposition().pseudoInverse();
+  Eigen::VectorXd kappa(nc);
+  for (int i = 0; i < nc; ++i) {
+    kappa[i] = Eigen::JacobiSVD<Eigen::Matrix3d>(pinv.block<3, 3>(3 * i, 3)).singularValues()[0] *
+               p.contact_uncertainty * std::sqrt(1.0 + p.friction * p.friction);
+  }
+  return kappa;
+}
+
+}  // namespace
+
+ForceVerification verifyForces(const RobustForceProblem& p, const RobustForceResult& result) {
+  ForceVerification v;
+  const double mu = result.reduced_friction;
+  const Eigen::VectorXd kappa = marginCoefficients(p);
+  const double sqrt_mu = std::sqrt(1.0 + p.friction * p.friction);
+  for (std::size_t l = 0; l < result.per_wrench.size(); ++l) {
+    const WrenchForces& w = result.per_wrench[l];
+    Vector6 net = p.wrenches.col(static_cast<Eigen::Index>(l));
+    double sum_fn = 0.0;
+    for (std::size_t i = 0; i < p.contacts.size(); ++i) sum_fn += p.contacts[i].normal.dot(w.forces.col(i));
+    for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+      const FingerContact& c = p.contacts[i];
+      const Vector3 f = w.forces.col(static_cast<Eigen::Index>(i));
+      net.head<3>() += f;
+      net.tail<3>() += (c.position - p.center_of_mass).cross(f);
+      const double fn = c.normal.dot(f);
+      const double ft = (f - fn * c.normal).norm();
+      const double force_margin = kappa[i] * sum_fn;
+      v.worst_cone_violation = std::max(v.worst_cone_violation, ft - mu * (fn - force_margin));
+      const Eigen::VectorXd tau = c.jacobian.transpose() * f;
+      for (Eigen::Index k = 0; k < tau.size(); ++k) {
+        const double torque_margin = sqrt_mu * p.contact_uncertainty * fn + c.jacobian.col(k).norm() * force_margin;
+        v.worst_torque_violation = std::max(v.worst_torque_violation, std::abs(tau[k]) + torque_margin - c.torque_limits[k]);
+      }
+    }
+    v.worst_equilibrium_residual = std::max(v.worst_equilibrium_residual, net.norm());
+  }
+  return v;
+}
+
+}  // namespace graspd::planner
