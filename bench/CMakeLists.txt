@@ -5,3 +5,6 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_analysis bench_analysis.cpp seed_grasps.cpp)
 target_link_libraries(bench_analysis PRIVATE planner_core benchmark::benchmark)
+
+add_executable(bench_forces bench_forces.cpp seed_grasps.cpp)
+target_link_libraries(bench_forces PRIVATE planner_core benchmark::benchmark)

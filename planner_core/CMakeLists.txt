@@ -3,6 +3,7 @@
 add_library(planner_core
   src/contact.cpp
   src/dense_simplex.cpp
+  src/external_wrench_set.cpp
   src/force_closure.cpp
   src/force_optimizer.cpp
   src/force_verification.cpp

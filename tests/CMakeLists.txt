@@ -21,7 +21,8 @@ graspd_test(test_dense_simplex test_dense_simplex.cpp)
 graspd_test(test_q_distance test_q_distance.cpp test_q_distance_gradient.cpp)
 graspd_test(test_force_closure test_force_closure.cpp test_wrench_hull.cpp test_simplicial_hull.cpp)
 graspd_test(test_quality_measures test_quality_measures.cpp)
-graspd_test(test_graspctl test_graspctl_analyze.cpp)
+graspd_test(test_force_optimizer test_force_optimizer.cpp)
+graspd_test(test_graspctl test_graspctl_analyze.cpp test_graspctl_forces.cpp)
 target_link_libraries(test_graspctl PRIVATE graspctl_commands)
 
 # The real binary, end to end: the demo grasp analyses, a bad document fails with a clear line.

@@ -125,7 +125,61 @@ WrenchForces forcesFor(const RobustForceProblem& p, const Decomposition& d, cons
   return w;
 }
 
+// Everything solve() needs beyond the LP itself.
+struct Formulation {
+  RobustForceResult::Status status = RobustForceResult::Status::Feasible;
+  std::string reason;
+  Decomposition d;
+  Eigen::MatrixXd particular;  // −G⁺ w_l, 3n_c × L
+  RobustForceLp lp;
+};
+
+Formulation formulate(const RobustForceProblem& p, double mu_reduced) {
+  Formulation out;
+  const Eigen::MatrixXd g = forceGraspMatrix(p);
+  out.d = decompose(p, g);
+  const int nc = static_cast<int>(p.contacts.size());
+  const int L = static_cast<int>(p.wrenches.cols());
+  out.particular = -out.d.pinv * p.wrenches;
+
+  // Each wrench must be balanced by contact forces at all (rank G < 6 leaves some unbalanced).
+  const double wrench_scale = 1.0 + p.wrenches.cwiseAbs().maxCoeff();
+  for (int l = 0; l < L; ++l) {
+    if ((g * out.particular.col(l) + p.wrenches.col(l)).norm() > 1e-9 * wrench_scale) {
+      out.status = RobustForceResult::Status::CannotBalance;
+      out.reason = "wrench " + std::to_string(l) + " cannot be balanced by any contact forces (rank G = " +
+                   std::to_string(out.d.rank) + " < 6)";
+      return out;
+    }
+  }
+
+  ForceRows rows = buildRows(p, mu_reduced, out.d);
+  const int R = static_cast<int>(rows.h.size());
+  // Worst wrench per row: g·(f0_l + Eλ) ≥ h for all l  ⇔  (gE)λ ≥ h − min_l g·f0_l.
+  const Eigen::MatrixXd along = rows.g * out.particular;  // R × L
+  out.lp.b.resize(R);
+  for (int r = 0; r < R; ++r) {
+    Eigen::Index worst;
+    out.lp.b[r] = rows.h[r] - along.row(r).minCoeff(&worst);
+    rows.id[r].wrench = static_cast<int>(worst);
+  }
+  out.lp.a = rows.g * out.d.null_space;  // R × dim N(G)
+  Eigen::VectorXd normals(3 * nc);
+  for (int i = 0; i < nc; ++i) normals.segment<3>(3 * i) = p.contacts[i].normal;
+  out.lp.c = out.d.null_space.transpose() * normals;  // Σ f_n = cᵀλ + const
+  out.lp.rows = std::move(rows.id);
+  return out;
+}
+
 }  // namespace
+
+RobustForceLp formulateRobustForceLp(const RobustForceProblem& problem) {
+  validateRobustForceProblem(problem);
+  const double mu = reducedFriction(problem.friction, problem.contact_uncertainty, problem.curvature_radius);
+  if (!(mu > 0.0)) return {};
+  Formulation f = formulate(problem, mu);
+  return f.status == RobustForceResult::Status::Feasible ? std::move(f.lp) : RobustForceLp{};
+}
 
 ForceOptimizer::ForceOptimizer() = default;
 
@@ -140,46 +194,23 @@ RobustForceResult ForceOptimizer::solve(const RobustForceProblem& p) {
                  std::to_string(p.curvature_radius) + " m tilts the normal by more than the friction angle: μ′ ≤ 0";
     return out;
   }
-
-  const Eigen::MatrixXd g = forceGraspMatrix(p);
-  const Decomposition d = decompose(p, g);
+  const Formulation f = formulate(p, out.reduced_friction);
+  if (f.status != RobustForceResult::Status::Feasible) {
+    out.status = f.status;
+    out.reason = f.reason;
+    return out;
+  }
   const int nc = static_cast<int>(p.contacts.size());
   const int L = static_cast<int>(p.wrenches.cols());
-  const Eigen::MatrixXd particular = -d.pinv * p.wrenches;  // 3n_c × L, −G⁺w_l
-
-  // Each wrench must be balanced by contact forces at all (rank G < 6 leaves some unbalanced).
-  const double wrench_scale = 1.0 + p.wrenches.cwiseAbs().maxCoeff();
-  for (int l = 0; l < L; ++l) {
-    if ((g * particular.col(l) + p.wrenches.col(l)).norm() > 1e-9 * wrench_scale) {
-      out.status = RobustForceResult::Status::CannotBalance;
-      out.reason = "wrench " + std::to_string(l) + " cannot be balanced by any contact forces (rank G = " +
-                   std::to_string(d.rank) + " < 6)";
-      return out;
-    }
-  }
-
-  ForceRows rows = buildRows(p, out.reduced_friction, d);
-  const int R = static_cast<int>(rows.h.size());
-  // Worst wrench per row: g·(f0_l + Eλ) ≥ h for all l  ⇔  (gE)λ ≥ h − min_l g·f0_l.
-  const Eigen::MatrixXd along = rows.g * particular;  // R × L
-  Eigen::VectorXd b(R);
-  for (int r = 0; r < R; ++r) {
-    Eigen::Index worst;
-    b[r] = rows.h[r] - along.row(r).minCoeff(&worst);
-    rows.id[r].wrench = static_cast<int>(worst);
-  }
-  const Eigen::MatrixXd a = rows.g * d.null_space;  // R × dim N(G)
-  Eigen::VectorXd normals(3 * nc);
-  for (int i = 0; i < nc; ++i) normals.segment<3>(3 * i) = p.contacts[i].normal;
-  const Eigen::VectorXd c = d.null_space.transpose() * normals;  // Σ f_n = cᵀλ + const
+  const int R = static_cast<int>(f.lp.b.size());
 
   // Dual standard form: min −bᵀy  s.t.  Aᵀy = c,  y ≥ 0;  then λ = −(simplex multipliers).
-  const int dim = static_cast<int>(a.cols());
+  const int dim = static_cast<int>(f.lp.a.cols());
   if (!lp_ || lp_->maxRows() != dim || lp_->maxCols() != R) {
     lp_ = std::make_unique<DenseSimplex>(dim, R);
     previous_basis_.resize(0);
   }
-  lp_->setProblem(a.transpose(), c, -b);
+  lp_->setProblem(f.lp.a.transpose(), f.lp.c, -f.lp.b);
   DenseSimplex::Status st;
   if (previous_basis_.size() == dim) {
     lp_->setBasis(previous_basis_);
@@ -196,8 +227,8 @@ RobustForceResult ForceOptimizer::solve(const RobustForceProblem& p) {
     out.reason = "no internal force satisfies together:";
     for (int r = 0; r < R; ++r) {
       if (ray[r] <= 1e-12) continue;
-      out.conflicting.push_back(rows.id[r]);
-      out.reason += (out.conflicting.size() > 1 ? "; " : " ") + describe(rows.id[r]);
+      out.conflicting.push_back(f.lp.rows[r]);
+      out.reason += (out.conflicting.size() > 1 ? "; " : " ") + describe(f.lp.rows[r]);
     }
     previous_basis_.resize(0);
     return out;
@@ -212,11 +243,12 @@ RobustForceResult ForceOptimizer::solve(const RobustForceProblem& p) {
   out.status = RobustForceResult::Status::Feasible;
   out.internal_force = -lp_->duals();
   for (int r = 0; r < R; ++r) {
-    if (lp_->value(r) > 1e-12) out.active.push_back(rows.id[r]);
+    if (lp_->value(r) > 1e-12) out.active.push_back(f.lp.rows[r]);
   }
-  const Eigen::VectorXd internal = d.null_space * out.internal_force;
+  const Eigen::VectorXd internal = f.d.null_space * out.internal_force;
+  out.internal_contact_forces = Eigen::Map<const Matrix3X>(internal.data(), 3, nc);
   for (int l = 0; l < L; ++l) {
-    out.per_wrench.push_back(forcesFor(p, d, particular.col(l) + internal));
+    out.per_wrench.push_back(forcesFor(p, f.d, f.particular.col(l) + internal));
     out.sum_normal_force = std::max(out.sum_normal_force, out.per_wrench.back().sum_normal_force);
   }
   return out;

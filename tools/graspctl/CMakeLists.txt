@@ -1,6 +1,7 @@
 # graspctl: command-line client and planner front end.
 add_library(graspctl_commands
   analyze_command.cpp
+  forces_command.cpp
   json_fields.cpp
 )
 target_include_directories(graspctl_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "analyze_command.hpp"
+#include "forces_command.hpp"
 
 namespace {
 
@@ -15,6 +16,8 @@ constexpr const char* kUsage =
     "                   analyse the grasp described by a JSON document (a file, or - for standard\n"
     "                   input) and print the analysis as JSON; --no-wrenches leaves out the list of\n"
     "                   primitive wrenches. See docs/graspctl-analyze.md\n"
+    "  forces FILE|-    robust internal forces for a held object (JSON in, JSON out);\n"
+    "                   see docs/graspctl-forces.md\n"
     "  help             show this text\n";
 
 int analyze(int argc, char** argv) {
@@ -48,6 +51,21 @@ int analyze(int argc, char** argv) {
   return graspd::graspctl::runAnalyze(file, std::cout, std::cerr, options);
 }
 
+int forces(int argc, char** argv) {
+  if (argc != 3 || std::string(argv[2]) == "--help") {
+    (argc == 3 ? std::cout : std::cerr) << "usage: graspctl forces FILE|-\n";
+    return argc == 3 ? 0 : 2;
+  }
+  const std::string source = argv[2];
+  if (source == "-") return graspd::graspctl::runForces(std::cin, std::cout, std::cerr);
+  std::ifstream file(source);
+  if (!file) {
+    std::cerr << "graspctl forces: " << source << ": cannot open file\n";
+    return 1;
+  }
+  return graspd::graspctl::runForces(file, std::cout, std::cerr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,6 +75,7 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   if (command == "analyze") return analyze(argc, argv);
+  if (command == "forces") return forces(argc, argv);
   if (command == "help" || command == "--help" || command == "-h") {
     std::cout << kUsage;
     return 0;

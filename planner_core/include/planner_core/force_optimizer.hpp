@@ -30,6 +30,16 @@ namespace graspd::planner {
 // μ′ of the seed, or a value ≤ 0 when the uncertainty eats the whole friction cone.
 double reducedFriction(double mu, double contact_uncertainty, double curvature_radius);
 
+// The reduced robust LP in inequality form, min cᵀλ s.t. A λ ≥ b (λ free), exactly as
+// ForceOptimizer solves it; exposed so that benchmarks and tests can hand the identical LP to
+// another solver. Empty (no rows) unless the wrench set can be balanced and μ′ > 0.
+struct RobustForceLp {
+  Eigen::MatrixXd a;
+  Eigen::VectorXd b, c;
+  std::vector<ForceConstraint> rows;  // what each row is, with its worst wrench
+};
+RobustForceLp formulateRobustForceLp(const RobustForceProblem& problem);
+
 class ForceOptimizer {
  public:
   ForceOptimizer();

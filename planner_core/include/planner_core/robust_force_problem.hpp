@@ -61,6 +61,7 @@ struct RobustForceResult {
   double theta_max = 0.0;          // 2 asin(δp / 2r), rad
   double reduced_friction = 0.0;   // μ′ = tan(atan μ − θ_max)
   Eigen::VectorXd internal_force;  // λ, coordinates in the basis E of N(G)
+  Matrix3X internal_contact_forces;  // E λ per contact, N: the squeeze, balanced by itself
   double sum_normal_force = 0.0;   // largest Σ f_n over the wrench set, N
   std::vector<WrenchForces> per_wrench;
   std::vector<ForceConstraint> active;      // constraints tight at the optimum

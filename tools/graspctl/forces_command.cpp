@@ -1,0 +1,158 @@
+// `graspctl forces`: parsing, solving, verifying and writing the answer.
+#include "forces_command.hpp"
+
+#include <chrono>
+#include <istream>
+#include <ostream>
+
+#include "planner_core/force_optimizer.hpp"
+#include "planner_core/force_verification.hpp"
+#include "planner_core/invalid_input.hpp"
+
+namespace graspd::graspctl {
+
+using namespace graspd::planner;
+
+namespace {
+
+FingerContact parseContact(const Json& c, const std::string& path) {
+  requireObject(c, path);
+  rejectUnknownKeys(c, path, {"position", "normal", "jacobian", "torque_limits"});
+  for (const char* key : {"position", "normal", "jacobian", "torque_limits"}) {
+    if (!c.contains(key)) throw InvalidInput(path + "." + key, "is required");
+  }
+  FingerContact f;
+  f.position = readVector3(c["position"], path + ".position");
+  const Vector3 normal = readVector3(c["normal"], path + ".normal");
+  if (!(normal.norm() > 1e-12)) throw InvalidInput(path + ".normal", "must be a non-zero vector into the object");
+  f.normal = normal.normalized();
+  const Json& jac = requireArray(c["jacobian"], path + ".jacobian");
+  if (jac.size() != 3) throw InvalidInput(path + ".jacobian", "must have 3 rows (row-major 3 × n)");
+  const Json& limits = requireArray(c["torque_limits"], path + ".torque_limits");
+  const std::size_t n = limits.size();
+  f.jacobian.resize(3, static_cast<Eigen::Index>(n));
+  for (int r = 0; r < 3; ++r) {
+    const std::string row_path = path + ".jacobian[" + std::to_string(r) + "]";
+    const Json& row = requireArray(jac[r], row_path);
+    if (row.size() != n) {
+      throw InvalidInput(row_path, "must have one entry per joint (" + std::to_string(n) + ", as torque_limits)");
+    }
+    for (std::size_t k = 0; k < n; ++k) f.jacobian(r, static_cast<Eigen::Index>(k)) = readNumber(row[k], row_path);
+  }
+  f.torque_limits.resize(static_cast<Eigen::Index>(n));
+  for (std::size_t k = 0; k < n; ++k) f.torque_limits[static_cast<Eigen::Index>(k)] = readNumber(limits[k], path + ".torque_limits");
+  return f;
+}
+
+Json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  Json a = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+Json constraintJson(const ForceConstraint& c) {
+  const char* kind = c.kind == ForceConstraint::Kind::Friction      ? "friction"
+                     : c.kind == ForceConstraint::Kind::TorqueUpper ? "torque_upper"
+                                                                    : "torque_lower";
+  return Json{{"kind", kind}, {"contact", c.contact}, {"index", c.index}, {"wrench", c.wrench}};
+}
+
+std::string statusText(RobustForceResult::Status s) {
+  switch (s) {
+    case RobustForceResult::Status::Feasible: return "feasible";
+    case RobustForceResult::Status::Infeasible: return "infeasible";
+    case RobustForceResult::Status::FrictionTooLow: return "friction_too_low";
+    case RobustForceResult::Status::CannotBalance: return "cannot_balance";
+    case RobustForceResult::Status::SolverFailure: return "solver_failure";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+RobustForceProblem parseForcesRequest(const Json& document) {
+  requireObject(document, "");
+  rejectUnknownKeys(document, "", {"description", "contacts", "center_of_mass", "wrenches", "friction", "cone_edges",
+                                   "contact_uncertainty", "curvature_radius"});
+  for (const char* key : {"contacts", "wrenches", "friction"}) {
+    if (!document.contains(key)) throw InvalidInput(key, "is required");
+  }
+  RobustForceProblem p;
+  const Json& contacts = requireArray(document["contacts"], "contacts");
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    p.contacts.push_back(parseContact(contacts[i], "contacts[" + std::to_string(i) + "]"));
+  }
+  if (document.contains("center_of_mass")) p.center_of_mass = readVector3(document["center_of_mass"], "center_of_mass");
+  const Json& wrenches = requireArray(document["wrenches"], "wrenches");
+  p.wrenches.resize(6, static_cast<Eigen::Index>(wrenches.size()));
+  for (std::size_t l = 0; l < wrenches.size(); ++l) {
+    p.wrenches.col(static_cast<Eigen::Index>(l)) = readVector6(wrenches[l], "wrenches[" + std::to_string(l) + "]");
+  }
+  p.friction = readNumber(document["friction"], "friction");
+  if (document.contains("cone_edges")) p.cone_edges = readInteger(document["cone_edges"], "cone_edges");
+  if (document.contains("contact_uncertainty")) {
+    p.contact_uncertainty = readNumber(document["contact_uncertainty"], "contact_uncertainty");
+  }
+  if (document.contains("curvature_radius")) p.curvature_radius = readNumber(document["curvature_radius"], "curvature_radius");
+  validateRobustForceProblem(p);
+  return p;
+}
+
+int runForces(std::istream& in, std::ostream& out, std::ostream& err) {
+  Json document;
+  try {
+    document = Json::parse(in);
+  } catch (const Json::exception& e) {
+    err << "graspctl forces: input: not valid JSON (" << e.what() << ")\n";
+    return 1;
+  }
+  try {
+    const RobustForceProblem problem = parseForcesRequest(document);
+    ForceOptimizer optimizer;
+    const auto start = std::chrono::steady_clock::now();
+    const RobustForceResult r = optimizer.solve(problem);
+    const double elapsed_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+
+    Json o;
+    o["feasible"] = r.feasible();
+    o["status"] = statusText(r.status);
+    o["reduced_friction"] = r.reduced_friction;
+    o["theta_max"] = r.theta_max;
+    if (!r.feasible()) o["reason"] = r.reason;
+    if (r.feasible()) {
+      o["sum_normal_force"] = r.sum_normal_force;
+      o["internal_force"] = vectorJson(r.internal_force);
+      Json per = Json::array();
+      for (const WrenchForces& w : r.per_wrench) {
+        Json forces = Json::array(), torques = Json::array(), torque_margins = Json::array();
+        for (Eigen::Index i = 0; i < w.forces.cols(); ++i) forces.push_back(vectorJson(w.forces.col(i)));
+        for (const auto& t : w.torques) torques.push_back(vectorJson(t));
+        for (const auto& m : w.torque_margins) torque_margins.push_back(vectorJson(m));
+        per.push_back({{"forces", forces}, {"torques", torques}, {"force_margins", vectorJson(w.force_margins)},
+                       {"torque_margins", torque_margins}, {"sum_normal_force", w.sum_normal_force}});
+      }
+      o["per_wrench"] = per;
+      Json active = Json::array();
+      for (const auto& c : r.active) active.push_back(constraintJson(c));
+      o["active_constraints"] = active;
+      const ForceVerification v = verifyForces(problem, r);
+      o["verification"] = {{"passed", v.passed()},
+                           {"equilibrium_residual", v.worst_equilibrium_residual},
+                           {"cone_violation", v.worst_cone_violation},
+                           {"torque_violation", v.worst_torque_violation}};
+    } else {
+      Json conflicting = Json::array();
+      for (const auto& c : r.conflicting) conflicting.push_back(constraintJson(c));
+      o["conflicting_constraints"] = conflicting;
+    }
+    o["lp_iterations"] = r.lp_iterations;
+    o["solve_time_us"] = elapsed_us;
+    out << o.dump(2) << '\n';
+    return 0;
+  } catch (const InvalidInput& e) {
+    err << "graspctl forces: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace graspd::graspctl
