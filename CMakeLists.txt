@@ -34,6 +34,7 @@ set_target_properties(glpk::glpk PROPERTIES IMPORTED_LOCATION "${GLPK_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
 
 add_subdirectory(planner_core)
+add_subdirectory(daemon)
 add_subdirectory(tools)
 
 if(GRASPD_BUILD_TESTS)

@@ -20,7 +20,8 @@ const Matrix6X& seedWrenches() {
 }
 
 const Matrix6X& genericWrenches() {
-  static const Matrix6X w = buildPrimitiveWrenches(differentiableFiveContactGrasp(), seedOptions()).wrenches;
+  static const Matrix6X w =
+      buildPrimitiveWrenches(differentiableFiveContactGrasp(), seedOptions()).wrenches;
   return w;
 }
 
@@ -62,16 +63,20 @@ void BM_QDistanceGradientWrtPositions(benchmark::State& state) {
 
 void BM_ForceClosure_QDistance(benchmark::State& state) {
   QDistanceSolver solver;
-  for (auto _ : state) benchmark::DoNotOptimize(forceClosureByQDistance(solver.distance(seedWrenches(), Vector6::Zero())));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        forceClosureByQDistance(solver.distance(seedWrenches(), Vector6::Zero())));
 }
 
 void BM_ForceClosure_Hull(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(forceClosureByHull(computeWrenchHull(seedWrenches())));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(forceClosureByHull(computeWrenchHull(seedWrenches())));
 }
 
 void BM_ForceClosure_RankLp(benchmark::State& state) {
   const auto contacts = seedCylinderContacts();
-  for (auto _ : state) benchmark::DoNotOptimize(forceClosureByRankAndLp(contacts, seedOptions()).forceClosed());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(forceClosureByRankAndLp(contacts, seedOptions()).forceClosed());
 }
 
 void BM_FullAnalysis(benchmark::State& state) {
@@ -87,11 +92,16 @@ BENCHMARK_CAPTURE(BM_Epsilon, seed_cylinder, seedWrenches())->Unit(benchmark::kM
 BENCHMARK_CAPTURE(BM_Epsilon, generic, genericWrenches())->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Epsilon_Qhull, seed_cylinder, seedWrenches())->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Epsilon_Qhull, generic, genericWrenches())->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_QDistanceMinus, seed_cylinder_value, seedWrenches(), false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_QDistanceMinus, generic_value, genericWrenches(), false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_QDistanceMinus, generic_with_gradient, genericWrenches(), true)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_QDistanceMinus_Glpk, seed_cylinder_value, seedWrenches())->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_QDistanceMinus_Glpk, generic_value, genericWrenches())->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_QDistanceMinus, seed_cylinder_value, seedWrenches(), false)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_QDistanceMinus, generic_value, genericWrenches(), false)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_QDistanceMinus, generic_with_gradient, genericWrenches(), true)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_QDistanceMinus_Glpk, seed_cylinder_value, seedWrenches())
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_QDistanceMinus_Glpk, generic_value, genericWrenches())
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_QDistanceGradientWrtPositions)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForceClosure_QDistance)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForceClosure_Hull)->Unit(benchmark::kMicrosecond);

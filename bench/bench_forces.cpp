@@ -96,7 +96,8 @@ void BM_ForceVerification(benchmark::State& state) {
 // Baseline: the identical reduced LP (min cᵀλ, Aλ ≥ b) handed to GLPK; formulation excluded.
 void BM_ReducedLp_Glpk(benchmark::State& state) {
   const RobustForceLp lp = formulateRobustForceLp(problem());
-  GeneralLp general = GeneralLp::zeros(static_cast<int>(lp.a.rows()), static_cast<int>(lp.a.cols()));
+  GeneralLp general =
+      GeneralLp::zeros(static_cast<int>(lp.a.rows()), static_cast<int>(lp.a.cols()));
   general.a = lp.a;
   general.row_lower = lp.b;
   general.row_upper.setConstant(std::numeric_limits<double>::infinity());

@@ -45,9 +45,10 @@ std::vector<Contact> differentiableFiveContactGrasp() {
       const Vector3 p = axes.cwiseProduct(u);
       contacts.push_back({p, -p.cwiseQuotient(axes.cwiseProduct(axes)).normalized()});
     }
-    const QDistanceResult d =
-        solver.distance(buildPrimitiveWrenches(contacts, seedOptions()).wrenches, Vector6::Zero(), true);
-    if (d.inside && d.value < -1e-3 && d.differentiability == Differentiability::Differentiable) return contacts;
+    const QDistanceResult d = solver.distance(
+        buildPrimitiveWrenches(contacts, seedOptions()).wrenches, Vector6::Zero(), true);
+    if (d.inside && d.value < -1e-3 && d.differentiability == Differentiability::Differentiable)
+      return contacts;
   }
   throw std::runtime_error("no differentiable force-closed grasp found");
 }

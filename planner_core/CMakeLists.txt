@@ -2,8 +2,12 @@
 # A plain library: no threads, no I/O, no DDS, no drivers.
 add_library(planner_core
   src/contact.cpp
+  src/contact_stop.cpp
   src/dense_simplex.cpp
   src/external_wrench_set.cpp
+  src/finger_kinematics.cpp
+  src/fingertip_mapping.cpp
+  src/flexible_joint_law.cpp
   src/force_closure.cpp
   src/force_optimizer.cpp
   src/force_verification.cpp
@@ -20,6 +24,7 @@ add_library(planner_core
   src/quality_measures.cpp
   src/robust_force_problem.cpp
   src/simplicial_hull.cpp
+  src/tactile_centroid.cpp
   src/wrench_hull.cpp
 )
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

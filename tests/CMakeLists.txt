@@ -34,3 +34,15 @@ add_test(NAME "graspctl: analyze rejects a bad friction with a named field"
          COMMAND sh -c "echo '{\"contacts\": [], \"friction\": -1}' | $<TARGET_FILE:graspctl> analyze - ; test $? -eq 1")
 set_tests_properties("graspctl: analyze rejects a bad friction with a named field" PROPERTIES
                      PASS_REGULAR_EXPRESSION "graspctl analyze: contacts")
+
+# Online control pieces; allocation_guard.cpp counts every heap allocation of this executable.
+graspd_test(test_online_control test_finger_kinematics.cpp test_online_control.cpp test_seed_scenario.cpp
+            support/allocation_guard.cpp)
+target_link_libraries(test_online_control PRIVATE graspd_config)
+target_compile_definitions(test_online_control PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(test_graspctl PRIVATE graspd_config)
+
+add_test(NAME "graspctl: forces for the seed posture of Fig. 7.6"
+         COMMAND graspctl forces ${PROJECT_SOURCE_DIR}/config/forces/seed_posture_fig7_6.json)
+set_tests_properties("graspctl: forces for the seed posture of Fig. 7.6" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\"feasible\": true")

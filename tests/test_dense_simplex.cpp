@@ -47,16 +47,15 @@ TEST_CASE("infeasible, unbounded and oversized problems are reported by status")
   lp.setProblem(a2, b2, c2);
   REQUIRE(lp.solve() == Status::Unbounded);
 
-  REQUIRE_FALSE(lp.setProblem(Eigen::MatrixXd::Zero(3, 3), Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)));
+  REQUIRE_FALSE(lp.setProblem(Eigen::MatrixXd::Zero(3, 3), Eigen::VectorXd::Zero(3),
+                              Eigen::VectorXd::Zero(3)));
   REQUIRE(lp.status() == Status::TooLarge);
 }
 
 TEST_CASE("Beale's cycling example terminates at the optimum") {
   // Beale (1955): Dantzig's rule without anti-cycling loops forever on this LP.
   Eigen::MatrixXd a(3, 7);
-  a << 0.25, -60, -1.0 / 25, 9, 1, 0, 0,
-       0.5, -90, -1.0 / 50, 3, 0, 1, 0,
-       0, 0, 1, 0, 0, 0, 1;
+  a << 0.25, -60, -1.0 / 25, 9, 1, 0, 0, 0.5, -90, -1.0 / 50, 3, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
   Eigen::VectorXd b(3), c(7);
   b << 0, 0, 1;
   c << -0.75, 150, -1.0 / 50, 6, 0, 0, 0;
@@ -160,7 +159,8 @@ TEST_CASE("duals are the derivative of the optimum with respect to b") {
     DenseSimplex lp(5, 20);
     lp.setProblem(p.a, p.b, p.c);
     REQUIRE(lp.solve() == Status::Optimal);
-    if (lp.smallestBasicValue() < 1e-4) continue;  // a basis change within ±h would spoil the difference
+    if (lp.smallestBasicValue() < 1e-4)
+      continue;  // a basis change within ±h would spoil the difference
     const Eigen::VectorXd y = lp.duals();
     for (int r = 0; r < 5; ++r) {
       const double h = 1e-7;
@@ -172,7 +172,8 @@ TEST_CASE("duals are the derivative of the optimum with respect to b") {
       lpm.setProblem(p.a, bm, p.c);
       REQUIRE(lpp.solve() == Status::Optimal);
       REQUIRE(lpm.solve() == Status::Optimal);
-      REQUIRE((lpp.objective() - lpm.objective()) / (2 * h) == Approx(y[r]).epsilon(1e-6).margin(1e-7));
+      REQUIRE((lpp.objective() - lpm.objective()) / (2 * h) ==
+              Approx(y[r]).epsilon(1e-6).margin(1e-7));
     }
   }
 }

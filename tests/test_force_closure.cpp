@@ -12,7 +12,8 @@ using namespace graspd::planner;
 
 namespace {
 
-ForceClosureVerdicts verdicts(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
+ForceClosureVerdicts verdicts(const std::vector<Contact>& contacts,
+                              const WrenchSpaceOptions& options) {
   const PrimitiveWrenches w = buildPrimitiveWrenches(contacts, options);
   QDistanceSolver solver;
   ForceClosureVerdicts v;
@@ -23,7 +24,8 @@ ForceClosureVerdicts verdicts(const std::vector<Contact>& contacts, const Wrench
 }
 
 Contact onSphere(double radius, double azimuth, double elevation) {
-  const Vector3 u(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+  const Vector3 u(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                  std::sin(elevation));
   return {radius * u, -u};
 }
 
@@ -39,7 +41,8 @@ TEST_CASE("three fingers at 120 degrees on a sphere's equator are force closed f
   // Normal forces cancel in the plane, tangential forces give torque about z and force along z,
   // z-forces at three non-collinear points give both in-plane torques.
   const double third = 2 * std::numbers::pi / 3;
-  const std::vector<Contact> contacts = {onSphere(0.03, 0, 0), onSphere(0.03, third, 0), onSphere(0.03, 2 * third, 0)};
+  const std::vector<Contact> contacts = {onSphere(0.03, 0, 0), onSphere(0.03, third, 0),
+                                         onSphere(0.03, 2 * third, 0)};
   for (const double mu : {0.05, 0.3, 1.0}) {
     WrenchSpaceOptions options;
     options.friction = mu;
@@ -49,13 +52,15 @@ TEST_CASE("three fingers at 120 degrees on a sphere's equator are force closed f
   WrenchSpaceOptions low, high;
   low.friction = 0.1;
   high.friction = 0.5;
-  REQUIRE(forceClosureByRankAndLp(contacts, high).margin > forceClosureByRankAndLp(contacts, low).margin);
+  REQUIRE(forceClosureByRankAndLp(contacts, high).margin >
+          forceClosureByRankAndLp(contacts, low).margin);
 }
 
 TEST_CASE("three fingers within a 60 degree arc cannot balance each other") {
   // All forces point within 60° + 2·atan(0.1) < 180° of each other in the plane: no positive
   // combination sums to zero.
-  const std::vector<Contact> contacts = {onSphere(0.03, -0.5, 0), onSphere(0.03, 0, 0), onSphere(0.03, 0.5, 0)};
+  const std::vector<Contact> contacts = {onSphere(0.03, -0.5, 0), onSphere(0.03, 0, 0),
+                                         onSphere(0.03, 0.5, 0)};
   WrenchSpaceOptions options;
   options.friction = 0.1;
   requireAll(verdicts(contacts, options), false);
@@ -87,7 +92,8 @@ TEST_CASE("a soft-finger antipodal pair is force closed, its hard-finger twin is
   // Adding a hard third finger exactly on the pair's axis does not help the hard-finger grasp.
   WrenchSpaceOptions hard;
   hard.friction = 0.5;
-  const std::vector<Contact> pair_on_axis = {pair[0], pair[1], {Vector3(0, 0, 0), Vector3(0, 1, 0)}};
+  const std::vector<Contact> pair_on_axis = {
+      pair[0], pair[1], {Vector3(0, 0, 0), Vector3(0, 1, 0)}};
   requireAll(verdicts(pair_on_axis, hard), false);
 }
 
@@ -97,7 +103,9 @@ TEST_CASE("frictionless contacts on a sphere can never be force closed") {
   WrenchSpaceOptions options;
   options.model = ContactModel::Frictionless;
   options.torque_scale = 0.03;
-  requireAll(verdicts(graspd::testing::randomEllipsoidContacts(rng, 12, Vector3(0.03, 0.03, 0.03)), options), false);
+  requireAll(verdicts(graspd::testing::randomEllipsoidContacts(rng, 12, Vector3(0.03, 0.03, 0.03)),
+                      options),
+             false);
 }
 
 TEST_CASE("frictionless contacts on a box in a pinwheel pattern form-close it") {
@@ -133,7 +141,9 @@ TEST_CASE("the three force-closure tests agree on random grasps of every contact
     options.cone_edges = 3 + static_cast<int>(rng() % 8);
     int count = 3 + static_cast<int>(rng() % 3);
     switch (trial % 3) {
-      case 0: options.model = ContactModel::HardFinger; break;
+      case 0:
+        options.model = ContactModel::HardFinger;
+        break;
       case 1:
         options.model = ContactModel::SoftFinger;
         options.torsion = 0.002;
@@ -144,7 +154,8 @@ TEST_CASE("the three force-closure tests agree on random grasps of every contact
         count = 7 + static_cast<int>(rng() % 6);
         break;
     }
-    const auto contacts = graspd::testing::randomEllipsoidContacts(rng, count, Vector3(0.02, 0.035, 0.05));
+    const auto contacts =
+        graspd::testing::randomEllipsoidContacts(rng, count, Vector3(0.02, 0.035, 0.05));
     const PrimitiveWrenches w = buildPrimitiveWrenches(contacts, options);
     const WrenchHull hull = computeWrenchHull(w.wrenches);
     const QDistanceResult d = solver.distance(w.wrenches, Vector6::Zero());

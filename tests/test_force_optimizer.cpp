@@ -6,11 +6,11 @@
 #include <limits>
 #include <random>
 
+#include "planner_core/contact.hpp"
 #include "planner_core/external_wrench_set.hpp"
 #include "planner_core/force_optimizer.hpp"
 #include "planner_core/force_verification.hpp"
 #include "planner_core/friction_cone.hpp"
-#include "planner_core/contact.hpp"
 #include "planner_core/glpk_lp.hpp"
 #include "planner_core/invalid_input.hpp"
 #include "support/random_grasps.hpp"
@@ -23,7 +23,8 @@ namespace {
 RobustForceProblem randomProblem(std::mt19937& rng, int contacts, int wrenches) {
   RobustForceProblem p;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (const Contact& c : graspd::testing::randomEllipsoidContacts(rng, contacts, Vector3(0.03, 0.03, 0.03))) {
+  for (const Contact& c :
+       graspd::testing::randomEllipsoidContacts(rng, contacts, Vector3(0.03, 0.03, 0.03))) {
     FingerContact f;
     f.position = c.position;
     f.normal = c.normal;
@@ -38,7 +39,8 @@ RobustForceProblem randomProblem(std::mt19937& rng, int contacts, int wrenches) 
   p.contact_uncertainty = 0.002;
   p.curvature_radius = 0.03;
   std::vector<Vector3> gravity;
-  for (int t = 0; t < std::max(1, wrenches / 8); ++t) gravity.push_back(9.81 * graspd::testing::randomUnitVector(rng));
+  for (int t = 0; t < std::max(1, wrenches / 8); ++t)
+    gravity.push_back(9.81 * graspd::testing::randomUnitVector(rng));
   p.wrenches = weightWrenches(0.1, gravity, centerOfMassSamples(0.01, 2));
   return p;
 }
@@ -63,7 +65,8 @@ double glpkRobustOptimum(const RobustForceProblem& p, double mu_reduced, bool& f
   // Variables: the internal force f_int (3n_c, free). Rows: G f_int = 0, then per wrench and
   // contact the friction faces and torque rows written on f_l = f0_l + f_int.
   int rows = 6;
-  for (const auto& c : p.contacts) rows += L * (p.cone_edges + 2 * static_cast<int>(c.jacobian.cols()));
+  for (const auto& c : p.contacts)
+    rows += L * (p.cone_edges + 2 * static_cast<int>(c.jacobian.cols()));
   GeneralLp lp = GeneralLp::zeros(rows, 3 * nc);
   lp.col_lower.setConstant(-inf);
   lp.a.topRows(6) = g;
@@ -87,7 +90,8 @@ double glpkRobustOptimum(const RobustForceProblem& p, double mu_reduced, bool& f
       for (int k = 0; k < c.jacobian.cols(); ++k) {
         for (const double sign : {1.0, -1.0}) {
           Eigen::RowVectorXd row = c.jacobian.col(k).norm() * kappa[i] * normals;
-          row.segment<3>(3 * i) += (sign * c.jacobian.col(k) + sqrt_mu * p.contact_uncertainty * c.normal).transpose();
+          row.segment<3>(3 * i) +=
+              (sign * c.jacobian.col(k) + sqrt_mu * p.contact_uncertainty * c.normal).transpose();
           lp.a.row(r) = row;
           lp.row_lower[r] = -inf;
           lp.row_upper[r] = c.torque_limits[k] - row.dot(f0);
@@ -104,10 +108,12 @@ double glpkRobustOptimum(const RobustForceProblem& p, double mu_reduced, bool& f
 }  // namespace
 
 TEST_CASE("reduced friction and theta_max by hand") {
-  // δp = 4 mm on r = 2.25 cm: θ = 2 asin(0.004 / 0.045) = 0.178013 rad; μ′ = tan(atan 0.3 − θ) = 0.113933.
+  // δp = 4 mm on r = 2.25 cm: θ = 2 asin(0.004 / 0.045) = 0.178013 rad; μ′ = tan(atan 0.3 − θ) =
+  // 0.113933.
   const double theta = 2 * std::asin(0.004 / 0.045);
   REQUIRE(theta == Approx(0.178013).epsilon(1e-5));
-  REQUIRE(reducedFriction(0.3, 0.004, 0.0225) == Approx(std::tan(std::atan(0.3) - theta)).epsilon(1e-14));
+  REQUIRE(reducedFriction(0.3, 0.004, 0.0225) ==
+          Approx(std::tan(std::atan(0.3) - theta)).epsilon(1e-14));
   REQUIRE(reducedFriction(0.3, 0.004, 0.0225) == Approx(0.113933).epsilon(1e-5));
   REQUIRE(reducedFriction(0.3, 0.0, 0.0225) == 0.3);
   // The seed's online numbers, δp = 1 cm on r = 2.25 cm with μ = 0.3, leave no friction at all.
@@ -140,7 +146,8 @@ TEST_CASE("margins of a symmetric pinch by hand") {
     // |δτ_ik| = √(1+μ²) δp f_n,i + ‖J_k‖ ‖δf_i‖ with ‖J_k‖ = 0.05.
     const double fn = p.contacts[i].normal.dot(w.forces.col(i));
     for (int k = 0; k < 3; ++k) {
-      REQUIRE(w.torque_margins[i][k] == Approx(std::sqrt(1.25) * 0.001 * fn + 0.05 * w.force_margins[i]));
+      REQUIRE(w.torque_margins[i][k] ==
+              Approx(std::sqrt(1.25) * 0.001 * fn + 0.05 * w.force_margins[i]));
     }
     // The two antipodal fingers are mirror images: equal margins.
   }
@@ -195,7 +202,8 @@ RobustForceProblem pinch(double torque_limit, double friction) {
     p.contacts.push_back(f);
   }
   p.friction = friction;
-  p.wrenches = weightWrenches(0.1, {Vector3(0, 0, -9.81), Vector3(9.81, 0, 0)}, centerOfMassSamples(0.01, 3));
+  p.wrenches = weightWrenches(0.1, {Vector3(0, 0, -9.81), Vector3(9.81, 0, 0)},
+                              centerOfMassSamples(0.01, 3));
   return p;
 }
 bool anyOfKind(const RobustForceResult& r, ForceConstraint::Kind kind) {
@@ -210,7 +218,8 @@ TEST_CASE("infeasible problems say which constraints conflict") {
   // Weak joints: holding 1 N by friction needs ~2 N of squeeze, 0.1 N·m with 5 cm levers.
   const RobustForceResult weak = optimizer.solve(pinch(0.02, 0.5));
   REQUIRE(weak.status == RobustForceResult::Status::Infeasible);
-  REQUIRE((anyOfKind(weak, ForceConstraint::Kind::TorqueUpper) || anyOfKind(weak, ForceConstraint::Kind::TorqueLower)));
+  REQUIRE((anyOfKind(weak, ForceConstraint::Kind::TorqueUpper) ||
+           anyOfKind(weak, ForceConstraint::Kind::TorqueLower)));
   REQUIRE_THAT(weak.reason, Catch::Contains("torque limit"));
   REQUIRE(anyOfKind(weak, ForceConstraint::Kind::Friction));  // the squeeze that needs the torque
   // Every named constraint names a real wrench of the set.

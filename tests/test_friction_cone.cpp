@@ -41,7 +41,8 @@ TEST_CASE("cone edges lie on the circular cone and carry the documented normal f
         REQUIRE(fn == Approx(1.0).epsilon(1e-14));
         REQUIRE(ft == Approx(mu).epsilon(1e-12));  // on the boundary ‖f_t‖ = μ f_n
         REQUIRE(unit_length.edges().col(j).norm() == Approx(1.0).epsilon(1e-14));
-        REQUIRE(unit_length.edges().col(j).dot(n) == Approx(1.0 / std::sqrt(1 + mu * mu)).epsilon(1e-14));
+        REQUIRE(unit_length.edges().col(j).dot(n) ==
+                Approx(1.0 / std::sqrt(1 + mu * mu)).epsilon(1e-14));
       }
       REQUIRE(unit_length.edgeNormalForce() == Approx(1.0 / std::sqrt(1 + mu * mu)));
       // Edge j sits at angle 2πj/n_g from the tangent.
@@ -74,6 +75,10 @@ TEST_CASE("face inequalities describe exactly the edge pyramid") {
   REQUIRE((faces * Eigen::Vector3d(1, 0, 0)).minCoeff() > 0.0);
   const double apothem = mu * std::cos(std::numbers::pi / edges);
   const double phi = std::numbers::pi / edges;  // normal direction of face 0
-  REQUIRE((faces * Eigen::Vector3d(1, 1.001 * apothem * std::cos(phi), 1.001 * apothem * std::sin(phi))).minCoeff() < 0.0);
-  REQUIRE((faces * Eigen::Vector3d(1, 0.999 * apothem * std::cos(phi), 0.999 * apothem * std::sin(phi))).minCoeff() > 0.0);
+  REQUIRE(
+      (faces * Eigen::Vector3d(1, 1.001 * apothem * std::cos(phi), 1.001 * apothem * std::sin(phi)))
+          .minCoeff() < 0.0);
+  REQUIRE(
+      (faces * Eigen::Vector3d(1, 0.999 * apothem * std::cos(phi), 0.999 * apothem * std::sin(phi)))
+          .minCoeff() > 0.0);
 }

@@ -19,7 +19,8 @@ TEST_CASE("G times contact-frame forces is the net force and moment about the ce
   Eigen::VectorXd lambda = Eigen::VectorXd::Random(12);
   Vector6 direct = Vector6::Zero();
   for (int i = 0; i < 4; ++i) {
-    const Vector3 f = ContactFrame::fromNormal(contacts[i].normal).rotation() * lambda.segment<3>(3 * i);
+    const Vector3 f =
+        ContactFrame::fromNormal(contacts[i].normal).rotation() * lambda.segment<3>(3 * i);
     direct.head<3>() += f;
     direct.tail<3>() += (contacts[i].position - c).cross(f);
   }
@@ -27,7 +28,8 @@ TEST_CASE("G times contact-frame forces is the net force and moment about the ce
 }
 
 TEST_CASE("selected G is the complete G restricted by the contact model") {
-  const std::vector<Contact> contacts = {{Vector3(0.02, 0, 0), Vector3(-1, 0, 0)}, {Vector3(-0.02, 0, 0), Vector3(1, 0, 0)}};
+  const std::vector<Contact> contacts = {{Vector3(0.02, 0, 0), Vector3(-1, 0, 0)},
+                                         {Vector3(-0.02, 0, 0), Vector3(1, 0, 0)}};
   const Eigen::MatrixXd complete = completeGraspMatrix(contacts, Vector3::Zero());
   REQUIRE(complete.cols() == 12);
   const Eigen::MatrixXd soft = graspMatrix(contacts, Vector3::Zero(), ContactModel::SoftFinger);
@@ -56,9 +58,11 @@ TEST_CASE("partial grasp matrix maps the object twist to the contact twist (seed
 }
 
 TEST_CASE("grasp classification: two hard fingers are indeterminate, three are not") {
-  const std::vector<Contact> two = {{Vector3(0.02, 0, 0), Vector3(-1, 0, 0)}, {Vector3(-0.02, 0, 0), Vector3(1, 0, 0)}};
+  const std::vector<Contact> two = {{Vector3(0.02, 0, 0), Vector3(-1, 0, 0)},
+                                    {Vector3(-0.02, 0, 0), Vector3(1, 0, 0)}};
   const Eigen::MatrixXd j_two = Eigen::MatrixXd::Identity(6, 6);
-  const GraspClassification c2 = classifyGrasp(graspMatrix(two, Vector3::Zero(), ContactModel::HardFinger), j_two);
+  const GraspClassification c2 =
+      classifyGrasp(graspMatrix(two, Vector3::Zero(), ContactModel::HardFinger), j_two);
   REQUIRE(c2.null_gt == 1);  // rotation about the line through both contacts
   REQUIRE(c2.indeterminate());
   REQUIRE(c2.null_g == 1);  // the squeeze along the line
@@ -68,10 +72,11 @@ TEST_CASE("grasp classification: two hard fingers are indeterminate, three are n
   auto three = two;
   three.push_back({Vector3(0, 0.02, 0), Vector3(0, -1, 0)});
   const GraspClassification c3 =
-      classifyGrasp(graspMatrix(three, Vector3::Zero(), ContactModel::HardFinger), Eigen::MatrixXd::Identity(9, 12));
+      classifyGrasp(graspMatrix(three, Vector3::Zero(), ContactModel::HardFinger),
+                    Eigen::MatrixXd::Identity(9, 12));
   REQUIRE(c3.null_gt == 0);
-  REQUIRE(c3.null_g == 3);   // 9 − 6 internal forces
-  REQUIRE(c3.null_j == 3);   // 12 joints driving 9 contact components
+  REQUIRE(c3.null_g == 3);  // 9 − 6 internal forces
+  REQUIRE(c3.null_j == 3);  // 12 joints driving 9 contact components
   REQUIRE(c3.redundant());
 }
 

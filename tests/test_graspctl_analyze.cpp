@@ -42,8 +42,8 @@ TEST_CASE("analyze writes every documented key with consistent values") {
   const Run run = analyze(kFourFingers);
   REQUIRE(run.code == 0);
   const Json& o = run.output;
-  for (const char* key : {"force_closure", "epsilon", "volume", "q_distance", "q_distance_gradient", "sigma_min_G",
-                          "rank_G", "min_normal_force_sum", "primitive_wrenches"}) {
+  for (const char* key : {"force_closure", "epsilon", "volume", "q_distance", "q_distance_gradient",
+                          "sigma_min_G", "rank_G", "min_normal_force_sum", "primitive_wrenches"}) {
     INFO(key);
     REQUIRE(o.contains(key));
   }
@@ -99,8 +99,10 @@ TEST_CASE("analyze rejects bad documents with one line naming the field") {
       {R"({"friction": 0.5})", "contacts: is required"},
       {R"({"contacts": []})", "friction: is required"},
       {R"({"contacts": [], "friction": 0.5})", "contacts: hard_finger contacts need at least 3"},
-      {R"({"contacts": [{"position": [0,0], "normal": [1,0,0]}], "friction": 0.5})", "contacts[0].position: must be an array of 3"},
-      {R"({"contacts": [{"position": [0,0,0]}], "friction": 0.5})", "contacts[0].normal: is required"},
+      {R"({"contacts": [{"position": [0,0], "normal": [1,0,0]}], "friction": 0.5})",
+       "contacts[0].position: must be an array of 3"},
+      {R"({"contacts": [{"position": [0,0,0]}], "friction": 0.5})",
+       "contacts[0].normal: is required"},
       {R"({"contacts": [{"position": [0,0,0], "normal": [0,0,0]},{"position": [1,0,0], "normal": [1,0,0]},{"position": [0,1,0], "normal": [1,0,0]}], "friction": 0.5})",
        "contacts[0].normal: must be a non-zero vector"},
       {R"({"contacts": [], "friction": "high"})", "friction: must be a number"},
@@ -109,14 +111,17 @@ TEST_CASE("analyze rejects bad documents with one line naming the field") {
        "friction: friction coefficient must be a finite number > 0"},
       {R"({"contacts": [{"position": [0.03,0,0], "normal": [-1,0,0]},{"position": [-0.03,0,0], "normal": [1,0,0]},{"position": [0,0.03,0], "normal": [0,-1,0]}], "friction": 0.5, "cone_edges": 2})",
        "cone_edges: a linearised friction cone needs at least 3 edges"},
-      {R"({"contacts": [], "friction": 0.5, "contact_model": "sticky"})", "contact_model: must be one of"},
-      {R"({"contacts": [], "friction": 0.5, "q_set": [[1,0,0,0,0,0]]})", "q_set: needs at least 7 vertices"},
+      {R"({"contacts": [], "friction": 0.5, "contact_model": "sticky"})",
+       "contact_model: must be one of"},
+      {R"({"contacts": [], "friction": 0.5, "q_set": [[1,0,0,0,0,0]]})",
+       "q_set: needs at least 7 vertices"},
       {R"({"contacts": [], "friction": 0.5, "q_set": [[1,1,1,1,1,1],[2,1,1,1,1,1],[1,2,1,1,1,1],[1,1,2,1,1,1],[1,1,1,2,1,1],[1,1,1,1,2,1],[1,1,1,1,1,2]]})",
        "q_set: the origin must lie in the interior"},
       {R"({"contacts": [], "friction": 0.5, "resist": [0,0,1]})", "resist: must be an array of 6"},
       {R"({"contacts": [{"position": [0.03,0,0], "normal": [-1,0,0]},{"position": [-0.03,0,0], "normal": [1,0,0]},{"position": [0,0.03,0], "normal": [0,-1,0]}], "friction": 0.5, "contact_model": "soft_finger"})",
        "torsion: soft_finger contacts need"},
-      {R"({"contacts": [{"position": [1e999,0,0], "normal": [-1,0,0]}], "friction": 0.5})", "input: not valid JSON"},
+      {R"({"contacts": [{"position": [1e999,0,0], "normal": [-1,0,0]}], "friction": 0.5})",
+       "input: not valid JSON"},
   };
   for (const Case& c : cases) {
     INFO(c.document);

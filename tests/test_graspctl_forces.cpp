@@ -26,16 +26,21 @@ Run forces(const std::string& document) {
 }
 
 std::string pinch(double torque_limit, const std::string& extra = "") {
-  const std::string jac = R"("jacobian": [[0.05, 0, 0], [0, 0.05, 0], [0, 0, 0.05]], "torque_limits": [)" +
-                          std::to_string(torque_limit) + "," + std::to_string(torque_limit) + "," +
-                          std::to_string(torque_limit) + "]";
+  const std::string jac =
+      R"("jacobian": [[0.05, 0, 0], [0, 0.05, 0], [0, 0, 0.05]], "torque_limits": [)" +
+      std::to_string(torque_limit) + "," + std::to_string(torque_limit) + "," +
+      std::to_string(torque_limit) + "]";
   return R"({"contacts": [
-      {"position": [0.03, 0, 0], "normal": [-1, 0, 0], )" + jac + R"(},
-      {"position": [-0.03, 0, 0], "normal": [1, 0, 0], )" + jac + R"(},
-      {"position": [0, 0.03, 0], "normal": [0, -1, 0], )" + jac + R"(}],
+      {"position": [0.03, 0, 0], "normal": [-1, 0, 0], )" +
+         jac + R"(},
+      {"position": [-0.03, 0, 0], "normal": [1, 0, 0], )" +
+         jac + R"(},
+      {"position": [0, 0.03, 0], "normal": [0, -1, 0], )" +
+         jac + R"(}],
     "center_of_mass": [0, 0, 0],
     "wrenches": [[0, 0, -0.981, 0, 0, 0], [0, 0, -0.981, 0.00981, 0, 0]],
-    "friction": 0.5, "cone_edges": 8, "contact_uncertainty": 0.002, "curvature_radius": 0.03)" + extra + "}";
+    "friction": 0.5, "cone_edges": 8, "contact_uncertainty": 0.002, "curvature_radius": 0.03)" +
+         extra + "}";
 }
 
 }  // namespace
@@ -45,7 +50,8 @@ TEST_CASE("forces writes the documented keys and a passing verification") {
   REQUIRE(run.code == 0);
   const Json& o = run.output;
   REQUIRE(o["feasible"] == true);
-  for (const char* key : {"reduced_friction", "sum_normal_force", "internal_force", "per_wrench", "solve_time_us"}) {
+  for (const char* key :
+       {"reduced_friction", "sum_normal_force", "internal_force", "per_wrench", "solve_time_us"}) {
     INFO(key);
     REQUIRE(o.contains(key));
   }
@@ -67,7 +73,8 @@ TEST_CASE("forces writes the documented keys and a passing verification") {
   REQUIRE(fz == Approx(0.981).epsilon(1e-9));
   REQUIRE(mx + 0.00981 == Approx(0.0).margin(1e-9));
   // μ′ = tan(atan 0.5 − 2 asin(0.002 / 0.06)).
-  REQUIRE(o["reduced_friction"].get<double>() == Approx(std::tan(std::atan(0.5) - 2 * std::asin(0.002 / 0.06))));
+  REQUIRE(o["reduced_friction"].get<double>() ==
+          Approx(std::tan(std::atan(0.5) - 2 * std::asin(0.002 / 0.06))));
 }
 
 TEST_CASE("forces explains an infeasible problem") {

@@ -31,7 +31,8 @@ TEST_CASE("hand Jacobian of a revolute chain matches finite differences of the f
   const PlanarFinger finger;
   const Eigen::Vector3d q(0.3, -0.5, 0.8);
   HandJoints hand;
-  for (int k = 0; k < 3; ++k) hand.joints.push_back({JointType::Revolute, Vector3::UnitZ(), finger.jointOrigin(q, k)});
+  for (int k = 0; k < 3; ++k)
+    hand.joints.push_back({JointType::Revolute, Vector3::UnitZ(), finger.jointOrigin(q, k)});
   hand.chain_of_contact = {{0, 1, 2}};
   const Contact contact{finger.tip(q), Vector3(-1, 0.2, 0.1).normalized()};
   const Eigen::MatrixXd z = contactTwistMap(contact, hand, 0);
@@ -56,7 +57,8 @@ TEST_CASE("prismatic joints and joints off the chain") {
   hand.joints = {{JointType::Prismatic, Vector3::UnitY(), Vector3::Zero()},
                  {JointType::Revolute, Vector3::UnitX(), Vector3(0, 0, 0.1)}};
   hand.chain_of_contact = {{0}, {1}};
-  const std::vector<Contact> contacts = {{Vector3(0, 0, 0.05), Vector3(0, 0, -1)}, {Vector3(0, 0.02, 0.1), Vector3(0, -1, 0)}};
+  const std::vector<Contact> contacts = {{Vector3(0, 0, 0.05), Vector3(0, 0, -1)},
+                                         {Vector3(0, 0.02, 0.1), Vector3(0, -1, 0)}};
   const Eigen::MatrixXd jc = completeHandJacobian(contacts, hand);
   REQUIRE(jc.rows() == 12);
   // Contact 0 only moves with joint 0, along y, with no rotation.

@@ -85,7 +85,8 @@ TEST_CASE("a Q set without the origin in its interior is rejected") {
   Matrix6X q = QSet::regularSimplex().vertices();
   REQUIRE_NOTHROW(QSet::fromVertices(q));
   Matrix6X shifted = q.colwise() + Vector6::Constant(1.0);  // origin outside
-  REQUIRE_THROWS_WITH(QSet::fromVertices(shifted, "q_set"), Catch::Contains("q_set") && Catch::Contains("interior"));
+  REQUIRE_THROWS_WITH(QSet::fromVertices(shifted, "q_set"),
+                      Catch::Contains("q_set") && Catch::Contains("interior"));
   Matrix6X flat = q;
   flat.row(5).setZero();  // origin in a 5-D face: not interior
   REQUIRE_THROWS_WITH(QSet::fromVertices(flat), Catch::Contains("interior"));

@@ -97,8 +97,10 @@ TEST_CASE("position gradient chain rule matches finite differences of a linear f
       auto plus = contacts, minus = contacts;
       plus[i].position[d] += h;
       minus[i].position[d] -= h;
-      const double fd = ((g.array() * buildPrimitiveWrenches(plus, options).wrenches.array()).sum() -
-                         (g.array() * buildPrimitiveWrenches(minus, options).wrenches.array()).sum()) / (2 * h);
+      const double fd =
+          ((g.array() * buildPrimitiveWrenches(plus, options).wrenches.array()).sum() -
+           (g.array() * buildPrimitiveWrenches(minus, options).wrenches.array()).sum()) /
+          (2 * h);
       REQUIRE(grad(d, i) == Approx(fd).epsilon(1e-7).margin(1e-9));
     }
   }

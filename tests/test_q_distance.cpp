@@ -14,7 +14,9 @@ using namespace graspd::planner;
 using graspd::testing::crossPolytope;
 
 namespace {
-QSet crossPolytopeQ() { return QSet::fromVertices(crossPolytope(1.0)); }
+QSet crossPolytopeQ() {
+  return QSet::fromVertices(crossPolytope(1.0));
+}
 
 PrimitiveWrenches randomGrasp(std::mt19937& rng, int contacts) {
   std::uniform_real_distribution<double> mu(0.2, 0.9);
@@ -22,8 +24,8 @@ PrimitiveWrenches randomGrasp(std::mt19937& rng, int contacts) {
   options.friction = mu(rng);
   options.cone_edges = 4 + static_cast<int>(rng() % 5);
   options.torque_scale = 0.05;
-  return buildPrimitiveWrenches(graspd::testing::randomEllipsoidContacts(rng, contacts, Vector3(0.03, 0.04, 0.06)),
-                                options);
+  return buildPrimitiveWrenches(
+      graspd::testing::randomEllipsoidContacts(rng, contacts, Vector3(0.03, 0.04, 0.06)), options);
 }
 }  // namespace
 
@@ -58,7 +60,8 @@ TEST_CASE("the default Q is a regular simplex of circumradius 1 centred on the o
   REQUIRE(q.vertices().rowwise().sum().norm() < 1e-14);
   for (int k = 0; k < 7; ++k) {
     REQUIRE(q.vertices().col(k).norm() == Approx(1.0).epsilon(1e-14));
-    for (int l = k + 1; l < 7; ++l) REQUIRE(q.vertices().col(k).dot(q.vertices().col(l)) == Approx(-1.0 / 6.0).epsilon(1e-13));
+    for (int l = k + 1; l < 7; ++l)
+      REQUIRE(q.vertices().col(k).dot(q.vertices().col(l)) == Approx(-1.0 / 6.0).epsilon(1e-13));
   }
 }
 
@@ -74,12 +77,14 @@ TEST_CASE("dense Q-distance equals the GLPK formulation on random grasps and ran
     const QDistanceResult d = simplex_q.distance(w.wrenches, p);
     REQUIRE(d.solved);
     if (d.inside) {
-      REQUIRE(d.value == Approx(referenceQDistanceMinus(w.wrenches, simplex_q.qSet().vertices(), p))
-                             .margin(1e-9));
+      REQUIRE(
+          d.value ==
+          Approx(referenceQDistanceMinus(w.wrenches, simplex_q.qSet().vertices(), p)).margin(1e-9));
       ++inside;
     } else {
-      REQUIRE(d.value == Approx(referenceQDistancePlus(w.wrenches, simplex_q.qSet().vertices(), p))
-                             .margin(1e-9));
+      REQUIRE(
+          d.value ==
+          Approx(referenceQDistancePlus(w.wrenches, simplex_q.qSet().vertices(), p)).margin(1e-9));
       REQUIRE(d.value > 0.0);
       ++outside;
     }

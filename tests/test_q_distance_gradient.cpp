@@ -22,7 +22,8 @@ WrenchSpaceOptions randomOptions(std::mt19937& rng) {
 }
 
 double relativeError(double analytic, double numeric) {
-  return std::abs(analytic - numeric) / std::max(1e-3, std::max(std::abs(analytic), std::abs(numeric)));
+  return std::abs(analytic - numeric) /
+         std::max(1e-3, std::max(std::abs(analytic), std::abs(numeric)));
 }
 
 }  // namespace
@@ -32,7 +33,8 @@ TEST_CASE("d_Q gradient with respect to the primitive wrenches matches central d
   QDistanceSolver solver;
   int minus_checked = 0, plus_checked = 0;
   for (int trial = 0; trial < 120; ++trial) {
-    const auto contacts = graspd::testing::randomEllipsoidContacts(rng, 3 + trial % 3, Vector3(0.03, 0.04, 0.05));
+    const auto contacts =
+        graspd::testing::randomEllipsoidContacts(rng, 3 + trial % 3, Vector3(0.03, 0.04, 0.05));
     const Matrix6X w = buildPrimitiveWrenches(contacts, randomOptions(rng)).wrenches;
     const QDistanceResult d = solver.distance(w, Vector6::Zero(), true);
     if (d.differentiability != Differentiability::Differentiable) continue;
@@ -42,7 +44,9 @@ TEST_CASE("d_Q gradient with respect to the primitive wrenches matches central d
         Matrix6X wp = w, wm = w;
         wp(r, j) += h;
         wm(r, j) -= h;
-        const double fd = (solver.distance(wp, Vector6::Zero()).value - solver.distance(wm, Vector6::Zero()).value) / (2 * h);
+        const double fd = (solver.distance(wp, Vector6::Zero()).value -
+                           solver.distance(wm, Vector6::Zero()).value) /
+                          (2 * h);
         REQUIRE(relativeError(d.wrench_gradient(r, j), fd) < 1e-5);
       }
     }
@@ -58,7 +62,8 @@ TEST_CASE("d_Q gradient with respect to contact positions matches central differ
   QDistanceSolver solver;
   int checked = 0;
   for (int trial = 0; trial < 150; ++trial) {
-    auto contacts = graspd::testing::randomEllipsoidContacts(rng, 3 + trial % 3, Vector3(0.03, 0.03, 0.05));
+    auto contacts =
+        graspd::testing::randomEllipsoidContacts(rng, 3 + trial % 3, Vector3(0.03, 0.03, 0.05));
     const WrenchSpaceOptions options = randomOptions(rng);
     const PrimitiveWrenches w = buildPrimitiveWrenches(contacts, options);
     const QDistanceResult d = solver.distance(w.wrenches, Vector6::Zero(), true);
@@ -70,8 +75,10 @@ TEST_CASE("d_Q gradient with respect to contact positions matches central differ
         auto plus = contacts, minus = contacts;
         plus[i].position[axis] += h;
         minus[i].position[axis] -= h;
-        const double dp = solver.distance(buildPrimitiveWrenches(plus, options).wrenches, Vector6::Zero()).value;
-        const double dm = solver.distance(buildPrimitiveWrenches(minus, options).wrenches, Vector6::Zero()).value;
+        const double dp =
+            solver.distance(buildPrimitiveWrenches(plus, options).wrenches, Vector6::Zero()).value;
+        const double dm =
+            solver.distance(buildPrimitiveWrenches(minus, options).wrenches, Vector6::Zero()).value;
         // Gradients are O(1/ρ) = O(20) per metre; compare relative to that scale.
         const double fd = (dp - dm) / (2 * h);
         REQUIRE(std::abs(grad(axis, i) - fd) / std::max(1.0, std::abs(fd)) < 1e-5);

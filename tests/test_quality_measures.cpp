@@ -22,7 +22,8 @@ TEST_CASE("force transmission ratio and compatibility index by hand") {
   REQUIRE(forceTransmissionRatio(j, diagonal) == Approx(1.0 / std::sqrt(2.5)));
   Matrix3X directions(3, 3);
   directions << 1, 0, 0, 0, 1, 0, 0, 0, 1;
-  const CompatibilityIndex c = compatibilityIndex({j, 2.0 * j}, {directions, directions}, {1.0, 0.5});
+  const CompatibilityIndex c =
+      compatibilityIndex({j, 2.0 * j}, {directions, directions}, {1.0, 0.5});
   // c_1 = 1/4 + 1 + 4 = 5.25; c_2 = (1/16 + 1/4 + 1) = 1.3125, weighted by 0.5.
   REQUIRE(c.per_finger[0] == Approx(5.25));
   REQUIRE(c.per_finger[1] == Approx(1.3125));
@@ -46,7 +47,8 @@ TEST_CASE("sigma_min of G for three contacts on a circle") {
     const Vector3 u(std::cos(k * third), std::sin(k * third), 0);
     contacts.push_back({0.04 * u, -u});
   }
-  const Eigen::MatrixXd g = scaleTorqueRows(graspMatrix(contacts, Vector3::Zero(), ContactModel::HardFinger), 0.04);
+  const Eigen::MatrixXd g =
+      scaleTorqueRows(graspMatrix(contacts, Vector3::Zero(), ContactModel::HardFinger), 0.04);
   REQUIRE(smallestSingularValue(g) == Approx(std::sqrt(1.5)).epsilon(1e-12));
 }
 
@@ -85,13 +87,15 @@ TEST_CASE("minimum normal force sum: hand case and the half-space LP as oracle")
     WrenchSpaceOptions random;
     random.friction = 0.3 + 0.1 * (trial % 5);
     random.cone_edges = 5 + trial % 4;
-    random.normalization = trial % 2 ? EdgeNormalization::UnitLength : EdgeNormalization::UnitNormal;
-    const auto contacts = graspd::testing::randomEllipsoidContacts(rng, 4, Vector3(0.03, 0.03, 0.06));
+    random.normalization =
+        trial % 2 ? EdgeNormalization::UnitLength : EdgeNormalization::UnitNormal;
+    const auto contacts =
+        graspd::testing::randomEllipsoidContacts(rng, 4, Vector3(0.03, 0.03, 0.06));
     Vector6 external = Vector6::Random();
     external.tail<3>() *= 0.02;
     const auto v_rep = minimumNormalForceSum(buildPrimitiveWrenches(contacts, random), external);
-    const double h_rep = graspd::testing::glpkMinNormalForceHalfSpace(contacts, random.friction, random.cone_edges,
-                                                                      Vector3::Zero(), external);
+    const double h_rep = graspd::testing::glpkMinNormalForceHalfSpace(
+        contacts, random.friction, random.cone_edges, Vector3::Zero(), external);
     REQUIRE(v_rep.has_value() == (h_rep >= 0));
     if (v_rep) {
       REQUIRE(*v_rep == Approx(h_rep).epsilon(1e-7));

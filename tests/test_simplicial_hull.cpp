@@ -17,7 +17,9 @@ int sharedVertices(const SimplicialHull::Facet& a, const SimplicialHull::Facet& 
 }
 }  // namespace
 
-TEST_CASE("points in general position: same facets as qhull, every facet supporting, neighbours consistent") {
+TEST_CASE(
+    "points in general position: same facets as qhull, every facet supporting, neighbours "
+    "consistent") {
   std::mt19937 rng(12);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
@@ -73,8 +75,10 @@ TEST_CASE("epsilon of degenerate primitive-wrench sets matches qhull and brute f
     options.friction = 0.2 + 0.1 * (trial % 6);
     options.cone_edges = 4 + trial % 5;
     const int contacts = 3 + trial % 3;
-    const Matrix6X w = buildPrimitiveWrenches(
-        graspd::testing::randomEllipsoidContacts(rng, contacts, Vector3(0.03, 0.03, 0.05)), options).wrenches;
+    const Matrix6X w = buildPrimitiveWrenches(graspd::testing::randomEllipsoidContacts(
+                                                  rng, contacts, Vector3(0.03, 0.03, 0.05)),
+                                              options)
+                           .wrenches;
     SimplicialHull hull;
     REQUIRE(hull.compute(w));
     const double scale = w.cwiseAbs().maxCoeff();

@@ -40,8 +40,10 @@ TEST_CASE("epsilon equals the nearest facet found by brute-force enumeration") {
     options.friction = 0.3 + 0.5 * (trial % 5) / 4.0;
     options.cone_edges = 4;
     options.torque_scale = 0.05;
-    const auto contacts = graspd::testing::randomEllipsoidContacts(rng, 3, Vector3(0.03, 0.04, 0.05));
-    const Matrix6X w = buildPrimitiveWrenches(contacts, options).wrenches;  // 12 points: 924 six-subsets
+    const auto contacts =
+        graspd::testing::randomEllipsoidContacts(rng, 3, Vector3(0.03, 0.04, 0.05));
+    const Matrix6X w =
+        buildPrimitiveWrenches(contacts, options).wrenches;  // 12 points: 924 six-subsets
     const WrenchHull hull = computeWrenchHull(w);
     REQUIRE(hull.full_dimensional);
     const double brute = graspd::testing::bruteForceEpsilon(w);
@@ -59,7 +61,8 @@ TEST_CASE("epsilon equals ray shooting along the nearest facet normal and bounds
     WrenchSpaceOptions options;
     options.friction = 0.6;
     options.cone_edges = 6;
-    const auto contacts = graspd::testing::randomEllipsoidContacts(rng, 4, Vector3(0.03, 0.03, 0.05));
+    const auto contacts =
+        graspd::testing::randomEllipsoidContacts(rng, 4, Vector3(0.03, 0.03, 0.05));
     const Matrix6X w = buildPrimitiveWrenches(contacts, options).wrenches;
     const WrenchHull hull = computeWrenchHull(w);
     const double eps = hull.epsilon();
@@ -73,7 +76,8 @@ TEST_CASE("epsilon equals ray shooting along the nearest facet normal and bounds
     }
     // Every facet plane supports co(W): max_j n_f·w_j = −offset_f.
     for (int f = 0; f < hull.facetCount(); ++f) {
-      REQUIRE((hull.normals.col(f).transpose() * w).maxCoeff() == Approx(-hull.offsets[f]).margin(1e-10));
+      REQUIRE((hull.normals.col(f).transpose() * w).maxCoeff() ==
+              Approx(-hull.offsets[f]).margin(1e-10));
     }
     ++checked;
   }

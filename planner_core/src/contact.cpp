@@ -9,9 +9,12 @@ namespace graspd::planner {
 
 std::string_view toString(ContactModel model) {
   switch (model) {
-    case ContactModel::Frictionless: return "frictionless";
-    case ContactModel::HardFinger: return "hard_finger";
-    case ContactModel::SoftFinger: return "soft_finger";
+    case ContactModel::Frictionless:
+      return "frictionless";
+    case ContactModel::HardFinger:
+      return "hard_finger";
+    case ContactModel::SoftFinger:
+      return "soft_finger";
   }
   return "unknown";
 }
@@ -20,24 +23,31 @@ ContactModel parseContactModel(std::string_view text, const std::string& field) 
   if (text == "frictionless") return ContactModel::Frictionless;
   if (text == "hard_finger") return ContactModel::HardFinger;
   if (text == "soft_finger") return ContactModel::SoftFinger;
-  throw InvalidInput(field, "must be one of \"frictionless\", \"hard_finger\", \"soft_finger\", got \"" +
-                                std::string(text) + "\"");
+  throw InvalidInput(field,
+                     "must be one of \"frictionless\", \"hard_finger\", \"soft_finger\", got \"" +
+                         std::string(text) + "\"");
 }
 
 int transmittedComponents(ContactModel model) {
   switch (model) {
-    case ContactModel::Frictionless: return 1;
-    case ContactModel::HardFinger: return 3;
-    case ContactModel::SoftFinger: return 4;
+    case ContactModel::Frictionless:
+      return 1;
+    case ContactModel::HardFinger:
+      return 3;
+    case ContactModel::SoftFinger:
+      return 4;
   }
   return 0;
 }
 
 int minimumContactsForForceClosure(ContactModel model) {
   switch (model) {
-    case ContactModel::Frictionless: return 7;
-    case ContactModel::HardFinger: return 3;
-    case ContactModel::SoftFinger: return 2;
+    case ContactModel::Frictionless:
+      return 7;
+    case ContactModel::HardFinger:
+      return 3;
+    case ContactModel::SoftFinger:
+      return 2;
   }
   return 0;
 }
@@ -45,7 +55,8 @@ int minimumContactsForForceClosure(ContactModel model) {
 ContactFrame ContactFrame::fromNormal(const Vector3& unit_normal) {
   // Project a global axis that is far from the normal; |n·x| < cos 45° keeps the projection
   // at least 0.7 long, so the normalisation below is well conditioned.
-  const Vector3 axis = std::abs(unit_normal.x()) < std::sqrt(0.5) ? Vector3::UnitX() : Vector3::UnitY();
+  const Vector3 axis =
+      std::abs(unit_normal.x()) < std::sqrt(0.5) ? Vector3::UnitX() : Vector3::UnitY();
   ContactFrame frame;
   frame.normal = unit_normal;
   frame.tangent = (axis - axis.dot(unit_normal) * unit_normal).normalized();

@@ -31,7 +31,8 @@ DenseSimplex::DenseSimplex(int max_rows, int max_cols)
 bool DenseSimplex::setProblem(const Eigen::Ref<const Eigen::MatrixXd>& a,
                               const Eigen::Ref<const Eigen::VectorXd>& b,
                               const Eigen::Ref<const Eigen::VectorXd>& c) {
-  if (a.rows() > max_rows_ || a.cols() > max_cols_ || b.size() != a.rows() || c.size() != a.cols()) {
+  if (a.rows() > max_rows_ || a.cols() > max_cols_ || b.size() != a.rows() ||
+      c.size() != a.cols()) {
     status_ = Status::TooLarge;
     return false;
   }
@@ -49,7 +50,9 @@ void DenseSimplex::setColumn(int j, const Eigen::Ref<const Eigen::VectorXd>& col
   a_.col(j).head(m_) = column;
 }
 
-void DenseSimplex::setCost(const Eigen::Ref<const Eigen::VectorXd>& c) { c_.head(n_) = c; }
+void DenseSimplex::setCost(const Eigen::Ref<const Eigen::VectorXd>& c) {
+  c_.head(n_) = c;
+}
 
 void DenseSimplex::setBasis(const Eigen::Ref<const Eigen::VectorXi>& basis) {
   position_.head(n_ + m_).setConstant(-1);
@@ -186,7 +189,8 @@ DenseSimplex::Status DenseSimplex::iterate(Phase phase) {
       }
       const bool better = ratio < best_ratio - 1e-14;
       const bool tie = leave >= 0 && !better && ratio <= best_ratio + 1e-14;
-      const bool prefer = tie && (bland ? basis_[i] < basis_[leave] : std::abs(u_[i]) > std::abs(u_[leave]));
+      const bool prefer =
+          tie && (bland ? basis_[i] < basis_[leave] : std::abs(u_[i]) > std::abs(u_[leave]));
       if (leave < 0 || better || prefer) {
         leave = i;
         best_ratio = std::min(best_ratio, ratio);

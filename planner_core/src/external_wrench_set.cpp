@@ -6,7 +6,9 @@ namespace graspd::planner {
 std::vector<Vector3> centerOfMassSamples(double half_width, int samples_per_axis) {
   std::vector<Vector3> out;
   const int n = std::max(samples_per_axis, 1);
-  auto coordinate = [&](int k) { return n == 1 ? 0.0 : -half_width + 2.0 * half_width * k / (n - 1); };
+  auto coordinate = [&](int k) {
+    return n == 1 ? 0.0 : -half_width + 2.0 * half_width * k / (n - 1);
+  };
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k) out.emplace_back(coordinate(i), coordinate(j), coordinate(k));

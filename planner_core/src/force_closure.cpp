@@ -10,11 +10,14 @@
 
 namespace graspd::planner {
 
-RankLpTest forceClosureByRankAndLp(const std::vector<Contact>& raw_contacts, const WrenchSpaceOptions& options) {
+RankLpTest forceClosureByRankAndLp(const std::vector<Contact>& raw_contacts,
+                                   const WrenchSpaceOptions& options) {
   const std::vector<Contact> contacts = validateContacts(raw_contacts);
   validateWrenchSpaceOptions(contacts, options);
-  const double rho = options.torque_scale ? *options.torque_scale : defaultTorqueScale(contacts, options.center);
-  const Eigen::MatrixXd g = scaleTorqueRows(graspMatrix(contacts, options.center, options.model), rho);
+  const double rho =
+      options.torque_scale ? *options.torque_scale : defaultTorqueScale(contacts, options.center);
+  const Eigen::MatrixXd g =
+      scaleTorqueRows(graspMatrix(contacts, options.center, options.model), rho);
 
   RankLpTest out;
   out.rank_g = numericalRank(g);
@@ -22,8 +25,9 @@ RankLpTest forceClosureByRankAndLp(const std::vector<Contact>& raw_contacts, con
   const int nc = static_cast<int>(contacts.size());
   const int li = transmittedComponents(options.model);
   const int faces_per_contact = options.model == ContactModel::Frictionless ? 1
-                              : options.model == ContactModel::HardFinger   ? options.cone_edges
-                                                                            : options.cone_edges + 2;
+                                : options.model == ContactModel::HardFinger
+                                    ? options.cone_edges
+                                    : options.cone_edges + 2;
   const int l = li * nc;
   const int t_col = l;
   GeneralLp lp = GeneralLp::zeros(7 + faces_per_contact * nc, l + 1);
@@ -32,11 +36,12 @@ RankLpTest forceClosureByRankAndLp(const std::vector<Contact>& raw_contacts, con
   lp.col_upper[t_col] = 1.0;  // t is bounded by the normalisation anyway; this keeps the LP bounded
   lp.cost[t_col] = 1.0;
   lp.maximize = true;
-  lp.a.topLeftCorner(6, l) = g;  // Gλ = 0
+  lp.a.topLeftCorner(6, l) = g;                        // Gλ = 0
   for (int i = 0; i < nc; ++i) lp.a(6, li * i) = 1.0;  // Σ f_n = 1
   lp.row_lower[6] = lp.row_upper[6] = 1.0;
 
-  const Eigen::MatrixX3d cone_faces = FrictionCone::faceInequalities(options.friction, options.cone_edges);
+  const Eigen::MatrixX3d cone_faces =
+      FrictionCone::faceInequalities(options.friction, options.cone_edges);
   int row = 7;
   for (int i = 0; i < nc; ++i) {
     const int base = li * i;

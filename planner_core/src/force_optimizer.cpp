@@ -30,9 +30,9 @@ struct ForceRows {
 
 struct Decomposition {
   int rank = 0;
-  Eigen::MatrixXd pinv;       // G⁺, 3n_c × 6
-  Eigen::MatrixXd null_space; // E, 3n_c × (3n_c − rank)
-  Eigen::VectorXd kappa;      // κ_i per contact (7.15 without Σ f_n)
+  Eigen::MatrixXd pinv;        // G⁺, 3n_c × 6
+  Eigen::MatrixXd null_space;  // E, 3n_c × (3n_c − rank)
+  Eigen::VectorXd kappa;       // κ_i per contact (7.15 without Σ f_n)
 };
 
 Eigen::MatrixXd forceGraspMatrix(const RobustForceProblem& p) {
@@ -68,7 +68,8 @@ ForceRows buildRows(const RobustForceProblem& p, double mu_reduced, const Decomp
   const int nc = static_cast<int>(p.contacts.size());
   const int n = 3 * nc;
   int rows = 0;
-  for (const FingerContact& c : p.contacts) rows += p.cone_edges + 2 * static_cast<int>(c.jacobian.cols());
+  for (const FingerContact& c : p.contacts)
+    rows += p.cone_edges + 2 * static_cast<int>(c.jacobian.cols());
   ForceRows out{Eigen::MatrixXd::Zero(rows, n), Eigen::VectorXd::Zero(rows), {}};
   out.id.reserve(rows);
   Eigen::VectorXd normals(n);  // Σ_k f_n,k = normalsᵀ f
@@ -96,7 +97,9 @@ ForceRows buildRows(const RobustForceProblem& p, double mu_reduced, const Decomp
         out.g.row(r) = -jk.norm() * d.kappa[i] * normals.transpose();
         out.g.block<1, 3>(r, 3 * i) -= (sign * jk + sqrt_mu * dp * c.normal).transpose();
         out.h[r] = -c.torque_limits[k];
-        out.id.push_back({sign > 0 ? ForceConstraint::Kind::TorqueUpper : ForceConstraint::Kind::TorqueLower, i, k, 0});
+        out.id.push_back(
+            {sign > 0 ? ForceConstraint::Kind::TorqueUpper : ForceConstraint::Kind::TorqueLower, i,
+             k, 0});
         ++r;
       }
     }
@@ -104,7 +107,8 @@ ForceRows buildRows(const RobustForceProblem& p, double mu_reduced, const Decomp
   return out;
 }
 
-WrenchForces forcesFor(const RobustForceProblem& p, const Decomposition& d, const Eigen::VectorXd& f) {
+WrenchForces forcesFor(const RobustForceProblem& p, const Decomposition& d,
+                       const Eigen::VectorXd& f) {
   const int nc = static_cast<int>(p.contacts.size());
   const double dp = p.contact_uncertainty;
   const double sqrt_mu = std::sqrt(1.0 + p.friction * p.friction);
@@ -147,8 +151,10 @@ Formulation formulate(const RobustForceProblem& p, double mu_reduced) {
   for (int l = 0; l < L; ++l) {
     if ((g * out.particular.col(l) + p.wrenches.col(l)).norm() > 1e-9 * wrench_scale) {
       out.status = RobustForceResult::Status::CannotBalance;
-      out.reason = "wrench " + std::to_string(l) + " cannot be balanced by any contact forces (rank G = " +
-                   std::to_string(out.d.rank) + " < 6)";
+      out.reason =
+          "wrench " + std::to_string(l) +
+          " cannot be balanced by any contact forces (rank G = " + std::to_string(out.d.rank) +
+          " < 6)";
       return out;
     }
   }
@@ -175,7 +181,8 @@ Formulation formulate(const RobustForceProblem& p, double mu_reduced) {
 
 RobustForceLp formulateRobustForceLp(const RobustForceProblem& problem) {
   validateRobustForceProblem(problem);
-  const double mu = reducedFriction(problem.friction, problem.contact_uncertainty, problem.curvature_radius);
+  const double mu =
+      reducedFriction(problem.friction, problem.contact_uncertainty, problem.curvature_radius);
   if (!(mu > 0.0)) return {};
   Formulation f = formulate(problem, mu);
   return f.status == RobustForceResult::Status::Feasible ? std::move(f.lp) : RobustForceLp{};
@@ -186,12 +193,15 @@ ForceOptimizer::ForceOptimizer() = default;
 RobustForceResult ForceOptimizer::solve(const RobustForceProblem& p) {
   validateRobustForceProblem(p);
   RobustForceResult out;
-  out.theta_max = p.contact_uncertainty > 0 ? 2.0 * std::asin(p.contact_uncertainty / (2.0 * p.curvature_radius)) : 0.0;
+  out.theta_max = p.contact_uncertainty > 0
+                      ? 2.0 * std::asin(p.contact_uncertainty / (2.0 * p.curvature_radius))
+                      : 0.0;
   out.reduced_friction = reducedFriction(p.friction, p.contact_uncertainty, p.curvature_radius);
   if (!(out.reduced_friction > 0.0)) {
     out.status = RobustForceResult::Status::FrictionTooLow;
-    out.reason = "contact uncertainty " + std::to_string(p.contact_uncertainty) + " m on curvature radius " +
-                 std::to_string(p.curvature_radius) + " m tilts the normal by more than the friction angle: μ′ ≤ 0";
+    out.reason = "contact uncertainty " + std::to_string(p.contact_uncertainty) +
+                 " m on curvature radius " + std::to_string(p.curvature_radius) +
+                 " m tilts the normal by more than the friction angle: μ′ ≤ 0";
     return out;
   }
   const Formulation f = formulate(p, out.reduced_friction);

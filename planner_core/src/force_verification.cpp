@@ -40,7 +40,8 @@ ForceVerification verifyForces(const RobustForceProblem& p, const RobustForceRes
     const WrenchForces& w = result.per_wrench[l];
     Vector6 net = p.wrenches.col(static_cast<Eigen::Index>(l));
     double sum_fn = 0.0;
-    for (std::size_t i = 0; i < p.contacts.size(); ++i) sum_fn += p.contacts[i].normal.dot(w.forces.col(i));
+    for (std::size_t i = 0; i < p.contacts.size(); ++i)
+      sum_fn += p.contacts[i].normal.dot(w.forces.col(i));
     for (std::size_t i = 0; i < p.contacts.size(); ++i) {
       const FingerContact& c = p.contacts[i];
       const Vector3 f = w.forces.col(static_cast<Eigen::Index>(i));
@@ -52,8 +53,10 @@ ForceVerification verifyForces(const RobustForceProblem& p, const RobustForceRes
       v.worst_cone_violation = std::max(v.worst_cone_violation, ft - mu * (fn - force_margin));
       const Eigen::VectorXd tau = c.jacobian.transpose() * f;
       for (Eigen::Index k = 0; k < tau.size(); ++k) {
-        const double torque_margin = sqrt_mu * p.contact_uncertainty * fn + c.jacobian.col(k).norm() * force_margin;
-        v.worst_torque_violation = std::max(v.worst_torque_violation, std::abs(tau[k]) + torque_margin - c.torque_limits[k]);
+        const double torque_margin =
+            sqrt_mu * p.contact_uncertainty * fn + c.jacobian.col(k).norm() * force_margin;
+        v.worst_torque_violation = std::max(v.worst_torque_violation,
+                                            std::abs(tau[k]) + torque_margin - c.torque_limits[k]);
       }
     }
     v.worst_equilibrium_residual = std::max(v.worst_equilibrium_residual, net.norm());

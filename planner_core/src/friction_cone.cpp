@@ -15,29 +15,34 @@ std::string_view toString(EdgeNormalization normalization) {
 EdgeNormalization parseEdgeNormalization(std::string_view text, const std::string& field) {
   if (text == "unit_normal") return EdgeNormalization::UnitNormal;
   if (text == "unit_length") return EdgeNormalization::UnitLength;
-  throw InvalidInput(field, "must be \"unit_normal\" or \"unit_length\", got \"" + std::string(text) + "\"");
+  throw InvalidInput(
+      field, "must be \"unit_normal\" or \"unit_length\", got \"" + std::string(text) + "\"");
 }
 
 void validateFriction(double mu, const std::string& field) {
   if (!std::isfinite(mu) || !(mu > 0.0)) {
-    throw InvalidInput(field, "friction coefficient must be a finite number > 0, got " + std::to_string(mu));
+    throw InvalidInput(
+        field, "friction coefficient must be a finite number > 0, got " + std::to_string(mu));
   }
 }
 
 void validateConeEdges(int edges, const std::string& field) {
   if (edges < 3) {
-    throw InvalidInput(field, "a linearised friction cone needs at least 3 edges, got " + std::to_string(edges));
+    throw InvalidInput(
+        field, "a linearised friction cone needs at least 3 edges, got " + std::to_string(edges));
   }
 }
 
 FrictionCone::FrictionCone(const ContactFrame& frame, double mu, int edges,
                            EdgeNormalization normalization)
     : edges_(3, edges) {
-  const double scale = normalization == EdgeNormalization::UnitNormal ? 1.0 : 1.0 / std::sqrt(1.0 + mu * mu);
+  const double scale =
+      normalization == EdgeNormalization::UnitNormal ? 1.0 : 1.0 / std::sqrt(1.0 + mu * mu);
   for (int j = 0; j < edges; ++j) {
     const double theta = 2.0 * std::numbers::pi * j / edges;
-    edges_.col(j) = scale * (frame.normal + mu * (std::cos(theta) * frame.tangent +
-                                                  std::sin(theta) * frame.bitangent));
+    edges_.col(j) =
+        scale *
+        (frame.normal + mu * (std::cos(theta) * frame.tangent + std::sin(theta) * frame.bitangent));
   }
   edge_normal_force_ = scale;
 }

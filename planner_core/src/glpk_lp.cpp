@@ -21,7 +21,9 @@ int boundType(double lower, double upper) {
   return GLP_FR;
 }
 
-double finiteOr0(double v) { return std::isfinite(v) ? v : 0.0; }
+double finiteOr0(double v) {
+  return std::isfinite(v) ? v : 0.0;
+}
 
 struct ProblemDeleter {
   void operator()(glp_prob* p) const { glp_delete_prob(p); }
@@ -82,13 +84,22 @@ GeneralLpSolution solveWithGlpk(const GeneralLp& lp) {
   glp_std_basis(prob.get());
   if (glp_simplex(prob.get(), &params) != 0) return out;
   switch (glp_get_status(prob.get())) {
-    case GLP_OPT: out.status = GeneralLpSolution::Status::Optimal; break;
-    case GLP_NOFEAS: out.status = GeneralLpSolution::Status::Infeasible; break;
-    case GLP_UNBND: out.status = GeneralLpSolution::Status::Unbounded; break;
-    default: out.status = GeneralLpSolution::Status::Failed; break;
+    case GLP_OPT:
+      out.status = GeneralLpSolution::Status::Optimal;
+      break;
+    case GLP_NOFEAS:
+      out.status = GeneralLpSolution::Status::Infeasible;
+      break;
+    case GLP_UNBND:
+      out.status = GeneralLpSolution::Status::Unbounded;
+      break;
+    default:
+      out.status = GeneralLpSolution::Status::Failed;
+      break;
   }
   // GLPK reports a primal-infeasible problem through the primal status as well.
-  if (glp_get_prim_stat(prob.get()) == GLP_NOFEAS) out.status = GeneralLpSolution::Status::Infeasible;
+  if (glp_get_prim_stat(prob.get()) == GLP_NOFEAS)
+    out.status = GeneralLpSolution::Status::Infeasible;
   if (out.status != GeneralLpSolution::Status::Optimal) return out;
   out.objective = glp_get_obj_val(prob.get());
   out.x.resize(n);

@@ -41,7 +41,8 @@ GraspAnalysis analyzeGrasp(const GraspAnalysisRequest& request) {
 
   const Eigen::MatrixXd g = graspMatrix(contacts, resolved.center, resolved.model);
   out.sigma_min_g = smallestSingularValue(scaleTorqueRows(g, out.wrenches.torque_scale));
-  if (request.resist) out.min_normal_force_sum = minimumNormalForceSum(out.wrenches, *request.resist);
+  if (request.resist)
+    out.min_normal_force_sum = minimumNormalForceSum(out.wrenches, *request.resist);
   return out;
 }
 

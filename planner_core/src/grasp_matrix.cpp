@@ -19,7 +19,8 @@ Matrix6 partialGraspMatrix(const Contact& contact, const Vector3& center) {
 
 Eigen::MatrixXd completeGraspMatrix(const std::vector<Contact>& contacts, const Vector3& center) {
   Eigen::MatrixXd g(6, 6 * contacts.size());
-  for (std::size_t i = 0; i < contacts.size(); ++i) g.block<6, 6>(0, 6 * i) = partialGraspMatrix(contacts[i], center);
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+    g.block<6, 6>(0, 6 * i) = partialGraspMatrix(contacts[i], center);
   return g;
 }
 
@@ -33,7 +34,8 @@ Eigen::MatrixXd selectionMatrix(ContactModel model, int contact_count) {
   return h;
 }
 
-Eigen::MatrixXd graspMatrix(const std::vector<Contact>& contacts, const Vector3& center, ContactModel model) {
+Eigen::MatrixXd graspMatrix(const std::vector<Contact>& contacts, const Vector3& center,
+                            ContactModel model) {
   return completeGraspMatrix(contacts, center) *
          selectionMatrix(model, static_cast<int>(contacts.size())).transpose();
 }

@@ -30,8 +30,10 @@ Eigen::MatrixXd completeHandJacobian(const std::vector<Contact>& contacts, const
   return j;
 }
 
-Eigen::MatrixXd handJacobian(const std::vector<Contact>& contacts, const HandJoints& hand, ContactModel model) {
-  return selectionMatrix(model, static_cast<int>(contacts.size())) * completeHandJacobian(contacts, hand);
+Eigen::MatrixXd handJacobian(const std::vector<Contact>& contacts, const HandJoints& hand,
+                             ContactModel model) {
+  return selectionMatrix(model, static_cast<int>(contacts.size())) *
+         completeHandJacobian(contacts, hand);
 }
 
 }  // namespace graspd::planner

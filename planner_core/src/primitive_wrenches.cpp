@@ -11,16 +11,20 @@ double defaultTorqueScale(const std::vector<Contact>& contacts, const Vector3& c
   double radius = 0.0;
   for (const Contact& c : contacts) radius = std::max(radius, (c.position - center).norm());
   if (!(radius > 1e-12)) {
-    throw InvalidInput("torque_scale", "cannot be derived: every contact coincides with the centre; give it explicitly (m)");
+    throw InvalidInput(
+        "torque_scale",
+        "cannot be derived: every contact coincides with the centre; give it explicitly (m)");
   }
   return radius;
 }
 
-void validateWrenchSpaceOptions(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options) {
+void validateWrenchSpaceOptions(const std::vector<Contact>& contacts,
+                                const WrenchSpaceOptions& options) {
   const int needed = minimumContactsForForceClosure(options.model);
   if (static_cast<int>(contacts.size()) < needed) {
-    throw InvalidInput("contacts", std::string(toString(options.model)) + " contacts need at least " +
-                                       std::to_string(needed) + " contacts to force-close an object, got " +
+    throw InvalidInput("contacts", std::string(toString(options.model)) +
+                                       " contacts need at least " + std::to_string(needed) +
+                                       " contacts to force-close an object, got " +
                                        std::to_string(contacts.size()));
   }
   if (options.model != ContactModel::Frictionless) {
@@ -28,7 +32,8 @@ void validateWrenchSpaceOptions(const std::vector<Contact>& contacts, const Wren
     validateConeEdges(options.cone_edges, "cone_edges");
   }
   if (!options.center.allFinite()) throw InvalidInput("center", "must be three finite numbers (m)");
-  if (options.torque_scale && (!std::isfinite(*options.torque_scale) || !(*options.torque_scale > 0.0))) {
+  if (options.torque_scale &&
+      (!std::isfinite(*options.torque_scale) || !(*options.torque_scale > 0.0))) {
     throw InvalidInput("torque_scale", "must be a finite length > 0 (m)");
   }
   if (options.model == ContactModel::SoftFinger &&
@@ -41,9 +46,12 @@ namespace {
 
 int wrenchesPerContact(const WrenchSpaceOptions& options) {
   switch (options.model) {
-    case ContactModel::Frictionless: return 1;
-    case ContactModel::HardFinger: return options.cone_edges;
-    case ContactModel::SoftFinger: return 2 * options.cone_edges;
+    case ContactModel::Frictionless:
+      return 1;
+    case ContactModel::HardFinger:
+      return options.cone_edges;
+    case ContactModel::SoftFinger:
+      return 2 * options.cone_edges;
   }
   return 0;
 }
@@ -57,7 +65,8 @@ PrimitiveWrenches buildPrimitiveWrenches(const std::vector<Contact>& raw_contact
 
   PrimitiveWrenches out;
   out.center = options.center;
-  out.torque_scale = options.torque_scale ? *options.torque_scale : defaultTorqueScale(contacts, options.center);
+  out.torque_scale =
+      options.torque_scale ? *options.torque_scale : defaultTorqueScale(contacts, options.center);
   out.contact_count = static_cast<int>(contacts.size());
   const int per_contact = wrenchesPerContact(options);
   const int total = per_contact * out.contact_count;
@@ -68,7 +77,8 @@ PrimitiveWrenches buildPrimitiveWrenches(const std::vector<Contact>& raw_contact
 
   const double inv_rho = 1.0 / out.torque_scale;
   int col = 0;
-  auto push = [&](int contact, const Vector3& s, double fn, const Vector3& arm, const Vector3& extra_torque) {
+  auto push = [&](int contact, const Vector3& s, double fn, const Vector3& arm,
+                  const Vector3& extra_torque) {
     out.forces.col(col) = s;
     out.wrenches.col(col).head<3>() = s;
     out.wrenches.col(col).tail<3>() = (arm.cross(s) + extra_torque) * inv_rho;
@@ -84,8 +94,8 @@ PrimitiveWrenches buildPrimitiveWrenches(const std::vector<Contact>& raw_contact
       push(i, c.normal, 1.0, arm, Vector3::Zero());
       continue;
     }
-    const FrictionCone cone(ContactFrame::fromNormal(c.normal), options.friction, options.cone_edges,
-                            options.normalization);
+    const FrictionCone cone(ContactFrame::fromNormal(c.normal), options.friction,
+                            options.cone_edges, options.normalization);
     const double fn = cone.edgeNormalForce();
     for (int j = 0; j < cone.edgeCount(); ++j) {
       if (options.model == ContactModel::HardFinger) {

@@ -7,13 +7,20 @@ namespace graspd::planner {
 
 std::string_view toString(Differentiability d) {
   switch (d) {
-    case Differentiability::Differentiable: return "differentiable";
-    case Differentiability::NotRequested: return "not_requested";
-    case Differentiability::ZeroDistance: return "zero_distance";
-    case Differentiability::DegenerateBasis: return "degenerate_basis";
-    case Differentiability::NonUniqueOptimum: return "non_unique_optimum";
-    case Differentiability::TiedQVertices: return "tied_q_vertices";
-    case Differentiability::SolverFailure: return "solver_failure";
+    case Differentiability::Differentiable:
+      return "differentiable";
+    case Differentiability::NotRequested:
+      return "not_requested";
+    case Differentiability::ZeroDistance:
+      return "zero_distance";
+    case Differentiability::DegenerateBasis:
+      return "degenerate_basis";
+    case Differentiability::NonUniqueOptimum:
+      return "non_unique_optimum";
+    case Differentiability::TiedQVertices:
+      return "tied_q_vertices";
+    case Differentiability::SolverFailure:
+      return "solver_failure";
   }
   return "unknown";
 }
@@ -45,7 +52,8 @@ void QDistanceSolver::loadPolytope(const Matrix6X& w, const Vector6& p, int extr
 Differentiability QDistanceSolver::classifyBasis(double value) {
   if (std::abs(value) <= kDegeneracyTolerance) return Differentiability::ZeroDistance;
   if (lp_.smallestBasicValue() <= kDegeneracyTolerance) return Differentiability::DegenerateBasis;
-  if (lp_.smallestNonbasicReducedCost() <= kDegeneracyTolerance) return Differentiability::NonUniqueOptimum;
+  if (lp_.smallestNonbasicReducedCost() <= kDegeneracyTolerance)
+    return Differentiability::NonUniqueOptimum;
   return Differentiability::Differentiable;
 }
 
@@ -106,7 +114,8 @@ QDistanceResult QDistanceSolver::minus(const Matrix6X& w, const Vector6& p, bool
   lp_.setBasis(best_basis_);
   lp_.resolve();
   out.differentiability = classifyBasis(out.value);
-  if (out.differentiability == Differentiability::Differentiable && second - best <= kDegeneracyTolerance) {
+  if (out.differentiability == Differentiability::Differentiable &&
+      second - best <= kDegeneracyTolerance) {
     out.differentiability = Differentiability::TiedQVertices;
   }
   if (out.differentiability == Differentiability::Differentiable) fillGradient(n, out);

@@ -17,7 +17,8 @@ QSet QSet::regularSimplex(double radius) {
   const Eigen::VectorXd u = Eigen::VectorXd::Constant(kDim + 1, 1.0 / std::sqrt(kDim + 1.0));
   Eigen::VectorXd v = u;
   v[kDim] -= 1.0;
-  const Eigen::MatrixXd h = Eigen::MatrixXd::Identity(kDim + 1, kDim + 1) - 2.0 * v * v.transpose() / v.squaredNorm();
+  const Eigen::MatrixXd h =
+      Eigen::MatrixXd::Identity(kDim + 1, kDim + 1) - 2.0 * v * v.transpose() / v.squaredNorm();
   Matrix6X vertices(kDim, kDim + 1);
   for (int k = 0; k <= kDim; ++k) {
     Eigen::VectorXd p = -Eigen::VectorXd::Constant(kDim + 1, 1.0 / (kDim + 1));
@@ -30,20 +31,25 @@ QSet QSet::regularSimplex(double radius) {
 
 QSet QSet::fromVertices(const Matrix6X& vertices, const std::string& field) {
   if (vertices.cols() < 7) {
-    throw InvalidInput(field, "needs at least 7 vertices of 6 numbers to contain the origin in its interior, got " +
-                                  std::to_string(vertices.cols()));
+    throw InvalidInput(
+        field,
+        "needs at least 7 vertices of 6 numbers to contain the origin in its interior, got " +
+            std::to_string(vertices.cols()));
   }
   if (!vertices.allFinite()) throw InvalidInput(field, "vertices must be finite numbers");
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(vertices);
   const double smax = svd.singularValues()[0];
   const bool full_rank = smax > 0.0 && svd.singularValues()[5] > 1e-9 * smax;
   if (!full_rank || !(interiorCombinationMargin(vertices) > 1e-12)) {
-    throw InvalidInput(field, "the origin must lie in the interior of the convex hull of the vertices");
+    throw InvalidInput(field,
+                       "the origin must lie in the interior of the convex hull of the vertices");
   }
   return QSet(vertices);
 }
 
-QSet QSet::scaled(double s) const { return QSet(vertices_ * s); }
+QSet QSet::scaled(double s) const {
+  return QSet(vertices_ * s);
+}
 
 double interiorCombinationMargin(const Matrix6X& points) {
   // α_k = t + β_k with β, t ≥ 0:  Σ β_k q_k + t Σ q_k = 0,  Σ β_k + K t = 1;  minimise −t.

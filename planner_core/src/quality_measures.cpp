@@ -20,7 +20,8 @@ double smallestSingularValue(const Eigen::MatrixXd& g) {
   return g.cols() < g.rows() ? 0.0 : s[s.size() - 1];
 }
 
-ManipulabilityEllipsoid manipulabilityEllipsoid(const Eigen::MatrixXd& g, const Eigen::MatrixXd& j) {
+ManipulabilityEllipsoid manipulabilityEllipsoid(const Eigen::MatrixXd& g,
+                                                const Eigen::MatrixXd& j) {
   const Eigen::MatrixXd gt_pinv = g.transpose().completeOrthogonalDecomposition().pseudoInverse();
   const Eigen::MatrixXd h = gt_pinv * j;
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(h);
@@ -76,7 +77,8 @@ CompatibilityIndex compatibilityIndex(const std::vector<Eigen::MatrixXd>& finger
   CompatibilityIndex out;
   for (std::size_t i = 0; i < finger_jacobians.size(); ++i) {
     if (finger_jacobians[i].rows() != 3) {
-      throw InvalidInput("finger_jacobians[" + std::to_string(i) + "]", "must have 3 rows (contact-point velocity)");
+      throw InvalidInput("finger_jacobians[" + std::to_string(i) + "]",
+                         "must have 3 rows (contact-point velocity)");
     }
     const Eigen::Matrix3d jjt = finger_jacobians[i] * finger_jacobians[i].transpose();
     double ci = 0.0;

@@ -10,12 +10,14 @@ namespace graspd::planner {
 
 void validateRobustForceProblem(const RobustForceProblem& problem) {
   if (problem.contacts.size() < 2) {
-    throw InvalidInput("contacts", "needs at least 2 contacts to hold an object, got " + std::to_string(problem.contacts.size()));
+    throw InvalidInput("contacts", "needs at least 2 contacts to hold an object, got " +
+                                       std::to_string(problem.contacts.size()));
   }
   for (std::size_t i = 0; i < problem.contacts.size(); ++i) {
     const FingerContact& c = problem.contacts[i];
     const std::string prefix = "contacts[" + std::to_string(i) + "]";
-    if (!c.position.allFinite()) throw InvalidInput(prefix + ".position", "must be three finite numbers (m)");
+    if (!c.position.allFinite())
+      throw InvalidInput(prefix + ".position", "must be three finite numbers (m)");
     if (!c.normal.allFinite() || std::abs(c.normal.norm() - 1.0) > 1e-6) {
       throw InvalidInput(prefix + ".normal", "must be a finite unit vector into the object");
     }
@@ -24,7 +26,8 @@ void validateRobustForceProblem(const RobustForceProblem& problem) {
     }
     if (c.torque_limits.size() != c.jacobian.cols()) {
       throw InvalidInput(prefix + ".torque_limits", "needs one limit per Jacobian column (" +
-                                                        std::to_string(c.jacobian.cols()) + "), got " +
+                                                        std::to_string(c.jacobian.cols()) +
+                                                        "), got " +
                                                         std::to_string(c.torque_limits.size()));
     }
     for (Eigen::Index k = 0; k < c.torque_limits.size(); ++k) {
@@ -33,9 +36,12 @@ void validateRobustForceProblem(const RobustForceProblem& problem) {
       }
     }
   }
-  if (!problem.center_of_mass.allFinite()) throw InvalidInput("center_of_mass", "must be three finite numbers (m)");
-  if (problem.wrenches.cols() == 0) throw InvalidInput("wrenches", "needs at least one external wrench");
-  if (!problem.wrenches.allFinite()) throw InvalidInput("wrenches", "must contain finite numbers only");
+  if (!problem.center_of_mass.allFinite())
+    throw InvalidInput("center_of_mass", "must be three finite numbers (m)");
+  if (problem.wrenches.cols() == 0)
+    throw InvalidInput("wrenches", "needs at least one external wrench");
+  if (!problem.wrenches.allFinite())
+    throw InvalidInput("wrenches", "must contain finite numbers only");
   validateFriction(problem.friction, "friction");
   validateConeEdges(problem.cone_edges, "cone_edges");
   if (!std::isfinite(problem.contact_uncertainty) || problem.contact_uncertainty < 0.0) {
@@ -43,7 +49,8 @@ void validateRobustForceProblem(const RobustForceProblem& problem) {
   }
   if (problem.contact_uncertainty > 0.0) {
     if (!std::isfinite(problem.curvature_radius) || !(problem.curvature_radius > 0.0)) {
-      throw InvalidInput("curvature_radius", "must be a finite radius > 0 (m) when contact_uncertainty > 0");
+      throw InvalidInput("curvature_radius",
+                         "must be a finite radius > 0 (m) when contact_uncertainty > 0");
     }
     if (problem.contact_uncertainty > 2.0 * problem.curvature_radius) {
       throw InvalidInput("contact_uncertainty", "cannot exceed the curvature diameter 2r");
@@ -55,7 +62,8 @@ std::string describe(const ForceConstraint& c) {
   const std::string where = "contact " + std::to_string(c.contact);
   const std::string wrench = " under wrench " + std::to_string(c.wrench);
   switch (c.kind) {
-    case ForceConstraint::Kind::Friction: return "friction (face " + std::to_string(c.index) + ") at " + where + wrench;
+    case ForceConstraint::Kind::Friction:
+      return "friction (face " + std::to_string(c.index) + ") at " + where + wrench;
     case ForceConstraint::Kind::TorqueUpper:
       return "upper torque limit of joint " + std::to_string(c.index) + " at " + where + wrench;
     case ForceConstraint::Kind::TorqueLower:

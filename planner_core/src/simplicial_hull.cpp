@@ -64,7 +64,8 @@ bool SimplicialHull::hyperplane(Facet& f) const {
   return true;
 }
 
-void SimplicialHull::pencilHyperplane(const Facet& visible, const Facet& hidden, const Vector6& p, Facet& h) const {
+void SimplicialHull::pencilHyperplane(const Facet& visible, const Facet& hidden, const Vector6& p,
+                                      Facet& h) const {
   // The new facet contains the ridge shared by `visible` and `hidden`, so its hyperplane is in
   // their pencil: H = |H_hidden(p)|·H_visible + H_visible(p)·H_hidden vanishes at p and, as a
   // non-negative combination of two outward half-spaces, keeps the interior negative.
@@ -221,7 +222,8 @@ std::vector<const SimplicialHull::Facet*> SimplicialHull::facets() const {
 }
 
 int SimplicialHull::facetCount() const {
-  return static_cast<int>(std::count_if(facets_.begin(), facets_.end(), [](const Facet& f) { return f.alive; }));
+  return static_cast<int>(
+      std::count_if(facets_.begin(), facets_.end(), [](const Facet& f) { return f.alive; }));
 }
 
 double SimplicialHull::largestOffset() const {

@@ -69,12 +69,15 @@ WrenchHull computeWrenchHull(const Matrix6X& w) {
   qhT* qh = &qh_storage;
   qh_zero(qh, errors.file());
   char options[] = "qhull Qt";
-  const int exitcode = qh_new_qhull(qh, 6, n, points.data(), False, options, nullptr, errors.file());
+  const int exitcode =
+      qh_new_qhull(qh, 6, n, points.data(), False, options, nullptr, errors.file());
   if (exitcode == 0) {
     hull.full_dimensional = true;
     int count = 0;
     facetT* facet;
-    FORALLfacets { ++count; }
+    FORALLfacets {
+      ++count;
+    }
     hull.normals.resize(6, count);
     hull.offsets.resize(count);
     hull.facet_vertices.resize(count);
@@ -83,7 +86,9 @@ WrenchHull computeWrenchHull(const Matrix6X& w) {
       for (int d = 0; d < 6; ++d) hull.normals(d, f) = facet->normal[d];
       hull.offsets[f] = facet->offset;
       vertexT *vertex, **vertexp;
-      FOREACHvertex_(facet->vertices) { hull.facet_vertices[f].push_back(qh_pointid(qh, vertex->point)); }
+      FOREACHvertex_(facet->vertices) {
+        hull.facet_vertices[f].push_back(qh_pointid(qh, vertex->point));
+      }
       ++f;
     }
     qh_getarea(qh, qh->facet_list);

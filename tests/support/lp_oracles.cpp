@@ -69,8 +69,8 @@ double bruteForceEpsilon(const Matrix6X& w) {
   return any ? best : 0.0;
 }
 
-double glpkMinNormalForceHalfSpace(const std::vector<Contact>& contacts, double mu, int edges, const Vector3& center,
-                                   const Vector6& external) {
+double glpkMinNormalForceHalfSpace(const std::vector<Contact>& contacts, double mu, int edges,
+                                   const Vector3& center, const Vector6& external) {
   const int nc = static_cast<int>(contacts.size());
   GeneralLp lp = GeneralLp::zeros(6 + edges * nc, 3 * nc);
   lp.col_lower.setConstant(-kInf);

@@ -19,7 +19,8 @@ double glpkRayShoot(const planner::Matrix6X& w, const planner::Vector6& u);
 double bruteForceEpsilon(const planner::Matrix6X& w);
 // min Σ f_n over contact forces in the linearised cones (half-space form, contact-frame
 // variables) with Σ G_i f_i = −external (hard finger, torque about `center`, SI). −1 if infeasible.
-double glpkMinNormalForceHalfSpace(const std::vector<planner::Contact>& contacts, double mu, int edges,
-                                   const planner::Vector3& center, const planner::Vector6& external);
+double glpkMinNormalForceHalfSpace(const std::vector<planner::Contact>& contacts, double mu,
+                                   int edges, const planner::Vector3& center,
+                                   const planner::Vector6& external);
 
 }  // namespace graspd::testing

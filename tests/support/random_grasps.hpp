@@ -11,7 +11,8 @@
 namespace graspd::testing {
 
 // `count` contacts on the ellipsoid with semi-axes `axes` (m), normals into the object.
-std::vector<planner::Contact> randomEllipsoidContacts(std::mt19937& rng, int count, const planner::Vector3& axes);
+std::vector<planner::Contact> randomEllipsoidContacts(std::mt19937& rng, int count,
+                                                      const planner::Vector3& axes);
 // A random unit vector.
 planner::Vector3 randomUnitVector(std::mt19937& rng);
 // Cross-polytope ±r e_i in 6-D (12 columns).

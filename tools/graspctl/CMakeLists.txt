@@ -2,10 +2,9 @@
 add_library(graspctl_commands
   analyze_command.cpp
   forces_command.cpp
-  json_fields.cpp
 )
 target_include_directories(graspctl_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(graspctl_commands PUBLIC planner_core nlohmann_json::nlohmann_json)
+target_link_libraries(graspctl_commands PUBLIC planner_core graspd_config)
 
 add_executable(graspctl main.cpp)
 target_link_libraries(graspctl PRIVATE graspctl_commands)

@@ -9,6 +9,7 @@
 namespace graspd::graspctl {
 
 using namespace graspd::planner;
+using namespace graspd::config;
 
 namespace {
 
@@ -19,9 +20,12 @@ std::vector<Contact> parseContacts(const Json& value) {
     const std::string path = "contacts[" + std::to_string(i) + "]";
     const Json& c = requireObject(value[i], path);
     rejectUnknownKeys(c, path, {"position", "normal"});
-    if (!c.contains("position")) throw InvalidInput(path + ".position", "is required ([x, y, z] in m)");
-    if (!c.contains("normal")) throw InvalidInput(path + ".normal", "is required ([nx, ny, nz], into the object)");
-    contacts.push_back({readVector3(c["position"], path + ".position"), readVector3(c["normal"], path + ".normal")});
+    if (!c.contains("position"))
+      throw InvalidInput(path + ".position", "is required ([x, y, z] in m)");
+    if (!c.contains("normal"))
+      throw InvalidInput(path + ".normal", "is required ([nx, ny, nz], into the object)");
+    contacts.push_back({readVector3(c["position"], path + ".position"),
+                        readVector3(c["normal"], path + ".normal")});
   }
   return contacts;
 }
@@ -45,24 +49,31 @@ Json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
 
 GraspAnalysisRequest parseAnalyzeRequest(const Json& document) {
   requireObject(document, "");
-  rejectUnknownKeys(document, "", {"description", "contacts", "friction", "cone_edges", "contact_model", "center", "torque_scale",
-                                   "edge_normalization", "q_set", "torsion", "resist"});
-  if (document.contains("description")) readString(document["description"], "description");  // free text, ignored
-  if (!document.contains("contacts")) throw InvalidInput("contacts", "is required (an array of {position, normal})");
-  if (!document.contains("friction")) throw InvalidInput("friction", "is required (the friction coefficient μ > 0)");
+  rejectUnknownKeys(document, "",
+                    {"description", "contacts", "friction", "cone_edges", "contact_model", "center",
+                     "torque_scale", "edge_normalization", "q_set", "torsion", "resist"});
+  if (document.contains("description"))
+    readString(document["description"], "description");  // free text, ignored
+  if (!document.contains("contacts"))
+    throw InvalidInput("contacts", "is required (an array of {position, normal})");
+  if (!document.contains("friction"))
+    throw InvalidInput("friction", "is required (the friction coefficient μ > 0)");
   GraspAnalysisRequest request;
   request.contacts = parseContacts(document["contacts"]);
   WrenchSpaceOptions& ws = request.wrench_space;
   ws.friction = readNumber(document["friction"], "friction");
-  if (document.contains("cone_edges")) ws.cone_edges = readInteger(document["cone_edges"], "cone_edges");
+  if (document.contains("cone_edges"))
+    ws.cone_edges = readInteger(document["cone_edges"], "cone_edges");
   if (document.contains("contact_model")) {
-    ws.model = parseContactModel(readString(document["contact_model"], "contact_model"), "contact_model");
+    ws.model =
+        parseContactModel(readString(document["contact_model"], "contact_model"), "contact_model");
   }
   if (document.contains("center")) ws.center = readVector3(document["center"], "center");
-  if (document.contains("torque_scale")) ws.torque_scale = readNumber(document["torque_scale"], "torque_scale");
+  if (document.contains("torque_scale"))
+    ws.torque_scale = readNumber(document["torque_scale"], "torque_scale");
   if (document.contains("edge_normalization")) {
-    ws.normalization = parseEdgeNormalization(readString(document["edge_normalization"], "edge_normalization"),
-                                              "edge_normalization");
+    ws.normalization = parseEdgeNormalization(
+        readString(document["edge_normalization"], "edge_normalization"), "edge_normalization");
   }
   if (document.contains("torsion")) ws.torsion = readNumber(document["torsion"], "torsion");
   if (document.contains("q_set")) request.q_set = parseQSet(document["q_set"]);
@@ -70,7 +81,8 @@ GraspAnalysisRequest parseAnalyzeRequest(const Json& document) {
   return request;
 }
 
-Json analysisToJson(const GraspAnalysisRequest& request, const GraspAnalysis& a, const AnalyzeOutputOptions& options) {
+Json analysisToJson(const GraspAnalysisRequest& request, const GraspAnalysis& a,
+                    const AnalyzeOutputOptions& options) {
   Json out;
   out["force_closure"] = a.force_closure;
   out["force_closure_checks"] = {{"rank_lp", a.verdicts.rank_lp},
@@ -83,13 +95,15 @@ Json analysisToJson(const GraspAnalysisRequest& request, const GraspAnalysis& a,
   out["q_distance_differentiability"] = std::string(toString(a.q_distance.differentiability));
   Json gradient = Json::array();
   for (int i = 0; i < a.wrenches.contact_count; ++i) {
-    gradient.push_back(a.q_distance_gradient ? vectorJson(a.q_distance_gradient->col(i)) : Json(nullptr));
+    gradient.push_back(a.q_distance_gradient ? vectorJson(a.q_distance_gradient->col(i))
+                                             : Json(nullptr));
   }
   out["q_distance_gradient"] = gradient;
   out["sigma_min_G"] = a.sigma_min_g;
   out["rank_G"] = a.rank_g;
   if (request.resist) {
-    out["min_normal_force_sum"] = a.min_normal_force_sum ? Json(*a.min_normal_force_sum) : Json(nullptr);
+    out["min_normal_force_sum"] =
+        a.min_normal_force_sum ? Json(*a.min_normal_force_sum) : Json(nullptr);
   }
   out["hull_facets"] = a.hull_facets;
   out["torque_scale"] = a.wrenches.torque_scale;
@@ -100,13 +114,15 @@ Json analysisToJson(const GraspAnalysisRequest& request, const GraspAnalysis& a,
   out["edge_normalization"] = std::string(toString(request.wrench_space.normalization));
   if (options.include_wrenches) {
     Json wrenches = Json::array();
-    for (int j = 0; j < a.wrenches.size(); ++j) wrenches.push_back(vectorJson(a.wrenches.wrenches.col(j)));
+    for (int j = 0; j < a.wrenches.size(); ++j)
+      wrenches.push_back(vectorJson(a.wrenches.wrenches.col(j)));
     out["primitive_wrenches"] = wrenches;
   }
   return out;
 }
 
-int runAnalyze(std::istream& in, std::ostream& out, std::ostream& err, const AnalyzeOutputOptions& options) {
+int runAnalyze(std::istream& in, std::ostream& out, std::ostream& err,
+               const AnalyzeOutputOptions& options) {
   Json document;
   try {
     document = Json::parse(in);

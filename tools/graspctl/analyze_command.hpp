@@ -4,10 +4,12 @@
 
 #include <iosfwd>
 
-#include "json_fields.hpp"
+#include "config/json_fields.hpp"
 #include "planner_core/grasp_analysis.hpp"
 
 namespace graspd::graspctl {
+
+using config::Json;
 
 // Parses and validates a request document (throws planner::InvalidInput naming the field).
 planner::GraspAnalysisRequest parseAnalyzeRequest(const Json& document);
@@ -16,11 +18,13 @@ struct AnalyzeOutputOptions {
 };
 
 // The output document for an analysis.
-Json analysisToJson(const planner::GraspAnalysisRequest& request, const planner::GraspAnalysis& analysis,
+Json analysisToJson(const planner::GraspAnalysisRequest& request,
+                    const planner::GraspAnalysis& analysis,
                     const AnalyzeOutputOptions& options = {});
 
 // Reads a document from `in`, writes the analysis to `out`, or one line to `err`.
 // Returns the process exit code: 0 success, 1 bad input.
-int runAnalyze(std::istream& in, std::ostream& out, std::ostream& err, const AnalyzeOutputOptions& options = {});
+int runAnalyze(std::istream& in, std::ostream& out, std::ostream& err,
+               const AnalyzeOutputOptions& options = {});
 
 }  // namespace graspd::graspctl

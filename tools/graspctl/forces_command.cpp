@@ -2,6 +2,7 @@
 #include "forces_command.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <istream>
 #include <ostream>
 
@@ -12,6 +13,7 @@
 namespace graspd::graspctl {
 
 using namespace graspd::planner;
+using namespace graspd::config;
 
 namespace {
 
@@ -24,7 +26,8 @@ FingerContact parseContact(const Json& c, const std::string& path) {
   FingerContact f;
   f.position = readVector3(c["position"], path + ".position");
   const Vector3 normal = readVector3(c["normal"], path + ".normal");
-  if (!(normal.norm() > 1e-12)) throw InvalidInput(path + ".normal", "must be a non-zero vector into the object");
+  if (!(normal.norm() > 1e-12))
+    throw InvalidInput(path + ".normal", "must be a non-zero vector into the object");
   f.normal = normal.normalized();
   const Json& jac = requireArray(c["jacobian"], path + ".jacobian");
   if (jac.size() != 3) throw InvalidInput(path + ".jacobian", "must have 3 rows (row-major 3 × n)");
@@ -35,12 +38,15 @@ FingerContact parseContact(const Json& c, const std::string& path) {
     const std::string row_path = path + ".jacobian[" + std::to_string(r) + "]";
     const Json& row = requireArray(jac[r], row_path);
     if (row.size() != n) {
-      throw InvalidInput(row_path, "must have one entry per joint (" + std::to_string(n) + ", as torque_limits)");
+      throw InvalidInput(
+          row_path, "must have one entry per joint (" + std::to_string(n) + ", as torque_limits)");
     }
-    for (std::size_t k = 0; k < n; ++k) f.jacobian(r, static_cast<Eigen::Index>(k)) = readNumber(row[k], row_path);
+    for (std::size_t k = 0; k < n; ++k)
+      f.jacobian(r, static_cast<Eigen::Index>(k)) = readNumber(row[k], row_path);
   }
   f.torque_limits.resize(static_cast<Eigen::Index>(n));
-  for (std::size_t k = 0; k < n; ++k) f.torque_limits[static_cast<Eigen::Index>(k)] = readNumber(limits[k], path + ".torque_limits");
+  for (std::size_t k = 0; k < n; ++k)
+    f.torque_limits[static_cast<Eigen::Index>(k)] = readNumber(limits[k], path + ".torque_limits");
   return f;
 }
 
@@ -59,21 +65,60 @@ Json constraintJson(const ForceConstraint& c) {
 
 std::string statusText(RobustForceResult::Status s) {
   switch (s) {
-    case RobustForceResult::Status::Feasible: return "feasible";
-    case RobustForceResult::Status::Infeasible: return "infeasible";
-    case RobustForceResult::Status::FrictionTooLow: return "friction_too_low";
-    case RobustForceResult::Status::CannotBalance: return "cannot_balance";
-    case RobustForceResult::Status::SolverFailure: return "solver_failure";
+    case RobustForceResult::Status::Feasible:
+      return "feasible";
+    case RobustForceResult::Status::Infeasible:
+      return "infeasible";
+    case RobustForceResult::Status::FrictionTooLow:
+      return "friction_too_low";
+    case RobustForceResult::Status::CannotBalance:
+      return "cannot_balance";
+    case RobustForceResult::Status::SolverFailure:
+      return "solver_failure";
   }
   return "unknown";
+}
+
+void writeTable(const RobustForceProblem& p, const RobustForceResult& r, double elapsed_us,
+                std::ostream& out) {
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "status %s, mu' = %.4f, largest sum of normal forces %.3f N, %d pivots, %.0f us\n",
+                statusText(r.status).c_str(), r.reduced_friction, r.sum_normal_force,
+                r.lp_iterations, elapsed_us);
+  out << line;
+  if (!r.feasible()) {
+    out << r.reason << '\n';
+    return;
+  }
+  out << "largest |joint torque| over " << r.per_wrench.size()
+      << " wrenches, N*m (and the margin |dtau| at that wrench):\n";
+  for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+    std::snprintf(line, sizeof line, "  contact %zu:", i);
+    out << line;
+    for (Eigen::Index k = 0; k < p.contacts[i].jacobian.cols(); ++k) {
+      double worst = 0.0, margin = 0.0;
+      for (const WrenchForces& w : r.per_wrench) {
+        if (std::abs(w.torques[i][k]) > worst) {
+          worst = std::abs(w.torques[i][k]);
+          margin = w.torque_margins[i][k];
+        }
+      }
+      std::snprintf(line, sizeof line, "  joint %ld %.3f (%.3f) / %.2f", static_cast<long>(k),
+                    worst, margin, p.contacts[i].torque_limits[k]);
+      out << line;
+    }
+    out << '\n';
+  }
 }
 
 }  // namespace
 
 RobustForceProblem parseForcesRequest(const Json& document) {
   requireObject(document, "");
-  rejectUnknownKeys(document, "", {"description", "contacts", "center_of_mass", "wrenches", "friction", "cone_edges",
-                                   "contact_uncertainty", "curvature_radius"});
+  rejectUnknownKeys(document, "",
+                    {"description", "contacts", "center_of_mass", "wrenches", "friction",
+                     "cone_edges", "contact_uncertainty", "curvature_radius"});
   for (const char* key : {"contacts", "wrenches", "friction"}) {
     if (!document.contains(key)) throw InvalidInput(key, "is required");
   }
@@ -82,23 +127,27 @@ RobustForceProblem parseForcesRequest(const Json& document) {
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     p.contacts.push_back(parseContact(contacts[i], "contacts[" + std::to_string(i) + "]"));
   }
-  if (document.contains("center_of_mass")) p.center_of_mass = readVector3(document["center_of_mass"], "center_of_mass");
+  if (document.contains("center_of_mass"))
+    p.center_of_mass = readVector3(document["center_of_mass"], "center_of_mass");
   const Json& wrenches = requireArray(document["wrenches"], "wrenches");
   p.wrenches.resize(6, static_cast<Eigen::Index>(wrenches.size()));
   for (std::size_t l = 0; l < wrenches.size(); ++l) {
-    p.wrenches.col(static_cast<Eigen::Index>(l)) = readVector6(wrenches[l], "wrenches[" + std::to_string(l) + "]");
+    p.wrenches.col(static_cast<Eigen::Index>(l)) =
+        readVector6(wrenches[l], "wrenches[" + std::to_string(l) + "]");
   }
   p.friction = readNumber(document["friction"], "friction");
-  if (document.contains("cone_edges")) p.cone_edges = readInteger(document["cone_edges"], "cone_edges");
+  if (document.contains("cone_edges"))
+    p.cone_edges = readInteger(document["cone_edges"], "cone_edges");
   if (document.contains("contact_uncertainty")) {
     p.contact_uncertainty = readNumber(document["contact_uncertainty"], "contact_uncertainty");
   }
-  if (document.contains("curvature_radius")) p.curvature_radius = readNumber(document["curvature_radius"], "curvature_radius");
+  if (document.contains("curvature_radius"))
+    p.curvature_radius = readNumber(document["curvature_radius"], "curvature_radius");
   validateRobustForceProblem(p);
   return p;
 }
 
-int runForces(std::istream& in, std::ostream& out, std::ostream& err) {
+int runForces(std::istream& in, std::ostream& out, std::ostream& err, ForcesOutput format) {
   Json document;
   try {
     document = Json::parse(in);
@@ -111,7 +160,12 @@ int runForces(std::istream& in, std::ostream& out, std::ostream& err) {
     ForceOptimizer optimizer;
     const auto start = std::chrono::steady_clock::now();
     const RobustForceResult r = optimizer.solve(problem);
-    const double elapsed_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    if (format == ForcesOutput::Table) {
+      writeTable(problem, r, elapsed_us, out);
+      return 0;
+    }
 
     Json o;
     o["feasible"] = r.feasible();
@@ -125,11 +179,15 @@ int runForces(std::istream& in, std::ostream& out, std::ostream& err) {
       Json per = Json::array();
       for (const WrenchForces& w : r.per_wrench) {
         Json forces = Json::array(), torques = Json::array(), torque_margins = Json::array();
-        for (Eigen::Index i = 0; i < w.forces.cols(); ++i) forces.push_back(vectorJson(w.forces.col(i)));
+        for (Eigen::Index i = 0; i < w.forces.cols(); ++i)
+          forces.push_back(vectorJson(w.forces.col(i)));
         for (const auto& t : w.torques) torques.push_back(vectorJson(t));
         for (const auto& m : w.torque_margins) torque_margins.push_back(vectorJson(m));
-        per.push_back({{"forces", forces}, {"torques", torques}, {"force_margins", vectorJson(w.force_margins)},
-                       {"torque_margins", torque_margins}, {"sum_normal_force", w.sum_normal_force}});
+        per.push_back({{"forces", forces},
+                       {"torques", torques},
+                       {"force_margins", vectorJson(w.force_margins)},
+                       {"torque_margins", torque_margins},
+                       {"sum_normal_force", w.sum_normal_force}});
       }
       o["per_wrench"] = per;
       Json active = Json::array();

@@ -4,16 +4,22 @@
 
 #include <iosfwd>
 
-#include "json_fields.hpp"
+#include "config/json_fields.hpp"
 #include "planner_core/robust_force_problem.hpp"
 
 namespace graspd::graspctl {
 
+using config::Json;
+
 // Parses a problem document (throws planner::InvalidInput naming the field).
 planner::RobustForceProblem parseForcesRequest(const Json& document);
 
-// Reads a document from `in`, writes the answer to `out`, or one line to `err`.
+enum class ForcesOutput { Json, Table };
+
+// Reads a document from `in`, writes the answer to `out` (JSON, or with Table a human summary:
+// per contact and joint the largest |τ| over the wrench set), or one line to `err`.
 // Returns 0 when solved (feasible or not: infeasibility is an answer), 1 on bad input.
-int runForces(std::istream& in, std::ostream& out, std::ostream& err);
+int runForces(std::istream& in, std::ostream& out, std::ostream& err,
+              ForcesOutput format = ForcesOutput::Json);
 
 }  // namespace graspd::graspctl

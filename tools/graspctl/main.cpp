@@ -14,10 +14,12 @@ constexpr const char* kUsage =
     "commands:\n"
     "  analyze [--no-wrenches] FILE|-\n"
     "                   analyse the grasp described by a JSON document (a file, or - for standard\n"
-    "                   input) and print the analysis as JSON; --no-wrenches leaves out the list of\n"
+    "                   input) and print the analysis as JSON; --no-wrenches leaves out the list "
+    "of\n"
     "                   primitive wrenches. See docs/graspctl-analyze.md\n"
-    "  forces FILE|-    robust internal forces for a held object (JSON in, JSON out);\n"
-    "                   see docs/graspctl-forces.md\n"
+    "  forces [--table] FILE|-\n"
+    "                   robust internal forces for a held object (JSON in, JSON out, or with\n"
+    "                   --table a per-joint torque summary); see docs/graspctl-forces.md\n"
     "  help             show this text\n";
 
 int analyze(int argc, char** argv) {
@@ -34,7 +36,8 @@ int analyze(int argc, char** argv) {
     } else if (source.empty() && (arg == "-" || arg[0] != '-')) {
       source = arg;
     } else {
-      std::cerr << "graspctl analyze: unexpected argument \"" << arg << "\"\nusage: graspctl analyze [--no-wrenches] FILE|-\n";
+      std::cerr << "graspctl analyze: unexpected argument \"" << arg
+                << "\"\nusage: graspctl analyze [--no-wrenches] FILE|-\n";
       return 2;
     }
   }
@@ -52,18 +55,35 @@ int analyze(int argc, char** argv) {
 }
 
 int forces(int argc, char** argv) {
-  if (argc != 3 || std::string(argv[2]) == "--help") {
-    (argc == 3 ? std::cout : std::cerr) << "usage: graspctl forces FILE|-\n";
-    return argc == 3 ? 0 : 2;
+  constexpr const char* usage = "usage: graspctl forces [--table] FILE|-\n";
+  auto format = graspd::graspctl::ForcesOutput::Json;
+  std::string source;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << usage;
+      return 0;
+    }
+    if (arg == "--table") {
+      format = graspd::graspctl::ForcesOutput::Table;
+    } else if (source.empty() && (arg == "-" || arg[0] != '-')) {
+      source = arg;
+    } else {
+      std::cerr << "graspctl forces: unexpected argument \"" << arg << "\"\n" << usage;
+      return 2;
+    }
   }
-  const std::string source = argv[2];
-  if (source == "-") return graspd::graspctl::runForces(std::cin, std::cout, std::cerr);
+  if (source.empty()) {
+    std::cerr << usage;
+    return 2;
+  }
+  if (source == "-") return graspd::graspctl::runForces(std::cin, std::cout, std::cerr, format);
   std::ifstream file(source);
   if (!file) {
     std::cerr << "graspctl forces: " << source << ": cannot open file\n";
     return 1;
   }
-  return graspd::graspctl::runForces(file, std::cout, std::cerr);
+  return graspd::graspctl::runForces(file, std::cout, std::cerr, format);
 }
 
 }  // namespace

@@ -36,7 +36,8 @@ class DenseSimplex {
   int maxCols() const { return max_cols_; }
 
   // Copies the problem in. Returns false (and keeps nothing) if it exceeds the capacity.
-  bool setProblem(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+  bool setProblem(const Eigen::Ref<const Eigen::MatrixXd>& a,
+                  const Eigen::Ref<const Eigen::VectorXd>& b,
                   const Eigen::Ref<const Eigen::VectorXd>& c);
   // Changes one column of A or the whole cost vector of the current problem.
   void setColumn(int j, const Eigen::Ref<const Eigen::VectorXd>& column);
@@ -87,29 +88,29 @@ class DenseSimplex {
 
   enum class Phase { One, Two };
   Status iterate(Phase phase);
-  bool refactor();                    // B⁻¹ and x_B from the basis; false if singular
-  void computeDuals(Phase phase);     // y_
+  bool refactor();                 // B⁻¹ and x_B from the basis; false if singular
+  void computeDuals(Phase phase);  // y_
   double cost(int var, Phase phase) const;
   void enteringColumn(int var, Eigen::Ref<Eigen::VectorXd> out) const;  // u = B⁻¹ A_var
-  double priceColumn(int var) const;  // A_varᵀ y
+  double priceColumn(int var) const;                                    // A_varᵀ y
   void pivot(int row, int var);
   void driveOutArtificials();
-  Status finishPhaseTwo();          // phase 2, then an accurate refactor and the duals
+  Status finishPhaseTwo();  // phase 2, then an accurate refactor and the duals
   bool isArtificial(int var) const { return var >= n_; }
 
   int max_rows_, max_cols_;
   int m_ = 0, n_ = 0;
   Eigen::MatrixXd a_;
   Eigen::VectorXd b_, c_;
-  Eigen::MatrixXd binv_, work_;       // B⁻¹ and Gauss–Jordan scratch
+  Eigen::MatrixXd binv_, work_;  // B⁻¹ and Gauss–Jordan scratch
   Eigen::VectorXd xb_, y_, u_;
   Eigen::VectorXi basis_, position_;  // position_[var] = row of a basic var, −1 otherwise
   Eigen::VectorXd art_sign_;          // artificial of row r has column art_sign_[r]·e_r
   bool has_basis_ = false;
   Tolerances tol_;
-  int max_iterations_ = 0;            // 0: automatic, 20·(rows + cols) + 100
+  int max_iterations_ = 0;  // 0: automatic, 20·(rows + cols) + 100
   int iterations_ = 0;
-  int unbounded_column_ = -1;         // entering column when Unbounded was detected
+  int unbounded_column_ = -1;  // entering column when Unbounded was detected
   int pivots_since_refactor_ = 0;
   Status status_ = Status::NotSolved;
 };

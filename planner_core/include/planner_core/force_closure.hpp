@@ -28,7 +28,8 @@ struct RankLpTest {
 
 // (a). Validates its input like buildPrimitiveWrenches (throws InvalidInput); uses the same
 // torque scale rule so margins are in the same units as (b) and (c).
-RankLpTest forceClosureByRankAndLp(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+RankLpTest forceClosureByRankAndLp(const std::vector<Contact>& contacts,
+                                   const WrenchSpaceOptions& options);
 // (b).
 bool forceClosureByHull(const WrenchHull& hull);
 // (c).

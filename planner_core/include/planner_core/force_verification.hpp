@@ -1,8 +1,8 @@
 // Independent check of a robust-force answer on the EXACT circular cone: per wrench, the
 // equilibrium residual ‖Σ G_i f_i + w‖, the cone ‖f_t‖ ≤ μ′ (f_n − ‖δf_max‖), and the torque
 // limits |τ_ik| + |δτ_ik,max| ≤ τ_max,ik, with the margins recomputed from the forces (not
-// read from the result) through an independent pseudo-inverse. Cheap enough for graspd to run on every answer
-// before it is applied. Units: N, N·m.
+// read from the result) through an independent pseudo-inverse. Cheap enough for graspd to run on
+// every answer before it is applied. Units: N, N·m.
 #pragma once
 
 #include "planner_core/robust_force_problem.hpp"

@@ -8,7 +8,8 @@
 // Edge normalisation:
 //   UnitNormal (default): n̂·s_j = 1, so a convex combination of edges carries unit normal force
 //       and co(W) is the set of wrenches with Σ f_n = 1; this is the normalisation under which
-//       the seed reads |d_Q⁻| as "the largest wrench in the worst direction with Σ f_n ≤ 1" (§3.1.3).
+//       the seed reads |d_Q⁻| as "the largest wrench in the worst direction with Σ f_n ≤ 1"
+//       (§3.1.3).
 //   UnitLength: ‖s_j‖ = 1 (Ferrari–Canny's convention); each edge carries f_n = 1/√(1+μ²).
 #pragma once
 

@@ -19,22 +19,22 @@ namespace graspd::planner {
 struct GraspAnalysisRequest {
   std::vector<Contact> contacts;
   WrenchSpaceOptions wrench_space;
-  std::optional<QSet> q_set;         // default QSet::regularSimplex()
-  std::optional<Vector6> resist;     // external wrench (N, N·m about c) for the Σ f_n measure
+  std::optional<QSet> q_set;      // default QSet::regularSimplex()
+  std::optional<Vector6> resist;  // external wrench (N, N·m about c) for the Σ f_n measure
 };
 
 struct GraspAnalysis {
   PrimitiveWrenches wrenches;
   ForceClosureVerdicts verdicts;
-  bool force_closure = false;        // the Q-distance verdict (c), the one a planner optimises
-  double rank_lp_margin = 0.0;       // test (a)'s t*
+  bool force_closure = false;   // the Q-distance verdict (c), the one a planner optimises
+  double rank_lp_margin = 0.0;  // test (a)'s t*
   int rank_g = 0;
-  double epsilon = 0.0;              // Ferrari–Canny, 0 unless force closed
-  double volume = 0.0;               // of co(W)
+  double epsilon = 0.0;  // Ferrari–Canny, 0 unless force closed
+  double volume = 0.0;   // of co(W)
   int hull_facets = 0;
-  QDistanceResult q_distance;        // d_Q⁻ if force closed, else d_Q⁺
+  QDistanceResult q_distance;                   // d_Q⁻ if force closed, else d_Q⁺
   std::optional<Matrix3X> q_distance_gradient;  // 3 × n_c, when differentiable
-  double sigma_min_g = 0.0;          // of the torque-scaled G
+  double sigma_min_g = 0.0;                     // of the torque-scaled G
   std::optional<double> min_normal_force_sum;   // when `resist` was given and can be resisted
 };
 

@@ -2,9 +2,9 @@
 //
 //   P_i   = [ I 0 ; S(p_i − c) I ]              (6×6, twist/wrench transfer from c to p_i)
 //   R̄_i   = blockdiag(R_i, R_i),  R_i = [n̂ t̂ ô] (contact frame of contact.hpp)
-//   G̃_i   = P_i R̄_i                              (partial grasp matrix; seed writes G̃_iᵀ = R̄_iᵀ P_iᵀ)
-//   G̃     = [G̃_1 … G̃_nc]                         (complete, 6 × 6n_c)
-//   G     = G̃ Hᵀ                                 (selected by the contact model's H, 6 × l)
+//   G̃_i   = P_i R̄_i                              (partial grasp matrix; seed writes G̃_iᵀ = R̄_iᵀ
+//   P_iᵀ) G̃     = [G̃_1 … G̃_nc]                         (complete, 6 × 6n_c) G     = G̃ Hᵀ (selected
+//   by the contact model's H, 6 × l)
 //
 // G maps contact wrench intensities λ (contact-frame components: f_n, f_t, f_o, then moments)
 // to the wrench on the object about c in {N}: forces in N, moments in N·m, SI, no torque
@@ -31,7 +31,8 @@ Eigen::MatrixXd completeGraspMatrix(const std::vector<Contact>& contacts, const 
 // finger); and m_n as well (soft finger).
 Eigen::MatrixXd selectionMatrix(ContactModel model, int contact_count);
 // G = G̃ Hᵀ, 6 × l.
-Eigen::MatrixXd graspMatrix(const std::vector<Contact>& contacts, const Vector3& center, ContactModel model);
+Eigen::MatrixXd graspMatrix(const std::vector<Contact>& contacts, const Vector3& center,
+                            ContactModel model);
 // Copy of `g` with its moment rows (3–5) divided by `torque_scale` (m), so all rows are in N.
 Eigen::MatrixXd scaleTorqueRows(const Eigen::MatrixXd& g, double torque_scale);
 

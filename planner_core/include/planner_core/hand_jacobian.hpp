@@ -22,8 +22,8 @@ enum class JointType { Revolute, Prismatic };
 
 struct JointAxis {
   JointType type = JointType::Revolute;
-  Vector3 axis = Vector3::UnitZ();    // ẑ_j, unit, {N}
-  Vector3 origin = Vector3::Zero();   // ζ_j, {N}, m
+  Vector3 axis = Vector3::UnitZ();   // ẑ_j, unit, {N}
+  Vector3 origin = Vector3::Zero();  // ζ_j, {N}, m
 };
 
 // The joints of a hand and which of them move each contact (its finger's chain).
@@ -37,6 +37,7 @@ Eigen::MatrixXd contactTwistMap(const Contact& contact, const HandJoints& hand, 
 // J̃, 6n_c × n_q.
 Eigen::MatrixXd completeHandJacobian(const std::vector<Contact>& contacts, const HandJoints& hand);
 // J = H J̃, l × n_q.
-Eigen::MatrixXd handJacobian(const std::vector<Contact>& contacts, const HandJoints& hand, ContactModel model);
+Eigen::MatrixXd handJacobian(const std::vector<Contact>& contacts, const HandJoints& hand,
+                             ContactModel model);
 
 }  // namespace graspd::planner

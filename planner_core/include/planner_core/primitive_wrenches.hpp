@@ -27,18 +27,18 @@ struct WrenchSpaceOptions {
   double friction = 0.5;  // μ, dimensionless (ignored by Frictionless)
   int cone_edges = 8;     // n_g
   EdgeNormalization normalization = EdgeNormalization::UnitNormal;
-  Vector3 center = Vector3::Zero();   // c, {N}, m: the torque reference point
+  Vector3 center = Vector3::Zero();  // c, {N}, m: the torque reference point
   std::optional<double> torque_scale;  // ρ, m; default: max_i ‖p_i − c‖ (see defaultTorqueScale)
-  double torsion = 0.0;               // γ, m; SoftFinger only, must then be > 0
+  double torsion = 0.0;                // γ, m; SoftFinger only, must then be > 0
 };
 
 struct PrimitiveWrenches {
-  Matrix6X wrenches;                // 6 × N, column = w_ij
-  Matrix3X forces;                  // 3 × N, column = the force direction s_ij in {N}
-  std::vector<int> contact_of;      // column → index of its contact
-  std::vector<double> normal_force; // column → n̂_i·s_ij, the normal force the column carries
-  double torque_scale = 1.0;        // ρ actually used, m
-  Vector3 center = Vector3::Zero(); // c actually used, {N}, m
+  Matrix6X wrenches;                 // 6 × N, column = w_ij
+  Matrix3X forces;                   // 3 × N, column = the force direction s_ij in {N}
+  std::vector<int> contact_of;       // column → index of its contact
+  std::vector<double> normal_force;  // column → n̂_i·s_ij, the normal force the column carries
+  double torque_scale = 1.0;         // ρ actually used, m
+  Vector3 center = Vector3::Zero();  // c actually used, {N}, m
   int contact_count = 0;
 
   int size() const { return static_cast<int>(wrenches.cols()); }
@@ -52,7 +52,8 @@ double defaultTorqueScale(const std::vector<Contact>& contacts, const Vector3& c
 // Validates the options against the contacts (μ > 0 unless frictionless, n_g ≥ 3, finite
 // centre, ρ > 0, γ > 0 for soft fingers, enough contacts for the model to force-close) and
 // throws InvalidInput naming the field. `contacts` must already be validated.
-void validateWrenchSpaceOptions(const std::vector<Contact>& contacts, const WrenchSpaceOptions& options);
+void validateWrenchSpaceOptions(const std::vector<Contact>& contacts,
+                                const WrenchSpaceOptions& options);
 
 // Builds W. Validates contacts and options first (throws InvalidInput).
 PrimitiveWrenches buildPrimitiveWrenches(const std::vector<Contact>& contacts,

@@ -38,11 +38,11 @@ enum class Differentiability {
 std::string_view toString(Differentiability d);
 
 struct QDistanceResult {
-  bool solved = false;     // the LPs reached optima
-  bool inside = false;     // p ∈ co(W): value is d_Q⁻, otherwise d_Q⁺
-  double value = 0.0;      // d_Q, in the units of W
+  bool solved = false;  // the LPs reached optima
+  bool inside = false;  // p ∈ co(W): value is d_Q⁻, otherwise d_Q⁺
+  double value = 0.0;   // d_Q, in the units of W
   Differentiability differentiability = Differentiability::NotRequested;
-  int active_vertex = -1;  // d_Q⁻: index k of the vertex that attains the maximum
+  int active_vertex = -1;    // d_Q⁻: index k of the vertex that attains the maximum
   Matrix6X wrench_gradient;  // 6 × N, column j = ∂d/∂w_j; empty unless Differentiable
   int lp_iterations = 0;
 };

@@ -43,8 +43,8 @@ double forceTransmissionRatio(const Eigen::MatrixXd& finger_jacobian, const Vect
 // Compatibility index c = Σ_i w_i Σ_k r_ik², with u_ik the unit directions (typically the
 // friction-cone edges) of finger i. `weights` empty means all 1.
 struct CompatibilityIndex {
-  double total = 0.0;                // c
-  std::vector<double> per_finger;    // c_i (unweighted)
+  double total = 0.0;              // c
+  std::vector<double> per_finger;  // c_i (unweighted)
 };
 CompatibilityIndex compatibilityIndex(const std::vector<Eigen::MatrixXd>& finger_jacobians,
                                       const std::vector<Matrix3X>& directions,

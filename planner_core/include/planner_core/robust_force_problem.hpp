@@ -25,11 +25,12 @@ struct FingerContact {
 struct RobustForceProblem {
   std::vector<FingerContact> contacts;
   Vector3 center_of_mass = Vector3::Zero();  // {N}, m
-  Matrix6X wrenches;                          // 6 × L external wrenches about the CoM: one λ must serve all
-  double friction = 0.3;                      // μ
+  Matrix6X wrenches;      // 6 × L external wrenches about the CoM: one λ must serve all
+  double friction = 0.3;  // μ
   int cone_edges = 8;
-  double contact_uncertainty = 0.0;           // δp_max, m
-  double curvature_radius = 0.0;              // r, m: local radius of the object at the contacts (> 0 when δp_max > 0)
+  double contact_uncertainty = 0.0;  // δp_max, m
+  double curvature_radius =
+      0.0;  // r, m: local radius of the object at the contacts (> 0 when δp_max > 0)
 };
 
 // Throws InvalidInput naming the field (contacts[i].jacobian, wrenches, friction, …).
@@ -47,26 +48,26 @@ struct ForceConstraint {
 std::string describe(const ForceConstraint& c);
 
 struct WrenchForces {
-  Matrix3X forces;                           // 3 × n_c, force on the object per contact
-  std::vector<Eigen::VectorXd> torques;      // per contact, n_i joint torques
-  Eigen::VectorXd force_margins;             // ‖δf_c,i,max‖ per contact (7.15), N
+  Matrix3X forces;                              // 3 × n_c, force on the object per contact
+  std::vector<Eigen::VectorXd> torques;         // per contact, n_i joint torques
+  Eigen::VectorXd force_margins;                // ‖δf_c,i,max‖ per contact (7.15), N
   std::vector<Eigen::VectorXd> torque_margins;  // |δτ_ik,max| per contact and joint (7.17), N·m
-  double sum_normal_force = 0.0;             // Σ_i f_n,i, N
+  double sum_normal_force = 0.0;                // Σ_i f_n,i, N
 };
 
 struct RobustForceResult {
   enum class Status { Feasible, Infeasible, FrictionTooLow, CannotBalance, SolverFailure };
   Status status = Status::SolverFailure;
   bool feasible() const { return status == Status::Feasible; }
-  double theta_max = 0.0;          // 2 asin(δp / 2r), rad
-  double reduced_friction = 0.0;   // μ′ = tan(atan μ − θ_max)
-  Eigen::VectorXd internal_force;  // λ, coordinates in the basis E of N(G)
+  double theta_max = 0.0;            // 2 asin(δp / 2r), rad
+  double reduced_friction = 0.0;     // μ′ = tan(atan μ − θ_max)
+  Eigen::VectorXd internal_force;    // λ, coordinates in the basis E of N(G)
   Matrix3X internal_contact_forces;  // E λ per contact, N: the squeeze, balanced by itself
-  double sum_normal_force = 0.0;   // largest Σ f_n over the wrench set, N
+  double sum_normal_force = 0.0;     // largest Σ f_n over the wrench set, N
   std::vector<WrenchForces> per_wrench;
-  std::vector<ForceConstraint> active;      // constraints tight at the optimum
-  std::vector<ForceConstraint> conflicting; // when infeasible: a set that cannot hold together
-  std::string reason;                       // when not feasible: why, in words
+  std::vector<ForceConstraint> active;       // constraints tight at the optimum
+  std::vector<ForceConstraint> conflicting;  // when infeasible: a set that cannot hold together
+  std::string reason;                        // when not feasible: why, in words
   int lp_iterations = 0;
 };
 

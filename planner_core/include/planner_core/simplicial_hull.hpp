@@ -29,10 +29,10 @@ class SimplicialHull {
 
   struct Facet {
     int vertices[6];
-    int neighbors[6];   // neighbors[k] shares every vertex but vertices[k]
-    Vector6 normal;     // outward, unit
-    double offset;      // normal·x + offset = 0 on the facet, < 0 inside
-    std::uint64_t mask; // bit i set iff point i is a vertex
+    int neighbors[6];    // neighbors[k] shares every vertex but vertices[k]
+    Vector6 normal;      // outward, unit
+    double offset;       // normal·x + offset = 0 on the facet, < 0 inside
+    std::uint64_t mask;  // bit i set iff point i is a vertex
     bool alive;
   };
 
@@ -54,11 +54,12 @@ class SimplicialHull {
  private:
   bool initialSimplex(int simplex[7]);
   bool hyperplane(Facet& f) const;  // from joggled points, oriented away from interior_
-  void pencilHyperplane(const Facet& visible, const Facet& hidden, const Vector6& p, Facet& h) const;
+  void pencilHyperplane(const Facet& visible, const Facet& hidden, const Vector6& p,
+                        Facet& h) const;
   void insert(int point);
 
-  Matrix6X points_;            // joggled copy
-  Vector6 interior_;           // strictly inside every facet (centroid of the first simplex)
+  Matrix6X points_;   // joggled copy
+  Vector6 interior_;  // strictly inside every facet (centroid of the first simplex)
   std::vector<Facet> facets_;
   std::vector<int> visible_, created_, alive_, order_;
   std::vector<std::uint8_t> is_visible_;

@@ -22,7 +22,7 @@ struct WrenchHull {
   Matrix6X normals;               // 6 × F outward unit normals
   Eigen::VectorXd offsets;        // F offsets: n_f·x + offset_f = 0 on facet f
   std::vector<std::vector<int>> facet_vertices;  // facet f → column indices of W on it
-  double volume = 0.0;            // 6-D volume of co(W)
+  double volume = 0.0;                           // 6-D volume of co(W)
 
   int facetCount() const { return static_cast<int>(offsets.size()); }
   // max_f offset_f: < 0 iff the origin is strictly inside (−ε then); +inf without a hull.

@@ -5,7 +5,7 @@
 
 #include "planner_core/invalid_input.hpp"
 
-namespace graspd::graspctl {
+namespace graspd::config {
 
 using planner::InvalidInput;
 
@@ -13,7 +13,8 @@ std::string fieldPath(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
-void rejectUnknownKeys(const Json& object, const std::string& path, std::initializer_list<const char*> allowed) {
+void rejectUnknownKeys(const Json& object, const std::string& path,
+                       std::initializer_list<const char*> allowed) {
   for (const auto& item : object.items()) {
     bool known = false;
     for (const char* key : allowed) known = known || item.key() == key;
@@ -26,7 +27,8 @@ void rejectUnknownKeys(const Json& object, const std::string& path, std::initial
 }
 
 const Json& requireObject(const Json& value, const std::string& path) {
-  if (!value.is_object()) throw InvalidInput(path.empty() ? "input" : path, "must be a JSON object");
+  if (!value.is_object())
+    throw InvalidInput(path.empty() ? "input" : path, "must be a JSON object");
   return value;
 }
 
@@ -62,7 +64,8 @@ Eigen::Matrix<double, N, 1> readVector(const Json& value, const std::string& pat
   Eigen::Matrix<double, N, 1> v;
   for (int i = 0; i < N; ++i) {
     const Json& x = value[i];
-    if (!x.is_number()) throw InvalidInput(path, "must be an array of " + std::to_string(N) + " numbers");
+    if (!x.is_number())
+      throw InvalidInput(path, "must be an array of " + std::to_string(N) + " numbers");
     v[i] = x.get<double>();
     if (!std::isfinite(v[i])) throw InvalidInput(path, "must contain finite numbers only");
   }
@@ -71,7 +74,11 @@ Eigen::Matrix<double, N, 1> readVector(const Json& value, const std::string& pat
 
 }  // namespace
 
-planner::Vector3 readVector3(const Json& value, const std::string& path) { return readVector<3>(value, path); }
-planner::Vector6 readVector6(const Json& value, const std::string& path) { return readVector<6>(value, path); }
+planner::Vector3 readVector3(const Json& value, const std::string& path) {
+  return readVector<3>(value, path);
+}
+planner::Vector6 readVector6(const Json& value, const std::string& path) {
+  return readVector<6>(value, path);
+}
 
-}  // namespace graspd::graspctl
+}  // namespace graspd::config

@@ -1,4 +1,4 @@
-// Typed, validated reads from nlohmann::json for graspctl's request documents.
+// Typed, validated reads from nlohmann::json for graspd documents (configuration and requests).
 //
 // Every reader throws planner::InvalidInput naming the full field path ("contacts[1].normal")
 // and the expectation, so a bad document fails with one clear line.
@@ -11,12 +11,13 @@
 
 #include "planner_core/wrench_types.hpp"
 
-namespace graspd::graspctl {
+namespace graspd::config {
 
 using Json = nlohmann::ordered_json;  // keeps keys in the documented order
 
 // Rejects keys of `object` not in `allowed` (catches typos such as "fricton").
-void rejectUnknownKeys(const Json& object, const std::string& path, std::initializer_list<const char*> allowed);
+void rejectUnknownKeys(const Json& object, const std::string& path,
+                       std::initializer_list<const char*> allowed);
 
 const Json& requireObject(const Json& value, const std::string& path);
 const Json& requireArray(const Json& value, const std::string& path);
@@ -29,4 +30,4 @@ planner::Vector6 readVector6(const Json& value, const std::string& path);
 // Field helpers: `parent[key]` with the path "prefix.key" (or "key" at the top level).
 std::string fieldPath(const std::string& parent, const std::string& key);
 
-}  // namespace graspd::graspctl
+}  // namespace graspd::config

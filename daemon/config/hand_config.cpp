@@ -1,0 +1,162 @@
+// Hand and fingertip configuration files.
+#include "config/hand_config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "config/json_fields.hpp"
+#include "planner_core/invalid_input.hpp"
+
+namespace graspd::config {
+
+using planner::InvalidInput;
+
+namespace {
+
+Json readFile(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw InvalidInput(path, "cannot open file");
+  try {
+    return Json::parse(file);
+  } catch (const Json::exception& e) {
+    throw InvalidInput(path, std::string("not valid JSON (") + e.what() + ")");
+  }
+}
+
+const Json& field(const Json& object, const char* key, const std::string& path) {
+  if (!object.contains(key)) throw InvalidInput(fieldPath(path, key), "is required");
+  return object[key];
+}
+
+Eigen::Isometry3d readTransform(const Json& value, const std::string& path) {
+  requireArray(value, path);
+  if (value.size() != 3)
+    throw InvalidInput(path, "must be the top 3 rows [R | t] of a homogeneous transform");
+  Eigen::Matrix<double, 3, 4> m;
+  for (int r = 0; r < 3; ++r) {
+    const Json& row = value[r];
+    if (!row.is_array() || row.size() != 4) throw InvalidInput(path, "every row needs 4 numbers");
+    for (int c = 0; c < 4; ++c) m(r, c) = readNumber(row[c], path);
+  }
+  const Eigen::Matrix3d rot = m.leftCols<3>();
+  // The appendix values carry 6 digits: accept them as a rotation to that precision, then
+  // re-orthonormalise so the kinematics stay rigid.
+  if ((rot.transpose() * rot - Eigen::Matrix3d::Identity()).norm() > 1e-4 ||
+      rot.determinant() < 0) {
+    throw InvalidInput(path, "rotation part is not a rotation matrix");
+  }
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(rot).normalized().toRotationMatrix();
+  t.translation() = m.col(3);
+  return t;
+}
+
+}  // namespace
+
+HandConfig loadHandConfig(const std::string& path) {
+  const Json doc = readFile(path);
+  requireObject(doc, path);
+  rejectUnknownKeys(doc, "",
+                    {"description", "units", "dh_rows", "joints", "link_masses", "tip", "fingers"});
+  planner::FingerModel chain;
+  const Json& rows = requireArray(field(doc, "dh_rows", ""), "dh_rows");
+  int actuated = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string p = "dh_rows[" + std::to_string(i) + "]";
+    const Json& r = requireObject(rows[i], p);
+    rejectUnknownKeys(r, p, {"alpha", "a", "theta", "d", "joint", "ratio"});
+    planner::DhRow row;
+    row.alpha = readNumber(field(r, "alpha", p), p + ".alpha");
+    row.a = readNumber(field(r, "a", p), p + ".a");
+    row.theta = readNumber(field(r, "theta", p), p + ".theta");
+    row.d = readNumber(field(r, "d", p), p + ".d");
+    if (r.contains("joint")) row.source = readInteger(r["joint"], p + ".joint");
+    if (r.contains("ratio")) row.ratio = readNumber(r["ratio"], p + ".ratio");
+    actuated = std::max(actuated, row.source + 1);
+    chain.rows.push_back(row);
+  }
+  if (chain.rows.empty() || chain.rows.size() > planner::FingerKinematics::kMaxRows) {
+    throw InvalidInput("dh_rows", "needs 1 to 8 rows");
+  }
+  HandConfig hand;
+  const Json& joints = requireArray(field(doc, "joints", ""), "joints");
+  if (static_cast<int>(joints.size()) != actuated ||
+      actuated > planner::FingerKinematics::kMaxActuated) {
+    throw InvalidInput("joints", "needs one entry per actuated joint the DH rows use (" +
+                                     std::to_string(actuated) + ", at most 4)");
+  }
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const std::string p = "joints[" + std::to_string(k) + "]";
+    const Json& j = requireObject(joints[k], p);
+    rejectUnknownKeys(j, p, {"name", "lower_deg", "upper_deg", "stiffness", "torque_limit"});
+    JointConfig jc;
+    jc.name = readString(field(j, "name", p), p + ".name");
+    jc.lower = readNumber(field(j, "lower_deg", p), p + ".lower_deg") * std::numbers::pi / 180.0;
+    jc.upper = readNumber(field(j, "upper_deg", p), p + ".upper_deg") * std::numbers::pi / 180.0;
+    jc.stiffness = readNumber(field(j, "stiffness", p), p + ".stiffness");
+    jc.torque_limit = readNumber(field(j, "torque_limit", p), p + ".torque_limit");
+    if (!(jc.lower < jc.upper)) throw InvalidInput(p + ".lower_deg", "must be below upper_deg");
+    if (!(jc.stiffness > 0.0)) throw InvalidInput(p + ".stiffness", "must be > 0 (N·m/rad)");
+    if (!(jc.torque_limit > 0.0)) throw InvalidInput(p + ".torque_limit", "must be > 0 (N·m)");
+    hand.joints.push_back(jc);
+  }
+  chain.actuated = actuated;
+  if (doc.contains("link_masses")) {
+    const Json& masses = requireArray(doc["link_masses"], "link_masses");
+    for (std::size_t k = 0; k < masses.size(); ++k) {
+      const std::string p = "link_masses[" + std::to_string(k) + "]";
+      const Json& m = requireObject(masses[k], p);
+      rejectUnknownKeys(m, p, {"row", "mass", "center"});
+      planner::LinkMass link;
+      link.row = readInteger(field(m, "row", p), p + ".row");
+      link.mass = readNumber(field(m, "mass", p), p + ".mass");
+      link.center = readVector3(field(m, "center", p), p + ".center");
+      if (link.row < 0 || link.row >= static_cast<int>(chain.rows.size()))
+        throw InvalidInput(p + ".row", "must index a DH row");
+      if (link.mass < 0.0) throw InvalidInput(p + ".mass", "must be ≥ 0 (kg)");
+      chain.masses.push_back(link);
+    }
+  }
+  if (doc.contains("tip")) chain.tip = readVector3(doc["tip"], "tip");
+  const Json& fingers = requireArray(field(doc, "fingers", ""), "fingers");
+  if (fingers.empty()) throw InvalidInput("fingers", "needs at least one finger");
+  for (std::size_t f = 0; f < fingers.size(); ++f) {
+    const std::string p = "fingers[" + std::to_string(f) + "]";
+    const Json& entry = requireObject(fingers[f], p);
+    rejectUnknownKeys(entry, p, {"name", "base"});
+    hand.finger_names.push_back(readString(field(entry, "name", p), p + ".name"));
+    planner::FingerModel model = chain;
+    model.base = readTransform(field(entry, "base", p), p + ".base");
+    hand.fingers.push_back(model);
+  }
+  return hand;
+}
+
+planner::FingertipCloud loadFingertipCloud(const std::string& path) {
+  const Json doc = readFile(path);
+  requireObject(doc, path);
+  planner::FingertipCloud cloud;
+  const Json& nodes = requireArray(field(doc, "nodes", ""), "nodes");
+  cloud.nodes.resize(3, static_cast<Eigen::Index>(nodes.size()));
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    cloud.nodes.col(static_cast<Eigen::Index>(n)) =
+        readVector3(nodes[n], "nodes[" + std::to_string(n) + "]");
+  }
+  const Json& corners = requireArray(field(doc, "corner_nodes", ""), "corner_nodes");
+  const Json& array = requireArray(field(doc, "corner_array", ""), "corner_array");
+  if (corners.size() != 4 || array.size() != 4)
+    throw InvalidInput("corner_nodes", "needs exactly 4 corners, as corner_array");
+  for (int k = 0; k < 4; ++k) {
+    cloud.corner_nodes[k] = readInteger(corners[k], "corner_nodes[" + std::to_string(k) + "]");
+    const Json& a = array[k];
+    if (!a.is_array() || a.size() != 2)
+      throw InvalidInput("corner_array[" + std::to_string(k) + "]", "must be [x, y] (m)");
+    cloud.corner_array[k] =
+        Eigen::Vector2d(readNumber(a[0], "corner_array"), readNumber(a[1], "corner_array"));
+  }
+  planner::validateFingertipCloud(cloud);
+  return cloud;
+}
+
+}  // namespace graspd::config
