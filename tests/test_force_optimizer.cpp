@@ -50,16 +50,9 @@ RobustForceProblem randomProblem(std::mt19937& rng, int contacts, int wrenches) 
 double glpkRobustOptimum(const RobustForceProblem& p, double mu_reduced, bool& feasible) {
   const int nc = static_cast<int>(p.contacts.size());
   const int L = static_cast<int>(p.wrenches.cols());
-  Eigen::MatrixXd g(6, 3 * nc);
-  for (int i = 0; i < nc; ++i) {
-    g.block<3, 3>(0, 3 * i).setIdentity();
-    g.block<3, 3>(3, 3 * i) = crossMatrix(p.contacts[i].position - p.center_of_mass);
-  }
+  const Eigen::MatrixXd g = forceGraspMatrix(p);
   const Eigen::MatrixXd pinv = g.completeOrthogonalDecomposition().pseudoInverse();
-  Eigen::VectorXd kappa(nc);
-  for (int i = 0; i < nc; ++i)
-    kappa[i] = Eigen::JacobiSVD<Eigen::Matrix3d>(pinv.block<3, 3>(3 * i, 3)).singularValues()[0] *
-               p.contact_uncertainty * std::sqrt(1 + p.friction * p.friction);
+  const Eigen::VectorXd kappa = marginCoefficients(p);
   const Eigen::MatrixX3d faces = FrictionCone::faceInequalities(mu_reduced, p.cone_edges);
   const double inf = std::numeric_limits<double>::infinity();
   // Variables: the internal force f_int (3n_c, free). Rows: G f_int = 0, then per wrench and

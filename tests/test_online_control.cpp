@@ -149,6 +149,26 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("tactile contact point in the hand frame through forward kinematics") {
+  const auto hand = graspd::config::loadHandConfig(configPath("hands/dlr_hit2.json"));
+  const FingertipMap map(
+      graspd::config::loadFingertipCloud(configPath("hands/dlr_hit2_fingertip.json")));
+  FingerKinematics finger(hand.fingers[1]);
+  const double q[3] = {0.1, 0.6, 0.4};
+  finger.update(q);
+  // The centre of the array (sensel 1.5, 1.5) lies on the pad's centre line, 7.7 mm behind the
+  // tip: in the hand frame that is the fingertip frame's +x by the pad radius, back along z.
+  const double mid = 1.5 * 0.0038;
+  const Vector3 p = contactPointInHand(finger, map, mid, mid);
+  const Eigen::Isometry3d& tip = finger.frame(4);
+  const Vector3 expected = tip * Vector3(0.008, 0.0, -(0.002 + mid));
+  REQUIRE((p - expected).norm() < 1.0e-3);
+  // Gravity seen from a hand turned 90° about world x: world −z is the hand's −y.
+  const Vector3 g =
+      gravityInHand(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3::UnitX())));
+  REQUIRE((g - Vector3(0, -9.81, 0)).norm() < 1e-12);
+}
+
 TEST_CASE("contact stop freezes each finger where it touched and says when and why") {
   ContactStopDetector stop(ContactStopDetector::Config{5, 3, 0.05});
   double command[15];

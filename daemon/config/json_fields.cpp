@@ -74,6 +74,12 @@ Eigen::Matrix<double, N, 1> readVector(const Json& value, const std::string& pat
 
 }  // namespace
 
+Json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  Json a = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
 planner::Vector3 readVector3(const Json& value, const std::string& path) {
   return readVector<3>(value, path);
 }

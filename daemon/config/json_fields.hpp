@@ -27,6 +27,9 @@ std::string readString(const Json& value, const std::string& path);
 planner::Vector3 readVector3(const Json& value, const std::string& path);
 planner::Vector6 readVector6(const Json& value, const std::string& path);
 
+// [v0, v1, …] of an Eigen vector.
+Json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v);
+
 // Field helpers: `parent[key]` with the path "prefix.key" (or "key" at the top level).
 std::string fieldPath(const std::string& parent, const std::string& key);
 

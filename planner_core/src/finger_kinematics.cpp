@@ -62,4 +62,8 @@ double FingerKinematics::potentialEnergy(const Vector3& gravity) const {
   return v;
 }
 
+Vector3 gravityInHand(const Eigen::Quaterniond& hand_in_world, const Vector3& world_gravity) {
+  return hand_in_world.normalized().conjugate() * world_gravity;
+}
+
 }  // namespace graspd::planner

@@ -81,4 +81,10 @@ Eigen::Vector2d FingertipMap::cellCentre(double x, double y) const noexcept {
   return origin_ + cell_ * Eigen::Vector2d(ix + 0.5, iy + 0.5);
 }
 
+Vector3 contactPointInHand(const FingerKinematics& finger, const FingertipMap& map, double x,
+                           double y) noexcept {
+  const int last = static_cast<int>(finger.model().rows.size()) - 1;
+  return finger.point(last, map.nodePosition(map.nodeFor(x, y)));
+}
+
 }  // namespace graspd::planner

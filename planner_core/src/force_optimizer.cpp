@@ -35,16 +35,6 @@ struct Decomposition {
   Eigen::VectorXd kappa;       // κ_i per contact (7.15 without Σ f_n)
 };
 
-Eigen::MatrixXd forceGraspMatrix(const RobustForceProblem& p) {
-  const int nc = static_cast<int>(p.contacts.size());
-  Eigen::MatrixXd g(6, 3 * nc);
-  for (int i = 0; i < nc; ++i) {
-    g.block<3, 3>(0, 3 * i).setIdentity();
-    g.block<3, 3>(3, 3 * i) = crossMatrix(p.contacts[i].position - p.center_of_mass);
-  }
-  return g;
-}
-
 Decomposition decompose(const RobustForceProblem& p, const Eigen::MatrixXd& g) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(g, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto& s = svd.singularValues();

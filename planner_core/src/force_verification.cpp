@@ -9,18 +9,10 @@
 
 namespace graspd::planner {
 
-namespace {
-
-// κ_i of eq. 7.15, recomputed here from a complete orthogonal decomposition (the optimiser uses
-// the SVD), so a wrong margin in either shows up as a violation.
 Eigen::VectorXd marginCoefficients(const RobustForceProblem& p) {
   const int nc = static_cast<int>(p.contacts.size());
-  Eigen::MatrixXd g(6, 3 * nc);
-  for (int i = 0; i < nc; ++i) {
-    g.block<3, 3>(0, 3 * i).setIdentity();
-    g.block<3, 3>(3, 3 * i) = crossMatrix(p.contacts[i].position - p.center_of_mass);
-  }
-  const Eigen::MatrixXd pinv = g.completeOrthogonalDecomposition().pseudoInverse();
+  const Eigen::MatrixXd pinv =
+      forceGraspMatrix(p).completeOrthogonalDecomposition().pseudoInverse();
   Eigen::VectorXd kappa(nc);
   for (int i = 0; i < nc; ++i) {
     kappa[i] = Eigen::JacobiSVD<Eigen::Matrix3d>(pinv.block<3, 3>(3 * i, 3)).singularValues()[0] *
@@ -28,8 +20,6 @@ Eigen::VectorXd marginCoefficients(const RobustForceProblem& p) {
   }
   return kappa;
 }
-
-}  // namespace
 
 ForceVerification verifyForces(const RobustForceProblem& p, const RobustForceResult& result) {
   ForceVerification v;

@@ -58,6 +58,16 @@ void validateRobustForceProblem(const RobustForceProblem& problem) {
   }
 }
 
+Eigen::MatrixXd forceGraspMatrix(const RobustForceProblem& p) {
+  const int nc = static_cast<int>(p.contacts.size());
+  Eigen::MatrixXd g(6, 3 * nc);
+  for (int i = 0; i < nc; ++i) {
+    g.block<3, 3>(0, 3 * i).setIdentity();
+    g.block<3, 3>(3, 3 * i) = crossMatrix(p.contacts[i].position - p.center_of_mass);
+  }
+  return g;
+}
+
 std::string describe(const ForceConstraint& c) {
   const std::string where = "contact " + std::to_string(c.contact);
   const std::string wrench = " under wrench " + std::to_string(c.wrench);

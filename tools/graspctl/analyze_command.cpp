@@ -39,12 +39,6 @@ QSet parseQSet(const Json& value) {
   return QSet::fromVertices(vertices, "q_set");
 }
 
-Json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  Json a = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
-
 }  // namespace
 
 GraspAnalysisRequest parseAnalyzeRequest(const Json& document) {

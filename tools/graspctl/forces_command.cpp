@@ -50,12 +50,6 @@ FingerContact parseContact(const Json& c, const std::string& path) {
   return f;
 }
 
-Json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  Json a = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
-
 Json constraintJson(const ForceConstraint& c) {
   const char* kind = c.kind == ForceConstraint::Kind::Friction      ? "friction"
                      : c.kind == ForceConstraint::Kind::TorqueUpper ? "torque_upper"
@@ -177,7 +171,12 @@ int runForces(std::istream& in, std::ostream& out, std::ostream& err, ForcesOutp
       o["sum_normal_force"] = r.sum_normal_force;
       o["internal_force"] = vectorJson(r.internal_force);
       Json per = Json::array();
-      for (const WrenchForces& w : r.per_wrench) {
+      for (std::size_t l = 0; l < r.per_wrench.size(); ++l) {
+        const WrenchForces& w = r.per_wrench[l];
+        Json binding = Json::array();  // active constraints whose worst case is this wrench
+        for (const auto& c : r.active) {
+          if (c.wrench == static_cast<int>(l)) binding.push_back(constraintJson(c));
+        }
         Json forces = Json::array(), torques = Json::array(), torque_margins = Json::array();
         for (Eigen::Index i = 0; i < w.forces.cols(); ++i)
           forces.push_back(vectorJson(w.forces.col(i)));
@@ -187,7 +186,8 @@ int runForces(std::istream& in, std::ostream& out, std::ostream& err, ForcesOutp
                        {"torques", torques},
                        {"force_margins", vectorJson(w.force_margins)},
                        {"torque_margins", torque_margins},
-                       {"sum_normal_force", w.sum_normal_force}});
+                       {"sum_normal_force", w.sum_normal_force},
+                       {"active_constraints", binding}});
       }
       o["per_wrench"] = per;
       Json active = Json::array();

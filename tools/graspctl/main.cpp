@@ -1,5 +1,6 @@
 // graspctl: the command-line client and planner front end of graspd.
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <string>
 
@@ -22,41 +23,11 @@ constexpr const char* kUsage =
     "                   --table a per-joint torque summary); see docs/graspctl-forces.md\n"
     "  help             show this text\n";
 
-int analyze(int argc, char** argv) {
-  graspd::graspctl::AnalyzeOutputOptions options;
-  std::string source;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << "usage: graspctl analyze [--no-wrenches] FILE|-\n";
-      return 0;
-    }
-    if (arg == "--no-wrenches") {
-      options.include_wrenches = false;
-    } else if (source.empty() && (arg == "-" || arg[0] != '-')) {
-      source = arg;
-    } else {
-      std::cerr << "graspctl analyze: unexpected argument \"" << arg
-                << "\"\nusage: graspctl analyze [--no-wrenches] FILE|-\n";
-      return 2;
-    }
-  }
-  if (source.empty()) {
-    std::cerr << "usage: graspctl analyze [--no-wrenches] FILE|-\n";
-    return 2;
-  }
-  if (source == "-") return graspd::graspctl::runAnalyze(std::cin, std::cout, std::cerr, options);
-  std::ifstream file(source);
-  if (!file) {
-    std::cerr << "graspctl analyze: " << source << ": cannot open file\n";
-    return 1;
-  }
-  return graspd::graspctl::runAnalyze(file, std::cout, std::cerr, options);
-}
+using Runner = std::function<int(std::istream&)>;
 
-int forces(int argc, char** argv) {
-  constexpr const char* usage = "usage: graspctl forces [--table] FILE|-\n";
-  auto format = graspd::graspctl::ForcesOutput::Json;
+// The shared shape of a subcommand: flags (each sets something), then one FILE or "-".
+int runCommand(const std::string& name, const std::string& usage, int argc, char** argv,
+               const std::function<bool(const std::string&)>& take_flag, const Runner& run) {
   std::string source;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -64,26 +35,53 @@ int forces(int argc, char** argv) {
       std::cout << usage;
       return 0;
     }
-    if (arg == "--table") {
-      format = graspd::graspctl::ForcesOutput::Table;
-    } else if (source.empty() && (arg == "-" || arg[0] != '-')) {
+    if (take_flag(arg)) continue;
+    if (source.empty() && (arg == "-" || arg[0] != '-')) {
       source = arg;
-    } else {
-      std::cerr << "graspctl forces: unexpected argument \"" << arg << "\"\n" << usage;
-      return 2;
+      continue;
     }
+    std::cerr << "graspctl " << name << ": unexpected argument \"" << arg << "\"\n" << usage;
+    return 2;
   }
   if (source.empty()) {
     std::cerr << usage;
     return 2;
   }
-  if (source == "-") return graspd::graspctl::runForces(std::cin, std::cout, std::cerr, format);
+  if (source == "-") return run(std::cin);
   std::ifstream file(source);
   if (!file) {
-    std::cerr << "graspctl forces: " << source << ": cannot open file\n";
+    std::cerr << "graspctl " << name << ": " << source << ": cannot open file\n";
     return 1;
   }
-  return graspd::graspctl::runForces(file, std::cout, std::cerr, format);
+  return run(file);
+}
+
+int analyze(int argc, char** argv) {
+  graspd::graspctl::AnalyzeOutputOptions options;
+  return runCommand(
+      "analyze", "usage: graspctl analyze [--no-wrenches] FILE|-\n", argc, argv,
+      [&](const std::string& flag) {
+        if (flag != "--no-wrenches") return false;
+        options.include_wrenches = false;
+        return true;
+      },
+      [&](std::istream& in) {
+        return graspd::graspctl::runAnalyze(in, std::cout, std::cerr, options);
+      });
+}
+
+int forces(int argc, char** argv) {
+  auto format = graspd::graspctl::ForcesOutput::Json;
+  return runCommand(
+      "forces", "usage: graspctl forces [--table] FILE|-\n", argc, argv,
+      [&](const std::string& flag) {
+        if (flag != "--table") return false;
+        format = graspd::graspctl::ForcesOutput::Table;
+        return true;
+      },
+      [&](std::istream& in) {
+        return graspd::graspctl::runForces(in, std::cout, std::cerr, format);
+      });
 }
 
 }  // namespace

@@ -82,4 +82,9 @@ class FingerKinematics {
   Eigen::Isometry3d frames_[kMaxRows];
 };
 
+// Gravity in the hand frame {H} for a hand whose orientation in the world is `hand_in_world`
+// (e.g. the wrist pose from the arm), world gravity `world_gravity` (m/s²).
+Vector3 gravityInHand(const Eigen::Quaterniond& hand_in_world,
+                      const Vector3& world_gravity = Vector3(0.0, 0.0, -9.81));
+
 }  // namespace graspd::planner

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "planner_core/finger_kinematics.hpp"
 #include "planner_core/wrench_types.hpp"
 
 namespace graspd::planner {
@@ -50,5 +51,10 @@ class FingertipMap {
   int nx_ = 0, ny_ = 0;
   std::vector<int> table_;  // ny_ × nx_, row-major
 };
+
+// The contact point in the hand frame {H}: the node under the centroid (x, y), carried by the
+// fingertip frame (the finger's last DH frame) at the finger's last update(). Real-time safe.
+Vector3 contactPointInHand(const FingerKinematics& finger, const FingertipMap& map, double x,
+                           double y) noexcept;
 
 }  // namespace graspd::planner

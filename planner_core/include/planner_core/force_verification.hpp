@@ -21,4 +21,8 @@ struct ForceVerification {
 
 ForceVerification verifyForces(const RobustForceProblem& problem, const RobustForceResult& result);
 
+// κ_i of eq. 7.15 per contact (‖δf_c,i,max‖ = κ_i Σ_k f_n,k), from a complete orthogonal
+// decomposition of G (the optimiser uses the SVD), so a wrong margin in either shows up.
+Eigen::VectorXd marginCoefficients(const RobustForceProblem& problem);
+
 }  // namespace graspd::planner

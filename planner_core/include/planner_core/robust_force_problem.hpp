@@ -36,6 +36,11 @@ struct RobustForceProblem {
 // Throws InvalidInput naming the field (contacts[i].jacobian, wrenches, friction, …).
 void validateRobustForceProblem(const RobustForceProblem& problem);
 
+// G = [G_1 … G_nc], G_i = [I; S(p_i − c)]: global-frame contact forces (3 per contact) → the
+// wrench on the object about the centre of mass (seed eq. 7.11 with the torque sign of
+// docs/conventions.md).
+Eigen::MatrixXd forceGraspMatrix(const RobustForceProblem& problem);
+
 // One constraint of the LP: which contact, which kind, which face or joint, and the wrench of
 // the set that is worst for it (the one that binds it).
 struct ForceConstraint {
