@@ -3,6 +3,8 @@
 
 #include <sstream>
 
+#include "support/command_runner.hpp"
+
 #include "forces_command.hpp"
 
 using graspd::graspctl::Json;
@@ -10,19 +12,12 @@ using graspd::graspctl::runForces;
 
 namespace {
 
-struct Run {
-  int code;
-  Json output;
-  std::string error;
-};
+using Run = graspd::testing::CommandRun;
 
 Run forces(const std::string& document) {
-  std::istringstream in(document);
-  std::ostringstream out, err;
-  const int code = runForces(in, out, err);
-  Run run{code, Json(), err.str()};
-  if (code == 0) run.output = Json::parse(out.str());
-  return run;
+  return graspd::testing::runOnDocument([](std::istream& in, std::ostream& out,
+                                           std::ostream& err) { return runForces(in, out, err); },
+                                        document);
 }
 
 std::string pinch(double torque_limit, const std::string& extra = "") {
