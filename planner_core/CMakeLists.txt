@@ -17,6 +17,7 @@ add_library(planner_core
   src/grasp_matrix.cpp
   src/grasp_properties.cpp
   src/hand_jacobian.cpp
+  src/object_shape.cpp
   src/primitive_wrenches.cpp
   src/q_distance.cpp
   src/q_distance_reference.cpp
