@@ -3,6 +3,7 @@
 // GLPK runs the identical Q-distance LPs as the baseline.
 #include <benchmark/benchmark.h>
 
+#include "planner_core/deviated_quality.hpp"
 #include "planner_core/force_closure.hpp"
 #include "planner_core/grasp_analysis.hpp"
 #include "planner_core/q_distance_reference.hpp"
@@ -86,8 +87,28 @@ void BM_FullAnalysis(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(analyzeGrasp(request).epsilon);
 }
 
+// D′ of seed §5.3 for the seed cylinder grasp, 5 contacts × 4 deviated points at 4 mm: the
+// nominal hull (SimplicialHull), its facet planes, and the dot-product loops.
+void BM_DeviatedQuality(benchmark::State& state) {
+  const auto cylinder = makeCylinder(0.0225, 0.13);
+  const auto contacts = seedCylinderContacts();
+  std::vector<std::vector<Contact>> deviated;
+  for (const Contact& c : contacts)
+    deviated.push_back(deviatedContacts(*cylinder, c.position, 0.004, 4));
+  const PrimitiveWrenches w = buildPrimitiveWrenches(contacts, seedOptions());
+  SimplicialHull hull;
+  double d = 0.0;
+  for (auto _ : state) {
+    hull.compute(w.wrenches);
+    d = deviatedQuality(w, facetPlanes(hull), deviated, seedOptions());
+    benchmark::DoNotOptimize(d);
+  }
+  state.counters["d_prime"] = d;
+}
+
 }  // namespace
 
+BENCHMARK(BM_DeviatedQuality)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Epsilon, seed_cylinder, seedWrenches())->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Epsilon, generic, genericWrenches())->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Epsilon_Qhull, seed_cylinder, seedWrenches())->Unit(benchmark::kMicrosecond);

@@ -3,6 +3,7 @@
 add_library(planner_core
   src/contact.cpp
   src/contact_stop.cpp
+  src/deviated_quality.cpp
   src/dense_simplex.cpp
   src/external_wrench_set.cpp
   src/finger_kinematics.cpp

@@ -58,6 +58,32 @@ int wrenchesPerContact(const WrenchSpaceOptions& options) {
 
 }  // namespace
 
+Matrix6X contactWrenches(const Contact& c, const WrenchSpaceOptions& options, double torque_scale) {
+  const Vector3 arm = c.position - options.center;
+  const double inv_rho = 1.0 / torque_scale;
+  auto wrench = [&](const Vector3& s, const Vector3& extra_torque) {
+    Vector6 w;
+    w << s, (arm.cross(s) + extra_torque) * inv_rho;
+    return w;
+  };
+  if (options.model == ContactModel::Frictionless) return wrench(c.normal, Vector3::Zero());
+  const FrictionCone cone(ContactFrame::fromNormal(c.normal), options.friction, options.cone_edges,
+                          options.normalization);
+  const bool soft = options.model == ContactModel::SoftFinger;
+  Matrix6X w(6, (soft ? 2 : 1) * cone.edgeCount());
+  int col = 0;
+  for (int j = 0; j < cone.edgeCount(); ++j) {
+    if (!soft) {
+      w.col(col++) = wrench(cone.edges().col(j), Vector3::Zero());
+      continue;
+    }
+    const Vector3 torsion = options.torsion * cone.edgeNormalForce() * c.normal;
+    w.col(col++) = wrench(cone.edges().col(j), torsion);
+    w.col(col++) = wrench(cone.edges().col(j), -torsion);
+  }
+  return w;
+}
+
 PrimitiveWrenches buildPrimitiveWrenches(const std::vector<Contact>& raw_contacts,
                                          const WrenchSpaceOptions& options) {
   const std::vector<Contact> contacts = validateContacts(raw_contacts);
@@ -74,37 +100,18 @@ PrimitiveWrenches buildPrimitiveWrenches(const std::vector<Contact>& raw_contact
   out.forces.resize(3, total);
   out.contact_of.resize(total);
   out.normal_force.resize(total);
-
-  const double inv_rho = 1.0 / out.torque_scale;
-  int col = 0;
-  auto push = [&](int contact, const Vector3& s, double fn, const Vector3& arm,
-                  const Vector3& extra_torque) {
-    out.forces.col(col) = s;
-    out.wrenches.col(col).head<3>() = s;
-    out.wrenches.col(col).tail<3>() = (arm.cross(s) + extra_torque) * inv_rho;
-    out.contact_of[col] = contact;
-    out.normal_force[col] = fn;
-    ++col;
-  };
-
+  const double fn = options.model == ContactModel::Frictionless ||
+                            options.normalization == EdgeNormalization::UnitNormal
+                        ? 1.0
+                        : 1.0 / std::sqrt(1.0 + options.friction * options.friction);
   for (int i = 0; i < out.contact_count; ++i) {
-    const Contact& c = contacts[i];
-    const Vector3 arm = c.position - options.center;
-    if (options.model == ContactModel::Frictionless) {
-      push(i, c.normal, 1.0, arm, Vector3::Zero());
-      continue;
-    }
-    const FrictionCone cone(ContactFrame::fromNormal(c.normal), options.friction,
-                            options.cone_edges, options.normalization);
-    const double fn = cone.edgeNormalForce();
-    for (int j = 0; j < cone.edgeCount(); ++j) {
-      if (options.model == ContactModel::HardFinger) {
-        push(i, cone.edges().col(j), fn, arm, Vector3::Zero());
-      } else {
-        const Vector3 torsion = options.torsion * fn * c.normal;
-        push(i, cone.edges().col(j), fn, arm, torsion);
-        push(i, cone.edges().col(j), fn, arm, -torsion);
-      }
+    const Matrix6X w = contactWrenches(contacts[i], options, out.torque_scale);
+    for (int j = 0; j < per_contact; ++j) {
+      const int col = per_contact * i + j;
+      out.wrenches.col(col) = w.col(j);
+      out.forces.col(col) = w.col(j).head<3>();
+      out.contact_of[col] = i;
+      out.normal_force[col] = fn;
     }
   }
   return out;

@@ -59,6 +59,11 @@ void validateWrenchSpaceOptions(const std::vector<Contact>& contacts,
 PrimitiveWrenches buildPrimitiveWrenches(const std::vector<Contact>& contacts,
                                          const WrenchSpaceOptions& options);
 
+// The primitive wrenches of one contact (columns in the order buildPrimitiveWrenches uses), with
+// torque scale ρ and the options' centre; `contact.normal` unit, options valid.
+Matrix6X contactWrenches(const Contact& contact, const WrenchSpaceOptions& options,
+                         double torque_scale);
+
 // Chain rule from a gradient with respect to the wrenches, dW (6 × N, column j = ∂d/∂w_j), to
 // the gradient with respect to the contact positions with normals, ρ and c held fixed:
 //   ∂d/∂p_i = Σ_{j of contact i} s_j × (∂d/∂τ_j) / ρ,
