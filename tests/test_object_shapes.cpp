@@ -98,15 +98,15 @@ TEST_CASE(
       }
     }
     std::vector<bool> seen(g.points.cols(), false);
-    std::queue<int> todo;
-    todo.push(0);
+    std::queue<int> frontier;
+    frontier.push(0);
     seen[0] = true;
     int reached = 1;
-    while (!todo.empty()) {
-      const int k = todo.front();
-      todo.pop();
+    while (!frontier.empty()) {
+      const int k = frontier.front();
+      frontier.pop();
       for (const int n : g.neighbours[k])
-        if (!seen[n]) seen[n] = true, ++reached, todo.push(n);
+        if (!seen[n]) seen[n] = true, ++reached, frontier.push(n);
     }
     REQUIRE(reached == g.points.cols());
   }
