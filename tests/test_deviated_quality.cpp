@@ -41,6 +41,17 @@ std::vector<std::vector<Contact>> deviate(const Case& c, double radius, int coun
   return out;
 }
 
+// One deviated point per contact, picked at random: a grasp the fingers may land in; its
+// primitive wrenches in the nominal grasp's wrench space (same torque scale).
+Matrix6X landedWrenches(const Case& c, const std::vector<std::vector<Contact>>& deviated,
+                        std::mt19937& rng) {
+  std::vector<Contact> landed;
+  for (const auto& points : deviated) landed.push_back(points[rng() % points.size()]);
+  WrenchSpaceOptions same = c.options;
+  same.torque_scale = c.wrenches.torque_scale;
+  return buildPrimitiveWrenches(landed, same).wrenches;
+}
+
 }  // namespace
 
 TEST_CASE("deviation radius of a finger and deviated points by hand") {
@@ -104,11 +115,7 @@ TEST_CASE("D' bounds the quality of every grasp made of deviated points") {
     REQUIRE(d <= d_seed + 1e-12);  // every wrench in its zone is the stricter rule
     if (d <= 1e-6) continue;
     for (int combo = 0; combo < 25; ++combo) {
-      std::vector<Contact> landed;
-      for (const auto& points : dev) landed.push_back(points[rng() % points.size()]);
-      WrenchSpaceOptions same = c.options;
-      same.torque_scale = c.wrenches.torque_scale;
-      const double eps = ferrariCannyEpsilon(buildPrimitiveWrenches(landed, same).wrenches);
+      const double eps = ferrariCannyEpsilon(landedWrenches(c, dev, rng));
       REQUIRE(eps >= d - 1e-9);
       ++checked;
     }
@@ -128,13 +135,8 @@ TEST_CASE(
     const double d_seed =
         deviatedQuality(c.wrenches, facets, dev, c.options, ZoneRule::SeedAtLeastOne);
     for (int combo = 0; combo < 25 && d_seed > 1e-6; ++combo) {
-      std::vector<Contact> landed;
-      for (const auto& points : dev) landed.push_back(points[rng() % points.size()]);
-      WrenchSpaceOptions same = c.options;
-      same.torque_scale = c.wrenches.torque_scale;
       counterexample =
-          counterexample ||
-          ferrariCannyEpsilon(buildPrimitiveWrenches(landed, same).wrenches) < d_seed - 1e-9;
+          counterexample || ferrariCannyEpsilon(landedWrenches(c, dev, rng)) < d_seed - 1e-9;
     }
   }
   REQUIRE(counterexample);
@@ -163,11 +165,7 @@ TEST_CASE("the task check passes for a small task set and fails for one beyond t
   const TaskRobustness r = taskRobustness(c.wrenches, facets, dev, c.options, task);
   REQUIRE(r.holds);
   for (int combo = 0; combo < 20; ++combo) {
-    std::vector<Contact> landed;
-    for (const auto& points : dev) landed.push_back(points[rng() % points.size()]);
-    WrenchSpaceOptions same = c.options;
-    same.torque_scale = c.wrenches.torque_scale;
-    const WrenchHull hull = computeWrenchHull(buildPrimitiveWrenches(landed, same).wrenches);
+    const WrenchHull hull = computeWrenchHull(landedWrenches(c, dev, rng));
     for (int f = 0; f < hull.facetCount(); ++f) {
       REQUIRE((hull.normals.col(f).transpose() * task).maxCoeff() + hull.offsets[f] <= 1e-9);
     }
