@@ -1,7 +1,7 @@
 # Google Benchmark programs. Build Release in a folder of its own for meaningful numbers
 # (docs/benchmarks.md has the commands and the results):
-#   cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DGRASPD_BUILD_TESTS=OFF
-#   cmake --build build/bench -j2 && build/bench/bench/bench_analysis --benchmark_repetitions=7
+#   cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DGRASPD_BUILD_TESTS=OFF
+#   cmake --build build-bench -j2 && build-bench/bench/bench_analysis --benchmark_repetitions=7
 find_package(benchmark REQUIRED)
 
 add_executable(bench_analysis bench_analysis.cpp seed_grasps.cpp)

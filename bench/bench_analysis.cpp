@@ -6,6 +6,7 @@
 #include "planner_core/deviated_quality.hpp"
 #include "planner_core/force_closure.hpp"
 #include "planner_core/grasp_analysis.hpp"
+#include "planner_core/independent_contact_regions.hpp"
 #include "planner_core/q_distance_reference.hpp"
 #include "planner_core/wrench_hull.hpp"
 #include "seed_grasps.hpp"
@@ -106,8 +107,31 @@ void BM_DeviatedQuality(benchmark::State& state) {
   state.counters["d_prime"] = d;
 }
 
+// ICRs of all five fingers of the seed cylinder grasp on a 10 000-node cylinder (125 × 80),
+// Q_r = 0.5 Q_s: the starting hull (qhull, for its exact facets) and the region growing.
+void BM_IndependentContactRegions(benchmark::State& state) {
+  const auto cylinder = makeCylinder(0.0225, 0.13);
+  const SurfaceGraph graph = discretizeSurface(*cylinder, 125, 80);
+  std::vector<int> nodes;
+  for (const Contact& c : seedCylinderContacts()) {
+    Eigen::Index best;
+    (graph.points.colwise() - c.position).colwise().squaredNorm().minCoeff(&best);
+    nodes.push_back(static_cast<int>(best));
+  }
+  IcrResult r;
+  for (auto _ : state) {
+    r = independentContactRegions(graph, nodes, seedOptions(), 0.5);
+    benchmark::DoNotOptimize(r.regions.data());
+  }
+  std::size_t total = 0;
+  for (const auto& region : r.regions) total += region.size();
+  state.counters["region_nodes"] = static_cast<double>(total);
+  state.counters["surface_nodes"] = static_cast<double>(graph.points.cols());
+}
+
 }  // namespace
 
+BENCHMARK(BM_IndependentContactRegions)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeviatedQuality)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Epsilon, seed_cylinder, seedWrenches())->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Epsilon, generic, genericWrenches())->Unit(benchmark::kMicrosecond);

@@ -18,6 +18,7 @@ add_library(planner_core
   src/grasp_matrix.cpp
   src/grasp_properties.cpp
   src/hand_jacobian.cpp
+  src/independent_contact_regions.cpp
   src/object_shape.cpp
   src/primitive_wrenches.cpp
   src/q_distance.cpp
