@@ -142,8 +142,8 @@ TEST_CASE("margins of a symmetric pinch by hand") {
       REQUIRE(w.torque_margins[i][k] ==
               Approx(std::sqrt(1.25) * 0.001 * fn + 0.05 * w.force_margins[i]));
     }
-    // The two antipodal fingers are mirror images: equal margins.
   }
+  // The two antipodal fingers are mirror images: equal margins.
   REQUIRE(w.force_margins[0] == Approx(w.force_margins[1]));
   // Holding 0.981 N along z by friction μ′ with the normal raised by the margins: Σ f_n is at
   // least 0.981 / μ′.

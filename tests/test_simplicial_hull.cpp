@@ -39,7 +39,7 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("neighbour links pair facets that share a ridge") {
+TEST_CASE("the hull is closed: every ridge of a facet is shared by another facet") {
   std::mt19937 rng(5);
   const auto contacts = graspd::testing::randomEllipsoidContacts(rng, 5, Vector3(0.03, 0.04, 0.06));
   WrenchSpaceOptions options;

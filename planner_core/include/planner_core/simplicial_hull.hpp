@@ -44,7 +44,6 @@ class SimplicialHull {
   // Facets of the final hull (dead facets of intermediate hulls are skipped).
   std::vector<const Facet*> facets() const;
   int facetCount() const;
-  int totalCreated() const { return static_cast<int>(facets_.size()); }
   // max over facets of offset: < 0 iff the origin is strictly inside (then −ε); +inf without
   // a hull. Its positive values are not the exact hull's (see above).
   double largestOffset() const;
