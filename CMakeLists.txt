@@ -27,11 +27,19 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Qhull REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
 find_library(GLPK_LIBRARY NAMES glpk REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 add_library(glpk::glpk UNKNOWN IMPORTED)
 set_target_properties(glpk::glpk PROPERTIES IMPORTED_LOCATION "${GLPK_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${GLPK_INCLUDE_DIR}")
+# NLopt's C API (its CMake packages for the C and C++ libraries share one name, so look it up
+# directly rather than let find_package pick either).
+find_library(NLOPT_LIBRARY NAMES nlopt REQUIRED)
+find_path(NLOPT_INCLUDE_DIR nlopt.h REQUIRED)
+add_library(nlopt::nlopt UNKNOWN IMPORTED)
+set_target_properties(nlopt::nlopt PROPERTIES IMPORTED_LOCATION "${NLOPT_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${NLOPT_INCLUDE_DIR}")
 
 add_subdirectory(planner_core)
 add_subdirectory(daemon)

@@ -13,3 +13,7 @@ target_link_libraries(bench_forces PRIVATE planner_core benchmark::benchmark)
 add_executable(bench_online bench_online.cpp)
 target_link_libraries(bench_online PRIVATE planner_core graspd_config benchmark::benchmark)
 target_compile_definitions(bench_online PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_planner bench_planner.cpp)
+target_link_libraries(bench_planner PRIVATE planner_core graspctl_commands benchmark::benchmark)
+target_compile_definitions(bench_planner PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,14 +16,14 @@ namespace {
 
 const graspd::config::HandConfig& hand() {
   static const auto h =
-      graspd::config::loadHandConfig(GRASPD_SOURCE_DIR "/config/hands/dlr_hit2.json");
+      graspd::config::loadHandConfig(GRASPD_SOURCE_DIR "/config/hands/dlr_hit2.yaml");
   return h;
 }
 
 void BM_FlexibleJointLaw15(benchmark::State& state) {
   std::vector<FingerKinematics> fingers;
   std::vector<Eigen::VectorXd> stiffness;
-  for (const FingerModel& m : hand().fingers) {
+  for (const FingerModel& m : hand().model.fingers) {
     fingers.emplace_back(m);
     stiffness.push_back(Eigen::Vector3d(hand().joints[0].stiffness, hand().joints[1].stiffness,
                                         hand().joints[2].stiffness));
@@ -44,7 +44,7 @@ void BM_TactilePipeline5(benchmark::State& state) {
   const FingertipMap map(graspd::config::loadFingertipCloud(
       GRASPD_SOURCE_DIR "/config/hands/dlr_hit2_fingertip.json"));
   std::vector<FingerKinematics> fingers;
-  for (const FingerModel& m : hand().fingers) fingers.emplace_back(m);
+  for (const FingerModel& m : hand().model.fingers) fingers.emplace_back(m);
   double q[3] = {0.1, 0.5, 0.4};
   for (auto& f : fingers) f.update(q);
   ContactDetector detectors[5];

@@ -1,6 +1,7 @@
 # planner_core: the mathematics of graspd (models, grasp analysis, Q-distance, LPs).
 # A plain library: no threads, no I/O, no DDS, no drivers.
 add_library(planner_core
+  src/closing_posture.cpp
   src/contact.cpp
   src/contact_stop.cpp
   src/deviated_quality.cpp
@@ -17,9 +18,14 @@ add_library(planner_core
   src/grasp_analysis.cpp
   src/grasp_matrix.cpp
   src/grasp_properties.cpp
+  src/grasp_robustness.cpp
   src/hand_jacobian.cpp
+  src/hand_model.cpp
+  src/hand_posture.cpp
   src/independent_contact_regions.cpp
   src/object_shape.cpp
+  src/posture_problem.cpp
+  src/posture_optimizer.cpp
   src/primitive_wrenches.cpp
   src/q_distance.cpp
   src/q_distance_reference.cpp
@@ -27,10 +33,12 @@ add_library(planner_core
   src/quality_measures.cpp
   src/robust_force_problem.cpp
   src/simplicial_hull.cpp
+  src/surface_contact_wrenches.cpp
   src/tactile_centroid.cpp
+  src/task_wrench_set.cpp
   src/wrench_hull.cpp
 )
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_core
   PUBLIC Eigen3::Eigen
-  PRIVATE Qhull::qhull_r glpk::glpk)
+  PRIVATE Qhull::qhull_r glpk::glpk nlopt::nlopt)

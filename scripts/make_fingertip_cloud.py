@@ -3,7 +3,7 @@
 
 The real cloud (a scan of the fingertip) is not public. This one models the distal pad as a
 cylinder of radius 8 mm about the distal link axis (the z axis of the fingertip frame, the last
-DH frame of config/hands/dlr_hit2.json, origin at the end of the link) over the last 16 mm of
+DH frame of config/hands/dlr_hit2.yaml, origin at the end of the link) over the last 16 mm of
 the link, half-way round on the closing side (the side the fingertip moves towards under
 positive flexion: +x of the fingertip frame, see below), with nodes every 0.5 mm of arc and of
 length. The Tekscan 4 x 4 active region (3.8 mm pitch) is wrapped on it: column i at arc

@@ -11,9 +11,10 @@ packages=(
   libeigen3-dev        # Eigen 3.4: every matrix and vector in planner_core
   libqhull-dev         # qhull (reentrant qhull_r): 6-D convex hulls of wrench sets (ε, volume, facets)
   libglpk-dev          # GLPK: the general LP backend and the test oracle of the dense simplex
-  nlohmann-json3-dev   # JSON documents of graspctl (requests in, analyses out)
+  nlohmann-json3-dev   # JSON documents of graspctl (requests in, analyses and plans out)
   libspdlog-dev        # logging in the daemon and tools (product dependency)
-  libnlopt-cxx-dev     # NLopt SLSQP: the offline posture optimiser (product dependency)
+  libnlopt-dev         # NLopt SLSQP (C API): the offline posture optimiser, like the thesis's fmincon
+  libyaml-cpp-dev      # yaml-cpp: hand models, scenarios and plan requests written in YAML
   catch2               # Catch2 v2: unit and integration tests, registered with CTest
   libbenchmark-dev     # Google Benchmark: bench/ (performance targets are measured there)
 )

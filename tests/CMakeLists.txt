@@ -24,7 +24,7 @@ graspd_test(test_quality_measures test_quality_measures.cpp)
 graspd_test(test_object_shapes test_object_shapes.cpp test_deviated_quality.cpp
             test_independent_contact_regions.cpp)
 graspd_test(test_force_optimizer test_force_optimizer.cpp)
-graspd_test(test_graspctl test_graspctl_analyze.cpp test_graspctl_forces.cpp)
+graspd_test(test_graspctl test_graspctl_analyze.cpp test_graspctl_forces.cpp test_graspctl_plan.cpp)
 target_link_libraries(test_graspctl PRIVATE graspctl_commands)
 
 # The real binary, end to end: the demo grasp analyses, a bad document fails with a clear line.
@@ -43,6 +43,21 @@ graspd_test(test_online_control test_finger_kinematics.cpp test_online_control.c
 target_link_libraries(test_online_control PRIVATE graspd_config)
 target_compile_definitions(test_online_control PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(test_graspctl PRIVATE graspd_config)
+target_compile_definitions(test_graspctl PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_test(NAME "graspctl: plan the seed cylinder task"
+         COMMAND graspctl plan ${PROJECT_SOURCE_DIR}/config/scenarios/seed_cylinder_task.yaml)
+set_tests_properties("graspctl: plan the seed cylinder task" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "\"feasible\": true")
+add_test(NAME "graspctl: plan rejects a negative radius with a named field"
+         COMMAND sh -c "sed -e 's/radius: 0.0225/radius: -1/' -e 's#[.][.]/hands/#${PROJECT_SOURCE_DIR}/config/hands/#' ${PROJECT_SOURCE_DIR}/config/scenarios/seed_cylinder.yaml > plan_bad_radius.yaml && $<TARGET_FILE:graspctl> plan plan_bad_radius.yaml; test $? -eq 1")
+set_tests_properties("graspctl: plan rejects a negative radius with a named field" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "graspctl plan: object.dimensions.radius")
+
+# The offline planner: hand models, derivatives, the two-stage optimisation, robustness.
+graspd_test(test_planner test_hand_model.cpp test_hand_posture.cpp test_posture_optimizer.cpp)
+target_link_libraries(test_planner PRIVATE graspd_config)
+target_compile_definitions(test_planner PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME "graspctl: forces for the seed posture of Fig. 7.6"
          COMMAND graspctl forces ${PROJECT_SOURCE_DIR}/config/forces/seed_posture_fig7_6.json)

@@ -13,8 +13,8 @@ using namespace graspd::planner;
 
 namespace {
 FingerModel dlrFingerAtOrigin() {
-  FingerModel m =
-      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.json")).fingers[1];
+  FingerModel m = graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.yaml"))
+                      .model.fingers[1];
   m.base = Eigen::Isometry3d::Identity();
   return m;
 }
@@ -29,16 +29,16 @@ Vector3 planarTip(double q0, double q1, double q2) {
 
 TEST_CASE("the DLR/HIT II configuration loads with the seed's five fingers and limits") {
   const auto hand =
-      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.json"));
-  REQUIRE(hand.fingers.size() == 5);
-  REQUIRE(hand.finger_names[0] == "thumb");
+      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.yaml"));
+  REQUIRE(hand.model.fingers.size() == 5);
+  REQUIRE(hand.model.finger_names[0] == "thumb");
   REQUIRE(hand.joints.size() == 3);
   REQUIRE(hand.joints[0].lower == Approx(-15.0 * M_PI / 180));
   REQUIRE(hand.joints[1].upper == Approx(85.0 * M_PI / 180));
   REQUIRE(hand.joints[2].lower == Approx(5.0 * M_PI / 180));
   // Middle finger base (appendix A, T_CR): finger x along hand z, 11.9 cm up.
-  REQUIRE((hand.fingers[2].base.linear().col(0) - Vector3::UnitZ()).norm() < 1e-12);
-  REQUIRE(hand.fingers[2].base.translation().z() == Approx(0.119043545));
+  REQUIRE((hand.model.fingers[2].base.linear().col(0) - Vector3::UnitZ()).norm() < 1e-12);
+  REQUIRE(hand.model.fingers[2].base.translation().z() == Approx(0.119043545));
 }
 
 TEST_CASE("forward kinematics matches the hand-computed planar finger") {
@@ -52,8 +52,8 @@ TEST_CASE("forward kinematics matches the hand-computed planar finger") {
 
 TEST_CASE("tip Jacobian in actuated coordinates (coupling included) matches finite differences") {
   FingerKinematics finger(
-      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.json"))
-          .fingers[0]);
+      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.yaml"))
+          .model.fingers[0]);
   const Eigen::Vector3d q(0.12, 0.6, 0.4);
   finger.update(q.data());
   Eigen::Matrix3Xd j(3, 3);
@@ -102,7 +102,7 @@ TEST_CASE("bad hand files name the field") {
   REQUIRE_THROWS_WITH(graspd::config::loadHandConfig("/nonexistent/hand.json"),
                       Catch::Contains("cannot open"));
   REQUIRE_THROWS_WITH(
-      graspd::config::loadFingertipCloud(graspd::testing::configPath("hands/dlr_hit2.json")),
+      graspd::config::loadFingertipCloud(graspd::testing::configPath("hands/dlr_hit2.yaml")),
       Catch::Contains("nodes: is required"));
 }
 

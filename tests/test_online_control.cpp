@@ -19,10 +19,10 @@ using graspd::testing::configPath;
 namespace {
 
 FlexibleJointLaw dlrLaw(bool at_origin) {
-  const auto hand = graspd::config::loadHandConfig(configPath("hands/dlr_hit2.json"));
+  const auto hand = graspd::config::loadHandConfig(configPath("hands/dlr_hit2.yaml"));
   std::vector<FingerKinematics> fingers;
   std::vector<Eigen::VectorXd> stiffness;
-  for (FingerModel model : hand.fingers) {
+  for (FingerModel model : hand.model.fingers) {
     if (at_origin) model.base = Eigen::Isometry3d::Identity();
     fingers.emplace_back(model);
     Eigen::VectorXd k(3);
@@ -150,10 +150,10 @@ TEST_CASE(
 }
 
 TEST_CASE("tactile contact point in the hand frame through forward kinematics") {
-  const auto hand = graspd::config::loadHandConfig(configPath("hands/dlr_hit2.json"));
+  const auto hand = graspd::config::loadHandConfig(configPath("hands/dlr_hit2.yaml"));
   const FingertipMap map(
       graspd::config::loadFingertipCloud(configPath("hands/dlr_hit2_fingertip.json")));
-  FingerKinematics finger(hand.fingers[1]);
+  FingerKinematics finger(hand.model.fingers[1]);
   const double q[3] = {0.1, 0.6, 0.4};
   finger.update(q);
   // The centre of the array (sensel 1.5, 1.5) lies on the pad's centre line, 7.7 mm behind the

@@ -86,10 +86,10 @@ struct SeedGrasp {
 
 SeedGrasp seedGrasp() {
   const auto hand =
-      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.json"));
+      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.yaml"));
   SeedGrasp g;
   for (int f = 0; f < 5; ++f) {
-    FingerKinematics k(hand.fingers[f]);
+    FingerKinematics k(hand.model.fingers[f]);
     double q[3];
     for (int j = 0; j < 3; ++j) q[j] = kPostureDeg[f][j] * std::numbers::pi / 180.0;
     k.update(q);
@@ -106,7 +106,7 @@ SeedGrasp seedGrasp() {
 RobustForceProblem seedForces(const SeedGrasp& g, double contact_uncertainty,
                               double com_half_width) {
   const auto hand =
-      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.json"));
+      graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.yaml"));
   RobustForceProblem p;
   const Vector3 axis = g.cylinder.axis;
   for (int f = 0; f < 5; ++f) {

@@ -2,9 +2,9 @@
 #include "config/hand_config.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 
+#include "config/document_file.hpp"
 #include "config/json_fields.hpp"
 #include "planner_core/invalid_input.hpp"
 
@@ -13,16 +13,6 @@ namespace graspd::config {
 using planner::InvalidInput;
 
 namespace {
-
-Json readFile(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InvalidInput(path, "cannot open file");
-  try {
-    return Json::parse(file);
-  } catch (const Json::exception& e) {
-    throw InvalidInput(path, std::string("not valid JSON (") + e.what() + ")");
-  }
-}
 
 const Json& field(const Json& object, const char* key, const std::string& path) {
   if (!object.contains(key)) throw InvalidInput(fieldPath(path, key), "is required");
@@ -52,13 +42,66 @@ Eigen::Isometry3d readTransform(const Json& value, const std::string& path) {
   return t;
 }
 
+double readClearance(const Json& entry, const std::string& p) {
+  const double c = readNumber(field(entry, "clearance", p), p + ".clearance");
+  if (!(c >= 0.0)) throw InvalidInput(p + ".clearance", "must be ≥ 0 (m)");
+  return c;
+}
+
+std::vector<planner::LinkSamplePoint> readLinkPoints(const Json& value,
+                                                     const planner::FingerModel& chain) {
+  const Json& points = requireArray(value, "link_points");
+  std::vector<planner::LinkSamplePoint> out;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::string p = "link_points[" + std::to_string(k) + "]";
+    const Json& e = requireObject(points[k], p);
+    rejectUnknownKeys(e, p, {"row", "point", "clearance"});
+    planner::LinkSamplePoint lp;
+    lp.row = readInteger(field(e, "row", p), p + ".row");
+    if (lp.row < 0 || lp.row >= static_cast<int>(chain.rows.size()))
+      throw InvalidInput(p + ".row", "must index a DH row");
+    lp.local = readVector3(field(e, "point", p), p + ".point");
+    lp.clearance = readClearance(e, p);
+    out.push_back(lp);
+  }
+  return out;
+}
+
+std::vector<planner::PalmSamplePoint> readPalmPoints(const Json& value) {
+  const Json& points = requireArray(value, "palm_points");
+  std::vector<planner::PalmSamplePoint> out;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::string p = "palm_points[" + std::to_string(k) + "]";
+    const Json& e = requireObject(points[k], p);
+    rejectUnknownKeys(e, p, {"position", "clearance"});
+    out.push_back({readVector3(field(e, "position", p), p + ".position"), readClearance(e, p)});
+  }
+  return out;
+}
+
+// Needs the finger names, so it runs after the fingers are read.
+void readAbduction(const Json& value, planner::HandModel& hand) {
+  const Json& a = requireObject(value, "abduction");
+  rejectUnknownKeys(a, "abduction", {"joint", "order"});
+  hand.abduction_joint = readInteger(field(a, "joint", "abduction"), "abduction.joint");
+  const Json& order = requireArray(field(a, "order", "abduction"), "abduction.order");
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::string p = "abduction.order[" + std::to_string(k) + "]";
+    const std::string name = readString(order[k], p);
+    const int f = hand.fingerIndex(name);
+    if (f < 0) throw InvalidInput(p, "\"" + name + "\" is not one of the hand's fingers");
+    hand.abduction_order.push_back(f);
+  }
+}
+
 }  // namespace
 
 HandConfig loadHandConfig(const std::string& path) {
-  const Json doc = readFile(path);
+  const Json doc = readDocumentFile(path);
   requireObject(doc, path);
   rejectUnknownKeys(doc, "",
-                    {"description", "units", "dh_rows", "joints", "link_masses", "tip", "fingers"});
+                    {"description", "units", "dh_rows", "joints", "link_masses", "tip",
+                     "link_points", "palm_points", "abduction", "fingers"});
   planner::FingerModel chain;
   const Json& rows = requireArray(field(doc, "dh_rows", ""), "dh_rows");
   int actuated = 0;
@@ -119,22 +162,38 @@ HandConfig loadHandConfig(const std::string& path) {
     }
   }
   if (doc.contains("tip")) chain.tip = readVector3(doc["tip"], "tip");
+  Eigen::VectorXd lower(actuated), upper(actuated);
+  for (int k = 0; k < actuated; ++k) {
+    lower[k] = hand.joints[k].lower;
+    upper[k] = hand.joints[k].upper;
+  }
+  const std::vector<planner::LinkSamplePoint> link_points =
+      doc.contains("link_points") ? readLinkPoints(doc["link_points"], chain)
+                                  : std::vector<planner::LinkSamplePoint>{};
   const Json& fingers = requireArray(field(doc, "fingers", ""), "fingers");
   if (fingers.empty()) throw InvalidInput("fingers", "needs at least one finger");
   for (std::size_t f = 0; f < fingers.size(); ++f) {
     const std::string p = "fingers[" + std::to_string(f) + "]";
     const Json& entry = requireObject(fingers[f], p);
     rejectUnknownKeys(entry, p, {"name", "base"});
-    hand.finger_names.push_back(readString(field(entry, "name", p), p + ".name"));
+    const std::string name = readString(field(entry, "name", p), p + ".name");
+    if (hand.model.fingerIndex(name) >= 0) throw InvalidInput(p + ".name", "is used twice");
+    hand.model.finger_names.push_back(name);
     planner::FingerModel model = chain;
     model.base = readTransform(field(entry, "base", p), p + ".base");
-    hand.fingers.push_back(model);
+    hand.model.fingers.push_back(model);
+    hand.model.lower.push_back(lower);
+    hand.model.upper.push_back(upper);
+    hand.model.link_points.push_back(link_points);
   }
+  if (doc.contains("palm_points")) hand.model.palm_points = readPalmPoints(doc["palm_points"]);
+  if (doc.contains("abduction")) readAbduction(doc["abduction"], hand.model);
+  planner::validateHandModel(hand.model);
   return hand;
 }
 
 planner::FingertipCloud loadFingertipCloud(const std::string& path) {
-  const Json doc = readFile(path);
+  const Json doc = readDocumentFile(path);
   requireObject(doc, path);
   planner::FingertipCloud cloud;
   const Json& nodes = requireArray(field(doc, "nodes", ""), "nodes");

@@ -1,6 +1,7 @@
-// HandConfig: a hand model read from a JSON configuration file (config/hands/*.json): the
-// fingers as modified-DH chains with their base transforms, joint limits, stiffness, torque
-// limits and link masses; and the fingertip point cloud with its tactile corner sensels.
+// HandConfig: a hand model read from a YAML or JSON configuration file (config/hands/*.yaml):
+// the fingers as modified-DH chains with their base transforms, joint limits, stiffness, torque
+// limits, link masses, the link and palm sample points and the abduction ordering the planner
+// keeps; and the fingertip point cloud with its tactile corner sensels (JSON).
 //
 // Units in the files: m, rad (keys ending in _deg are degrees, converted here), kg, N·m/rad,
 // N·m. Every error is an InvalidInput naming the file's field; nothing is half-loaded.
@@ -11,6 +12,7 @@
 
 #include "planner_core/finger_kinematics.hpp"
 #include "planner_core/fingertip_mapping.hpp"
+#include "planner_core/hand_model.hpp"
 
 namespace graspd::config {
 
@@ -23,9 +25,8 @@ struct JointConfig {
 };
 
 struct HandConfig {
-  std::vector<std::string> finger_names;
-  std::vector<planner::FingerModel> fingers;  // same chain, each with its base transform
-  std::vector<JointConfig> joints;            // per actuated joint of one finger
+  planner::HandModel model;         // fingers (same chain, each with its base), limits, points
+  std::vector<JointConfig> joints;  // per actuated joint of one finger
 };
 
 HandConfig loadHandConfig(const std::string& path);

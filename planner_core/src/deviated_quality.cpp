@@ -47,8 +47,10 @@ std::vector<FacetPlane> facetPlanes(const WrenchHull& hull) {
 }
 
 std::vector<FacetPlane> facetPlanes(const SimplicialHull& hull) {
+  const auto facets = hull.facets();
   std::vector<FacetPlane> out;
-  for (const SimplicialHull::Facet* f : hull.facets()) {
+  out.reserve(facets.size());
+  for (const SimplicialHull::Facet* f : facets) {
     FacetPlane p;
     p.normal = f->normal;
     p.distance = -f->offset;
@@ -58,15 +60,17 @@ std::vector<FacetPlane> facetPlanes(const SimplicialHull& hull) {
   return out;
 }
 
-double deviatedQuality(const PrimitiveWrenches& nominal, const std::vector<FacetPlane>& facets,
-                       const std::vector<std::vector<Contact>>& deviated,
-                       const WrenchSpaceOptions& options, ZoneRule rule) {
+Eigen::MatrixXd deviatedQualityTerms(const PrimitiveWrenches& nominal,
+                                     const std::vector<FacetPlane>& facets,
+                                     const std::vector<std::vector<Contact>>& deviated,
+                                     const WrenchSpaceOptions& options, ZoneRule rule) {
   const auto involving = facetsOfWrench(facets, nominal.size());
   const int per = nominal.size() / nominal.contact_count;
-  double quality = kInf;
+  const int points = deviated.empty() ? 0 : static_cast<int>(deviated[0].size());
+  Eigen::MatrixXd terms = Eigen::MatrixXd::Constant(nominal.contact_count, points, kInf);
   for (int i = 0; i < nominal.contact_count; ++i) {
     const Matrix6X w = deviatedWrenches(deviated[i], nominal, options);
-    for (std::size_t s = 0; s < deviated[i].size(); ++s) {
+    for (int s = 0; s < points; ++s) {
       // Reach of each edge j: how far the facets through w_ij may be pushed with w_sj beyond them.
       double combined = rule == ZoneRule::EveryWrench ? kInf : -kInf;
       for (int j = 0; j < per; ++j) {
@@ -77,10 +81,46 @@ double deviatedQuality(const PrimitiveWrenches& nominal, const std::vector<Facet
         combined =
             rule == ZoneRule::EveryWrench ? std::min(combined, reach) : std::max(combined, reach);
       }
-      quality = std::min(quality, combined);
+      terms(i, s) = combined;
     }
   }
-  return quality;
+  return terms;
+}
+
+double deviatedQuality(const PrimitiveWrenches& nominal, const std::vector<FacetPlane>& facets,
+                       const std::vector<std::vector<Contact>>& deviated,
+                       const WrenchSpaceOptions& options, ZoneRule rule) {
+  const Eigen::MatrixXd terms = deviatedQualityTerms(nominal, facets, deviated, options, rule);
+  return terms.size() ? terms.minCoeff() : kInf;
+}
+
+Eigen::MatrixXd taskMarginTerms(const PrimitiveWrenches& nominal,
+                                const std::vector<FacetPlane>& facets,
+                                const std::vector<std::vector<Contact>>& deviated,
+                                const WrenchSpaceOptions& options, const Matrix6X& task_wrenches,
+                                ZoneRule rule) {
+  const auto involving = facetsOfWrench(facets, nominal.size());
+  const int per = nominal.size() / nominal.contact_count;
+  const int points = deviated.empty() ? 0 : static_cast<int>(deviated[0].size());
+  // D_k: how far facet k must stay from the origin to keep every task wrench inside.
+  Eigen::VectorXd required(facets.size());
+  for (std::size_t k = 0; k < facets.size(); ++k)
+    required[k] = (facets[k].normal.transpose() * task_wrenches).maxCoeff();
+  Eigen::MatrixXd terms = Eigen::MatrixXd::Constant(nominal.contact_count, points, kInf);
+  for (int i = 0; i < nominal.contact_count; ++i) {
+    const Matrix6X w = deviatedWrenches(deviated[i], nominal, options);
+    for (int j = 0; j < per; ++j) {
+      for (const int k : involving[per * i + j]) {
+        const Eigen::RowVectorXd reach = facets[k].normal.transpose() * w;  // n_k·w_sj' ∀ s, j'
+        for (int s = 0; s < points; ++s) {
+          const double r = rule == ZoneRule::EveryWrench ? reach[per * s + j]
+                                                         : reach.segment(per * s, per).maxCoeff();
+          terms(i, s) = std::min(terms(i, s), r - required[k]);
+        }
+      }
+    }
+  }
+  return terms;
 }
 
 TaskRobustness taskRobustness(const PrimitiveWrenches& nominal,
@@ -88,28 +128,15 @@ TaskRobustness taskRobustness(const PrimitiveWrenches& nominal,
                               const std::vector<std::vector<Contact>>& deviated,
                               const WrenchSpaceOptions& options, const Matrix6X& task_wrenches,
                               ZoneRule rule) {
-  const auto involving = facetsOfWrench(facets, nominal.size());
-  const int per = nominal.size() / nominal.contact_count;
+  const Eigen::MatrixXd terms =
+      taskMarginTerms(nominal, facets, deviated, options, task_wrenches, rule);
   TaskRobustness out;
   out.worst_margin = kInf;
-  for (int i = 0; i < nominal.contact_count; ++i) {
-    const Matrix6X w = deviatedWrenches(deviated[i], nominal, options);
-    for (int j = 0; j < per; ++j) {
-      for (const int k : involving[per * i + j]) {
-        const Eigen::RowVectorXd reach =
-            facets[k].normal.transpose() * w;  // n_k·w_sj' for all s, j'
-        double lambda = kInf;
-        for (std::size_t s = 0; s < deviated[i].size(); ++s) {
-          const double r = rule == ZoneRule::EveryWrench ? reach[per * s + j]
-                                                         : reach.segment(per * s, per).maxCoeff();
-          lambda = std::min(lambda, r);
-        }
-        const double required = (facets[k].normal.transpose() * task_wrenches).maxCoeff();
-        if (lambda - required < out.worst_margin) {
-          out.worst_margin = lambda - required;
-          out.worst_contact = i;
-        }
-      }
+  for (int i = 0; i < terms.rows(); ++i) {
+    const double m = terms.row(i).size() ? terms.row(i).minCoeff() : kInf;
+    if (m < out.worst_margin) {
+      out.worst_margin = m;
+      out.worst_contact = i;
     }
   }
   out.holds = out.worst_margin >= 0.0;

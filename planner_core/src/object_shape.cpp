@@ -38,6 +38,13 @@ class Sphere final : public ObjectShape {
   double signedDistance(const Vector3& p) const override { return p.norm() - r_; }
   Vector3 outwardNormal(const Vector3& p) const override { return direction(p); }
   double curvatureRadius(const Vector3&) const override { return r_; }
+  Matrix3 outwardNormalJacobian(const Vector3& p) const override {
+    const double len = p.norm();
+    if (len == 0.0) return Matrix3::Zero();
+    const Vector3 n = p / len;
+    return (Matrix3::Identity() - n * n.transpose()) / len;
+  }
+  double boundingRadius() const override { return r_; }
 
  private:
   static Vector3 direction(const Vector3& p) {
@@ -88,6 +95,19 @@ class Cylinder final : public ObjectShape {
         std::abs(std::abs(q.z()) - half_) < 1e-12 && std::hypot(q.x(), q.y()) < r_ - 1e-12;
     return on_cap ? kInf : r_;
   }
+  // The side normal is the radial direction of p itself (the projection keeps it); caps are flat.
+  Matrix3 outwardNormalJacobian(const Vector3& p) const override {
+    const Vector3 q = project(p);
+    const double rho_q = std::hypot(q.x(), q.y());
+    const bool on_cap = std::abs(std::abs(q.z()) - half_) < 1e-12 && rho_q < r_ - 1e-12;
+    const double rho = std::hypot(p.x(), p.y());
+    Matrix3 d = Matrix3::Zero();
+    if (on_cap || rho == 0.0) return d;
+    const Eigen::Vector2d radial(p.x() / rho, p.y() / rho);
+    d.topLeftCorner<2, 2>() = (Eigen::Matrix2d::Identity() - radial * radial.transpose()) / rho;
+    return d;
+  }
+  double boundingRadius() const override { return std::hypot(r_, half_); }
 
  private:
   double r_, half_;
@@ -125,6 +145,8 @@ class Box final : public ObjectShape {
     return n;
   }
   double curvatureRadius(const Vector3&) const override { return kInf; }
+  Matrix3 outwardNormalJacobian(const Vector3&) const override { return Matrix3::Zero(); }
+  double boundingRadius() const override { return half_.norm(); }
 
  private:
   Vector3 half_;
@@ -140,12 +162,6 @@ class Ellipsoid final : public ObjectShape {
   // Closest point: x_i = a_i² p_i / (a_i² + t) with t the root of Σ (a_i p_i / (a_i² + t))² = 1,
   // found by bisection on the monotone function (robust for points inside and outside).
   Vector3 project(const Vector3& p) const override {
-    const Vector3 a2 = a_.cwiseProduct(a_);
-    auto f = [&](double t) {
-      double s = 0.0;
-      for (int i = 0; i < 3; ++i) s += std::pow(a_[i] * p[i] / (a2[i] + t), 2);
-      return s - 1.0;
-    };
     if (p.norm() == 0.0) {
       int axis;
       a_.minCoeff(&axis);
@@ -153,15 +169,8 @@ class Ellipsoid final : public ObjectShape {
       q[axis] = a_[axis];
       return q;
     }
-    double lo = -a2.minCoeff() + 1e-18 * a2.minCoeff(),
-           hi = std::max(0.0, p.norm() * a_.maxCoeff());
-    while (f(hi) > 0) hi = 2 * hi + a2.maxCoeff();
-    for (int it = 0; it < 200 && hi - lo > 1e-16 * (1 + std::abs(hi)); ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (f(mid) > 0 ? lo : hi) = mid;
-    }
-    const double t = 0.5 * (lo + hi);
-    return a2.cwiseProduct(p).cwiseQuotient(a2.array().matrix() + Vector3::Constant(t));
+    const Vector3 a2 = a_.cwiseProduct(a_);
+    return a2.cwiseProduct(p).cwiseQuotient(a2 + Vector3::Constant(projectionRoot(p)));
   }
   double signedDistance(const Vector3& p) const override {
     const double d = (p - project(p)).norm();
@@ -183,8 +192,49 @@ class Ellipsoid final : public ObjectShape {
     const double kmax = Eigen::SelfAdjointEigenSolver<Matrix3>(shape).eigenvalues().maxCoeff();
     return 1.0 / kmax;
   }
+  // N(q(p)): the implicit-function derivative of the projection root t(p), then of the
+  // normalised gradient of F at q.
+  Matrix3 outwardNormalJacobian(const Vector3& p) const override {
+    if (p.norm() == 0.0) return Matrix3::Zero();
+    const Vector3 a2 = a_.cwiseProduct(a_);
+    const double t = projectionRoot(p);
+    const Vector3 den = a2 + Vector3::Constant(t);
+    double dg_dt = 0.0;
+    Vector3 dg_dp;
+    for (int i = 0; i < 3; ++i) {
+      dg_dp[i] = 2 * a2[i] * p[i] / (den[i] * den[i]);
+      dg_dt -= 2 * a2[i] * p[i] * p[i] / (den[i] * den[i] * den[i]);
+    }
+    const Vector3 dt_dp = -dg_dp / dg_dt;
+    Matrix3 dq_dp = a2.cwiseQuotient(den).asDiagonal();
+    for (int i = 0; i < 3; ++i)
+      dq_dp.row(i) -= a2[i] * p[i] / (den[i] * den[i]) * dt_dp.transpose();
+    const Vector3 q = a2.cwiseProduct(p).cwiseQuotient(den);
+    const Vector3 grad = q.cwiseQuotient(a2);
+    const Vector3 n = grad.normalized();
+    const Matrix3 dn_dq =
+        (Matrix3::Identity() - n * n.transpose()) * a2.cwiseInverse().asDiagonal() / grad.norm();
+    return dn_dq * dq_dp;
+  }
+  double boundingRadius() const override { return a_.maxCoeff(); }
 
  private:
+  double projectionRoot(const Vector3& p) const {
+    const Vector3 a2 = a_.cwiseProduct(a_);
+    auto f = [&](double t) {
+      double s = 0.0;
+      for (int i = 0; i < 3; ++i) s += std::pow(a_[i] * p[i] / (a2[i] + t), 2);
+      return s - 1.0;
+    };
+    double lo = -a2.minCoeff() + 1e-18 * a2.minCoeff(),
+           hi = std::max(0.0, p.norm() * a_.maxCoeff());
+    while (f(hi) > 0) hi = 2 * hi + a2.maxCoeff();
+    for (int it = 0; it < 200 && hi - lo > 1e-16 * (1 + std::abs(hi)); ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (f(mid) > 0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
   Vector3 a_;
 };
 
@@ -209,6 +259,12 @@ std::unique_ptr<ObjectShape> makeBox(const Vector3& half_extents) {
 std::unique_ptr<ObjectShape> makeEllipsoid(const Vector3& semi_axes) {
   for (int i = 0; i < 3; ++i) requirePositive(semi_axes[i], "every semi-axis of the ellipsoid");
   return std::make_unique<Ellipsoid>(semi_axes);
+}
+
+Vector3 signedDistanceGradient(const ObjectShape& shape, const Vector3& p) {
+  const double d = shape.signedDistance(p);
+  if (std::abs(d) > 1e-12) return (p - shape.project(p)) / d;
+  return shape.outwardNormal(p);
 }
 
 SurfaceGraph discretizeSurface(const ObjectShape& shape, int nu, int nv) {

@@ -118,7 +118,7 @@ QDistanceResult QDistanceSolver::minus(const Matrix6X& w, const Vector6& p, bool
       second - best <= kDegeneracyTolerance) {
     out.differentiability = Differentiability::TiedQVertices;
   }
-  if (out.differentiability == Differentiability::Differentiable) fillGradient(n, out);
+  if (wantsGradient(out.differentiability)) fillGradient(n, out);
   return out;
 }
 
@@ -142,7 +142,7 @@ QDistanceResult QDistanceSolver::plus(const Matrix6X& w, const Vector6& p, bool 
   out.inside = out.value <= kDegeneracyTolerance;
   if (!with_gradient) return out;
   out.differentiability = classifyBasis(out.value);
-  if (out.differentiability == Differentiability::Differentiable) fillGradient(n, out);
+  if (wantsGradient(out.differentiability)) fillGradient(n, out);
   return out;
 }
 

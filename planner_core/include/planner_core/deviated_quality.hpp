@@ -51,6 +51,21 @@ double deviatedQuality(const PrimitiveWrenches& nominal, const std::vector<Facet
                        const std::vector<std::vector<Contact>>& deviated,
                        const WrenchSpaceOptions& options, ZoneRule rule = ZoneRule::EveryWrench);
 
+// The terms of the minima above, one per contact i (row) and deviated point s (column): D′ is
+// the smallest of deviatedQualityTerms, the task's worst margin the smallest of
+// taskMarginTerms (min over the edges j and facets k through w_ij of Λ − D_k at that point).
+// The planner constrains every term, which an optimiser handles far better than their minimum.
+Eigen::MatrixXd deviatedQualityTerms(const PrimitiveWrenches& nominal,
+                                     const std::vector<FacetPlane>& facets,
+                                     const std::vector<std::vector<Contact>>& deviated,
+                                     const WrenchSpaceOptions& options,
+                                     ZoneRule rule = ZoneRule::EveryWrench);
+Eigen::MatrixXd taskMarginTerms(const PrimitiveWrenches& nominal,
+                                const std::vector<FacetPlane>& facets,
+                                const std::vector<std::vector<Contact>>& deviated,
+                                const WrenchSpaceOptions& options, const Matrix6X& task_wrenches,
+                                ZoneRule rule = ZoneRule::EveryWrench);
+
 struct TaskRobustness {
   bool holds = false;         // every Λ_k ≥ D_k
   double worst_margin = 0.0;  // min over the checked facets of Λ_k − D_k

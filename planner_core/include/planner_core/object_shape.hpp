@@ -33,7 +33,16 @@ class ObjectShape {
   virtual Vector3 outwardNormal(const Vector3& p) const = 0;
   // Smallest principal radius of curvature at a surface point, m (+inf on flat faces).
   virtual double curvatureRadius(const Vector3& p) const = 0;
+  // ∂(outwardNormal)/∂p at p (3 × 3, m⁻¹): how the normal turns as the point moves; zero on
+  // flat faces. Exact derivative of outwardNormal as defined above (through the projection).
+  virtual Matrix3 outwardNormalJacobian(const Vector3& p) const = 0;
+  // Largest distance of a surface point from the origin of {O}, m.
+  virtual double boundingRadius() const = 0;
 };
+
+// Gradient of signedDistance at p: (p − project(p))/d off the surface, the outward normal on
+// it. Unit length.
+Vector3 signedDistanceGradient(const ObjectShape& shape, const Vector3& p);
 
 // Factories validate the dimensions (finite and > 0) and throw InvalidInput naming
 // "dimensions" otherwise.

@@ -58,6 +58,11 @@ class QDistanceSolver {
 
   const QSet& qSet() const { return q_; }
 
+  // Optimisers need a direction at kinks too: when set, a solved LP always yields the gradient
+  // of its final optimal basis (a one-sided derivative; at a kink it depends on the pivoting),
+  // and `differentiability` still says why d is not differentiable there. Default off.
+  void setBasisGradientAtKinks(bool on) { gradient_at_kinks_ = on; }
+
   // d_Q(p, co(W)): d_Q⁻ when p ∈ co(W), else d_Q⁺.
   QDistanceResult distance(const Matrix6X& w, const Vector6& p, bool with_gradient = false);
   // d_Q⁻ alone; returns solved = true, inside = false when p ∉ co(W) (value then undefined, 0).
@@ -71,7 +76,13 @@ class QDistanceSolver {
   Differentiability classifyBasis(double value);
   void fillGradient(int n_wrenches, QDistanceResult& out);
 
+  bool wantsGradient(Differentiability d) const {
+    return d == Differentiability::Differentiable ||
+           (gradient_at_kinks_ && d != Differentiability::SolverFailure);
+  }
+
   QSet q_;
+  bool gradient_at_kinks_ = false;
   DenseSimplex lp_;
   Eigen::MatrixXd a_;
   Eigen::VectorXd b_, c_, column_;

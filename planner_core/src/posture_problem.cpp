@@ -1,0 +1,281 @@
+// Objectives and constraints of the posture optimisation; see posture_problem.hpp.
+#include "planner_core/posture_problem.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "planner_core/deviated_quality.hpp"
+#include "planner_core/friction_cone.hpp"
+#include "planner_core/invalid_input.hpp"
+#include "planner_core/surface_contact_wrenches.hpp"
+
+namespace graspd::planner {
+
+std::string_view toString(ConstraintFamily family) {
+  switch (family) {
+    case ConstraintFamily::JointLimits:
+      return "joint_limits";
+    case ConstraintFamily::FingertipOnSurface:
+      return "fingertip_on_surface";
+    case ConstraintFamily::AbductionOrder:
+      return "abduction_order";
+    case ConstraintFamily::NoPenetration:
+      return "no_penetration";
+    case ConstraintFamily::ForceClosure:
+      return "force_closure";
+    case ConstraintFamily::DeviatedContacts:
+      return "deviated_contacts";
+  }
+  return "unknown";
+}
+
+PostureProblem::PostureProblem(HandPosture posture, const ObjectShape& shape,
+                               PostureProblemSettings settings)
+    : posture_(std::move(posture)),
+      shape_(shape),
+      settings_(std::move(settings)),
+      solver_(settings_.q) {
+  if (!settings_.wrench.torque_scale)
+    throw InvalidInput("torque_scale", "must be set for the planner");
+  if (settings_.deviated_points < 1) throw InvalidInput("deviated_points", "must be ≥ 1");
+  if (!(settings_.compatibility_damping >= 0.0))
+    throw InvalidInput("compatibility_damping", "must be ≥ 0 (m/rad)");
+  if (!(settings_.deviation_radius >= 0.0))
+    throw InvalidInput("deviation_radius", "must be ≥ 0 (m)");
+  solver_.setBasisGradientAtKinks(true);
+}
+
+void PostureProblem::bounds(double wrist_reach, Eigen::VectorXd& lower,
+                            Eigen::VectorXd& upper) const {
+  const HandModel& hand = posture_.hand();
+  lower.resize(variableCount());
+  upper.resize(variableCount());
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    lower.segment(hand.jointOffset(f), hand.fingers[f].actuated) = hand.lower[f];
+    upper.segment(hand.jointOffset(f), hand.fingers[f].actuated) = hand.upper[f];
+  }
+  const int w = posture_.wristIndex();
+  lower.segment<3>(w).setConstant(-wrist_reach);
+  upper.segment<3>(w).setConstant(wrist_reach);
+  lower.segment<3>(w + 3).setConstant(-2 * std::numbers::pi);
+  upper.segment<3>(w + 3).setConstant(2 * std::numbers::pi);
+}
+
+Matrix3X PostureProblem::tips(const Eigen::VectorXd& v) {
+  posture_.update(v);
+  Matrix3X t(3, fingerCount());
+  for (int f = 0; f < fingerCount(); ++f) t.col(f) = posture_.tip(f);
+  return t;
+}
+
+QDistanceResult PostureProblem::qDistanceDetail(const Eigen::VectorXd& v) {
+  const SurfaceContactWrenches sw = surfaceContactWrenches(shape_, tips(v), settings_.wrench);
+  return solver_.distance(sw.wrenches.wrenches, Vector6::Zero(), false);
+}
+
+double PostureProblem::qDistance(const Eigen::VectorXd& v, Eigen::VectorXd* gradient) {
+  const SurfaceContactWrenches sw = surfaceContactWrenches(shape_, tips(v), settings_.wrench);
+  const QDistanceResult r =
+      solver_.distance(sw.wrenches.wrenches, Vector6::Zero(), gradient != nullptr);
+  if (gradient) {
+    gradient->setZero(variableCount());
+    if (r.wrench_gradient.cols() > 0) {
+      const Matrix3X g = contactPositionGradient(sw, r.wrench_gradient);
+      for (int f = 0; f < fingerCount(); ++f)
+        *gradient += posture_.tipJacobian(f).transpose() * g.col(f);
+    }
+  }
+  // An LP that fails (it should not: co(W) is bounded) reads as "far from force closure".
+  return r.solved ? r.value : 1.0;
+}
+
+double PostureProblem::compatibilityAt(const Eigen::VectorXd& v) {
+  posture_.update(v);
+  double c = 0.0;
+  const auto& weights = settings_.finger_weights;
+  for (int f = 0; f < fingerCount(); ++f) {
+    const Eigen::Matrix3Xd j = posture_.fingerJacobianInObject(f);
+    const double lambda = settings_.compatibility_damping;
+    const Matrix3 m = j * j.transpose() + lambda * lambda * Matrix3::Identity();
+    const Vector3 tip = posture_.tip(f);
+    const FrictionCone cone(ContactFrame::fromNormal(-shape_.outwardNormal(tip)),
+                            settings_.wrench.friction, settings_.wrench.cone_edges,
+                            EdgeNormalization::UnitLength);
+    double ci = 0.0;
+    for (int k = 0; k < cone.edgeCount(); ++k) {
+      const Vector3 u = cone.edges().col(k);
+      ci += 1.0 / (u.dot(m * u));
+    }
+    c += (weights.empty() ? 1.0 : weights[f]) * ci;
+  }
+  return c;
+}
+
+double PostureProblem::compatibility(const Eigen::VectorXd& v, Eigen::VectorXd* gradient) {
+  if (gradient) {
+    constexpr double h = 1e-6;
+    gradient->resize(variableCount());
+    Eigen::VectorXd x = v;
+    for (int k = 0; k < variableCount(); ++k) {
+      x[k] = v[k] + h;
+      const double up = compatibilityAt(x);
+      x[k] = v[k] - h;
+      const double down = compatibilityAt(x);
+      x[k] = v[k];
+      (*gradient)[k] = (up - down) / (2 * h);
+    }
+  }
+  return compatibilityAt(v);
+}
+
+std::vector<std::vector<Contact>> PostureProblem::deviatedContactsAt(const Matrix3X& t) const {
+  std::vector<std::vector<Contact>> out;
+  for (int f = 0; f < t.cols(); ++f)
+    out.push_back(
+        deviatedContacts(shape_, t.col(f), settings_.deviation_radius, settings_.deviated_points));
+  return out;
+}
+
+Eigen::VectorXd PostureProblem::marginTermsAt(const Matrix3X& t) {
+  const int terms = marginTermCount();
+  std::vector<Contact> contacts;
+  for (int f = 0; f < t.cols(); ++f)
+    contacts.push_back({t.col(f), -shape_.outwardNormal(t.col(f))});
+  const PrimitiveWrenches w = buildPrimitiveWrenches(contacts, settings_.wrench);
+  // Too few wrenches to span 6-D: as far from holding as the planner measures.
+  if (!hull_.compute(w.wrenches)) return Eigen::VectorXd::Constant(terms, -1.0);
+  const std::vector<FacetPlane> facets = facetPlanes(hull_);
+  const auto deviated = deviatedContactsAt(t);
+  Eigen::MatrixXd m = settings_.task
+                          ? taskMarginTerms(w, facets, deviated, settings_.wrench, *settings_.task)
+                          : deviatedQualityTerms(w, facets, deviated, settings_.wrench);
+  m.transposeInPlace();  // term index i·S + s
+  return Eigen::Map<const Eigen::VectorXd>(m.data(), terms);
+}
+
+Eigen::VectorXd PostureProblem::marginTerms(const Eigen::VectorXd& v, Eigen::MatrixXd* jacobian) {
+  const Matrix3X t = tips(v);
+  const Eigen::VectorXd value = marginTermsAt(t);
+  if (!jacobian) return value;
+  // Forward differences along each contact's tangent plane: the fingertips are held on the
+  // surface by the equality constraints, so the normal derivative is left out (zero); every
+  // term comes from the same hull, so the cost is 2 hulls per contact for all terms.
+  constexpr double h = 1e-6;
+  const int terms = marginTermCount();
+  std::vector<Eigen::MatrixXd> by_contact(t.cols(), Eigen::MatrixXd::Zero(terms, 3));
+  Matrix3X moved = t;
+  for (int f = 0; f < t.cols(); ++f) {
+    const ContactFrame frame = ContactFrame::fromNormal(shape_.outwardNormal(t.col(f)));
+    for (const Vector3& dir : {frame.tangent, frame.bitangent}) {
+      moved.col(f) = t.col(f) + h * dir;
+      by_contact[f] += (marginTermsAt(moved) - value) / h * dir.transpose();
+    }
+    moved.col(f) = t.col(f);
+  }
+  posture_.update(v);
+  jacobian->setZero(terms, variableCount());
+  for (int f = 0; f < t.cols(); ++f) *jacobian += by_contact[f] * posture_.tipJacobian(f);
+  return value;
+}
+
+double PostureProblem::deviatedMargin(const Eigen::VectorXd& v, Eigen::VectorXd* gradient) {
+  Eigen::MatrixXd jac;
+  const Eigen::VectorXd terms = marginTerms(v, gradient ? &jac : nullptr);
+  Eigen::Index worst = 0;
+  const double value = terms.minCoeff(&worst);
+  if (gradient) *gradient = jac.row(worst).transpose();
+  return value;
+}
+
+int PostureProblem::abductionCount() const {
+  const auto& order = posture_.hand().abduction_order;
+  return order.empty() ? 0 : static_cast<int>(order.size()) - 1;
+}
+
+int PostureProblem::penetrationCount() const {
+  const HandModel& hand = posture_.hand();
+  int n = static_cast<int>(hand.palm_points.size());
+  for (const auto& points : hand.link_points) n += static_cast<int>(points.size());
+  return n;
+}
+
+void PostureProblem::surfaceResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r,
+                                      Eigen::MatrixXd* jac) {
+  posture_.update(v);
+  r.resize(fingerCount());
+  if (jac) jac->resize(fingerCount(), variableCount());
+  for (int f = 0; f < fingerCount(); ++f) {
+    const Vector3 p = posture_.tip(f);
+    r[f] = shape_.signedDistance(p);
+    if (jac) jac->row(f) = signedDistanceGradient(shape_, p).transpose() * posture_.tipJacobian(f);
+  }
+}
+
+void PostureProblem::abductionResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r,
+                                        Eigen::MatrixXd* jac) {
+  const HandModel& hand = posture_.hand();
+  const int n = abductionCount();
+  r.resize(n);
+  if (jac) jac->setZero(n, variableCount());
+  for (int j = 0; j < n; ++j) {
+    const int a = hand.jointOffset(hand.abduction_order[j]) + hand.abduction_joint;
+    const int b = hand.jointOffset(hand.abduction_order[j + 1]) + hand.abduction_joint;
+    r[j] = v[a] - v[b];
+    if (jac) {
+      (*jac)(j, a) = 1.0;
+      (*jac)(j, b) = -1.0;
+    }
+  }
+}
+
+void PostureProblem::penetrationResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r,
+                                          Eigen::MatrixXd* jac) {
+  posture_.update(v);
+  const HandModel& hand = posture_.hand();
+  r.resize(penetrationCount());
+  if (jac) jac->resize(penetrationCount(), variableCount());
+  int row = 0;
+  auto add = [&](const Vector3& p, double clearance, const PointJacobian& jp) {
+    r[row] = clearance - shape_.signedDistance(p);
+    if (jac) jac->row(row) = -signedDistanceGradient(shape_, p).transpose() * jp;
+    ++row;
+  };
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    for (int k = 0; k < static_cast<int>(hand.link_points[f].size()); ++k)
+      add(posture_.linkPoint(f, k), hand.link_points[f][k].clearance,
+          jac ? posture_.linkPointJacobian(f, k) : PointJacobian());
+  }
+  for (int k = 0; k < static_cast<int>(hand.palm_points.size()); ++k)
+    add(posture_.palmPoint(k), hand.palm_points[k].clearance,
+        jac ? posture_.palmPointJacobian(k) : PointJacobian());
+}
+
+ConstraintReport PostureProblem::report(const Eigen::VectorXd& v, const Eigen::VectorXd& lower,
+                                        const Eigen::VectorXd& upper, double tolerance) {
+  ConstraintReport rep;
+  Eigen::VectorXd r;
+  surfaceResiduals(v, r, nullptr);
+  rep.surface = r.cwiseAbs().maxCoeff();
+  abductionResiduals(v, r, nullptr);
+  if (r.size() > 0) {
+    rep.abduction = std::max(0.0, r.maxCoeff());
+    if (r.maxCoeff() > -tolerance) rep.active.push_back(ConstraintFamily::AbductionOrder);
+  }
+  penetrationResiduals(v, r, nullptr);
+  if (r.size() > 0) {
+    rep.penetration = std::max(0.0, r.maxCoeff());
+    if (r.maxCoeff() > -tolerance) rep.active.push_back(ConstraintFamily::NoPenetration);
+  }
+  const int nq = posture_.jointCount();
+  bool at_limit = false;
+  for (int k = 0; k < nq; ++k) {
+    rep.joint_limits = std::max({rep.joint_limits, lower[k] - v[k], v[k] - upper[k]});
+    at_limit = at_limit || v[k] - lower[k] < tolerance || upper[k] - v[k] < tolerance;
+  }
+  if (at_limit) rep.active.push_back(ConstraintFamily::JointLimits);
+  rep.q_distance = qDistance(v, nullptr);
+  rep.d_prime = deviatedMargin(v, nullptr);
+  return rep;
+}
+
+}  // namespace graspd::planner

@@ -1,0 +1,136 @@
+// `graspctl plan` and `graspctl robustness` through their library entry points: the seed
+// scenario's plan carries every key the issue lists, the SVG has its three views, bad requests
+// fail with the field named, and the robustness study reports its distributions.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "config/document_file.hpp"
+#include "plan_command.hpp"
+#include "plan_svg.hpp"
+#include "planner_core/invalid_input.hpp"
+#include "robustness_command.hpp"
+#include "support/config_paths.hpp"
+
+using namespace graspd::graspctl;
+using graspd::config::Json;
+using graspd::testing::configPath;
+
+namespace {
+
+std::string requestWith(const std::string& replace, const std::string& by) {
+  std::ifstream in(configPath("scenarios/seed_cylinder.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const auto at = s.find(replace);
+  REQUIRE(at != std::string::npos);
+  s.replace(at, replace.size(), by);
+  return s;
+}
+
+std::string failure(const std::string& yaml) {
+  try {
+    parsePlanRequest(graspd::config::parseYaml(yaml, "request"), configPath("scenarios"));
+  } catch (const graspd::planner::InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("graspctl plan: the seed scenario's plan carries every documented key") {
+  std::ostringstream out, err;
+  const int code = runPlan(configPath("scenarios/seed_cylinder.yaml"), out, err, {});
+  INFO(err.str());
+  REQUIRE(code == 0);
+  const Json plan = Json::parse(out.str());
+  for (const char* key :
+       {"feasible", "joint_angles_deg", "wrist_pose", "contacts", "object", "friction",
+        "cone_edges", "center", "torque_scale", "force_closure", "q_distance", "d_prime",
+        "compatibility_index", "stage_times_s", "active_constraints", "constraint_residuals"}) {
+    INFO(key);
+    CHECK(plan.contains(key));
+  }
+  CHECK(plan["feasible"] == true);
+  CHECK(plan["force_closure"] == true);
+  CHECK(plan["d_prime"].get<double>() > 0.0);
+  CHECK(plan["joint_angles_deg"].size() == 5);
+  CHECK(plan["joint_angles_deg"]["thumb"].contains("flexion_2"));
+  const auto& q = plan["wrist_pose"]["orientation"];
+  CHECK(std::hypot(q[0].get<double>(), q[1].get<double>(), q[2].get<double>()) <= 1.0 + 1e-12);
+  REQUIRE(plan["contacts"].size() == 5);
+  // Contacts in the world frame, on the cylinder placed at (0.55, 0, 0.25) with its axis on z.
+  for (const auto& c : plan["contacts"]) {
+    const double x = c["position"][0].get<double>() - 0.55, y = c["position"][1].get<double>();
+    const double z = c["position"][2].get<double>() - 0.25;
+    const double side = std::hypot(x, y) - 0.0225, cap = std::abs(z) - 0.065;
+    CHECK(std::min(std::abs(side), std::abs(cap)) < 1e-6);
+    CHECK(c["deviated"].size() == 4);
+  }
+  CHECK(plan["object"]["shape"] == "cylinder");
+  CHECK(plan["object"]["dimensions"]["radius"].get<double>() == 0.0225);
+  CHECK(plan["constraint_residuals"]["fingertip_on_surface_m"].get<double>() <= 1e-6);
+  CHECK(plan["stage_times_s"]["total"].get<double>() > 0.0);
+}
+
+TEST_CASE("graspctl plan: the table and the SVG drawing") {
+  const PlanRequest request = readPlanRequest(configPath("scenarios/seed_cylinder.yaml"));
+  const PlannedGrasp plan = planRequest(request);
+  std::ostringstream table, svg;
+  writePlanTable(request, plan, table);
+  CHECK(table.str().find("thumb") != std::string::npos);
+  CHECK(table.str().find("flexion_1 deg") != std::string::npos);
+  writePlanSvg(request, plan, svg);
+  const std::string s = svg.str();
+  CHECK(s.rfind("<svg", 0) == 0);
+  CHECK(s.find("</svg>") != std::string::npos);
+  for (const char* view : {"top: x right, y up", "front: x right, z up", "side: y right, z up"})
+    CHECK(s.find(view) != std::string::npos);
+  // Five contacts and twenty deviated points in each of three views, plus the legend's keys.
+  std::size_t contacts = 0, pos = 0;
+  while ((pos = s.find("fill:#d62728", pos)) != std::string::npos) ++contacts, ++pos;
+  CHECK(contacts == 3 * 5 + 1);
+}
+
+TEST_CASE("graspctl plan: bad requests are rejected naming the field") {
+  CHECK_THAT(failure(requestWith("hand: ../hands/dlr_hit2.yaml", "hand: ../hands/nope.yaml")),
+             Catch::Contains("hand: no hand model"));
+  CHECK_THAT(failure(requestWith("radius: 0.0225", "radius: -0.0225")),
+             Catch::Contains("object.dimensions.radius"));
+  CHECK_THAT(failure(requestWith("friction: 0.3", "friction: 0")), Catch::Contains("friction"));
+  CHECK_THAT(failure(requestWith("friction: 0.3", "friction: -0.2")),
+             Catch::Contains("friction: must be"));
+  CHECK_THAT(failure(requestWith("position: [0.55, 0.0, 0.25]", "position: [5.5, 0.0, 0.25]")),
+             Catch::Contains("object.pose.position") && Catch::Contains("out of reach"));
+  CHECK_THAT(failure(requestWith("cone_edges: 8", "cone_edge: 8")), Catch::Contains("cone_edge"));
+  CHECK_THAT(failure(requestWith("shape: cylinder", "shape: torus")),
+             Catch::Contains("object.shape"));
+  CHECK_THAT(failure(requestWith("starts: 48", "starts: 0")), Catch::Contains("optimizer.starts"));
+  std::ostringstream out, err;
+  CHECK(runPlan("/nonexistent/request.yaml", out, err, {}) == 1);
+  CHECK(err.str().find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("graspctl robustness: the plan, stage 1 alone and the closing posture") {
+  RobustnessOptions options;
+  options.samples = 500;
+  std::ostringstream out, err;
+  REQUIRE(runRobustness(configPath("scenarios/seed_cylinder.yaml"), out, err, options) == 0);
+  const Json doc = Json::parse(out.str());
+  CHECK(doc["plan_feasible"] == true);
+  CHECK(doc["samples"] == 500);
+  CHECK(doc["joint_error_deg"].get<double>() == Approx(1.5));
+  CHECK(doc["friction"]["lowest"].get<double>() == Approx(0.2));
+  const auto& postures = doc["postures"];
+  for (const char* name : {"stage2", "stage1_only", "closing"}) REQUIRE(postures.contains(name));
+  const auto& s2 = postures["stage2"];
+  CHECK(s2["probability_force_closed"].get<double>() > 0.99);
+  CHECK(s2["q_distance"]["min"].get<double>() <= s2["q_distance"]["median"].get<double>());
+  CHECK(s2["q_distance"]["median"].get<double>() <= s2["q_distance"]["max"].get<double>());
+  CHECK(postures["closing"]["probability_force_closed"].get<double>() <
+        s2["probability_force_closed"].get<double>());
+}

@@ -1,0 +1,219 @@
+// `graspctl plan`: running the planner and writing the plan; see plan_command.hpp.
+#include "plan_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <ostream>
+
+#include "plan_svg.hpp"
+#include "planner_core/invalid_input.hpp"
+
+namespace graspd::graspctl {
+
+using namespace graspd::planner;
+using namespace graspd::config;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+Json positionJson(const Vector3& p) {
+  return vectorJson(p);
+}
+
+Json poseJson(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  return Json{{"position", positionJson(pose.translation())},
+              {"orientation", Json::array({q.w(), q.x(), q.y(), q.z()})}};
+}
+
+Json stageJson(const StageResult& s) {
+  return Json{{"rhc_satisfied", s.rhc_satisfied},
+              {"force_closed", s.force_closed},
+              {"q_distance", s.q_distance},
+              {"compatibility_index", s.compatibility},
+              {"d_prime", s.d_prime},
+              {"evaluations", s.evaluations},
+              {"seconds", s.seconds},
+              {"solver_status", s.solver_status}};
+}
+
+Json jointAnglesJson(const PlanRequest& r, const Eigen::VectorXd& v) {
+  const HandModel& hand = r.hand.model;
+  Json out = Json::object();
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    Json finger = Json::object();
+    for (int k = 0; k < hand.fingers[f].actuated; ++k)
+      finger[r.hand.joints[k].name] = v[hand.jointOffset(f) + k] * kRadToDeg;
+    out[hand.finger_names[f]] = finger;
+  }
+  return out;
+}
+
+}  // namespace
+
+PlannedGrasp planRequest(const PlanRequest& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlannedGrasp plan;
+  plan.result = planGrasp(request.hand.model, *request.object.model, request.settings);
+  plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Re-evaluate the final posture for the world-frame picture.
+  PostureProblemSettings problem = request.settings.problem;
+  PostureProblem evaluation(HandPosture(request.hand.model), *request.object.model, problem);
+  const Eigen::VectorXd& v = plan.result.final().v;
+  const Matrix3X tips = evaluation.tips(v);
+  HandPosture& posture = evaluation.posture();
+  Eigen::Isometry3d hand_in_object = Eigen::Isometry3d::Identity();
+  hand_in_object.linear() = posture.rotation();
+  hand_in_object.translation() = posture.translation();
+  const Eigen::Isometry3d& object = request.object.pose;
+  plan.wrist_in_world = object * hand_in_object;
+  plan.contacts = (object * tips).eval();
+  plan.normals.resize(3, tips.cols());
+  for (int f = 0; f < tips.cols(); ++f)
+    plan.normals.col(f) = -(object.linear() * request.object.model->outwardNormal(tips.col(f)));
+  for (const auto& points : evaluation.deviatedContactsAt(tips)) {
+    Matrix3X world(3, static_cast<Eigen::Index>(points.size()));
+    for (std::size_t s = 0; s < points.size(); ++s)
+      world.col(static_cast<Eigen::Index>(s)) = object * points[s].position;
+    plan.deviated.push_back(world);
+  }
+  return plan;
+}
+
+Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
+  const PlanResult& res = plan.result;
+  const StageResult& fin = res.final();
+  const HandModel& hand = r.hand.model;
+  Json out;
+  out["feasible"] = res.feasible;
+  out["failed_constraint"] = res.failed ? Json(std::string(toString(*res.failed))) : Json(nullptr);
+  out["failure"] = res.failure;
+  out["hand"] = r.hand_path;
+  out["joint_angles_deg"] = jointAnglesJson(r, fin.v);
+  out["wrist_pose"] = poseJson(plan.wrist_in_world);
+  Json contacts = Json::array();
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    Json deviated = Json::array();
+    for (int s = 0; s < plan.deviated[f].cols(); ++s)
+      deviated.push_back(positionJson(plan.deviated[f].col(s)));
+    contacts.push_back(Json{{"finger", hand.finger_names[f]},
+                            {"position", positionJson(plan.contacts.col(f))},
+                            {"normal", positionJson(plan.normals.col(f))},
+                            {"deviated", deviated}});
+  }
+  out["contacts"] = contacts;
+  out["frame"] = "world: wrist pose, contacts, normals and deviated points; object pose as given";
+  out["object"] = Json{{"shape", r.object.shape},
+                       {"dimensions", r.object.dimensions},
+                       {"pose", poseJson(r.object.pose)}};
+  const auto& wrench = r.settings.problem.wrench;
+  out["friction"] = wrench.friction;
+  out["cone_edges"] = wrench.cone_edges;
+  out["center"] = positionJson(r.object.pose * wrench.center);
+  out["torque_scale"] = *wrench.torque_scale;
+  out["force_closure"] = fin.force_closed;
+  out["q_distance"] = fin.q_distance;
+  out["q_set"] = r.task ? "task" : "regular_simplex";
+  out[r.task ? "task_margin" : "d_prime"] = fin.d_prime;
+  out["compatibility_index"] = fin.compatibility;
+  out["deviation_radius"] = r.settings.problem.deviation_radius;
+  out["deviation_radius_source"] = r.deviation_source;
+  out["deviated_points"] = r.settings.problem.deviated_points;
+  out["joint_error_deg"] = r.joint_error * kRadToDeg;
+  if (r.task) {
+    // d_Q⁻ ≤ −1 means the grasp force F_G already holds every disturbance of the task.
+    out["task"] = Json{{"grasp_force", r.task->set.grasp_force},
+                       {"q_padding", r.task->set.padding},
+                       {"states", r.task->gravity.size()},
+                       {"disturbances", r.task->set.wrenches.cols()},
+                       {"center_of_mass_uncertainty", r.task->center_of_mass_uncertainty},
+                       {"held_by_grasp_force", fin.q_distance <= -1.0}};
+  }
+  double stage2_seconds = res.stage2 ? res.stage2->seconds : 0.0;
+  out["stage_times_s"] =
+      Json{{"stage1", res.stage1.seconds}, {"stage2", stage2_seconds}, {"total", plan.seconds}};
+  Json active = Json::array();
+  for (ConstraintFamily c : res.active) active.push_back(std::string(toString(c)));
+  out["active_constraints"] = active;
+  out["constraint_residuals"] = Json{{"fingertip_on_surface_m", fin.constraints.surface},
+                                     {"no_penetration_m", fin.constraints.penetration},
+                                     {"abduction_order_rad", fin.constraints.abduction},
+                                     {"joint_limits_rad", fin.constraints.joint_limits}};
+  Json stages = Json{{"closing", stageJson(res.closing)}, {"stage1", stageJson(res.stage1)}};
+  if (res.stage2) stages["stage2"] = stageJson(*res.stage2);
+  out["stages"] = stages;
+  out["optimizer"] = Json{{"seed", r.settings.seed},
+                          {"starts", r.settings.starts},
+                          {"start_used", res.start},
+                          {"force_closure_margin", r.settings.problem.force_closure_margin},
+                          {"d_prime_margin", r.settings.problem.d_prime_margin},
+                          {"compatibility_damping", r.settings.problem.compatibility_damping}};
+  return out;
+}
+
+void writePlanTable(const PlanRequest& r, const PlannedGrasp& plan, std::ostream& out) {
+  const PlanResult& res = plan.result;
+  const StageResult& fin = res.final();
+  const HandModel& hand = r.hand.model;
+  char line[200];
+  std::snprintf(line, sizeof line, "%s, %s: d_Q = %.4f, %s = %.5f, c = %.1f, %.2f s\n",
+                res.feasible ? "feasible" : "NOT feasible",
+                fin.force_closed ? "force closed" : "not force closed", fin.q_distance,
+                r.task ? "task margin" : "D'", fin.d_prime, fin.compatibility, plan.seconds);
+  out << line;
+  if (!res.feasible) out << "failed: " << res.failure << "\n";
+  std::snprintf(line, sizeof line, "%-10s", "finger");
+  out << line;
+  for (const auto& j : r.hand.joints) {
+    std::snprintf(line, sizeof line, " %12s", (j.name + " deg").c_str());
+    out << line;
+  }
+  out << "   contact (world, mm)\n";
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    std::snprintf(line, sizeof line, "%-10s", hand.finger_names[f].c_str());
+    out << line;
+    for (int k = 0; k < hand.fingers[f].actuated; ++k) {
+      std::snprintf(line, sizeof line, " %12.1f", fin.v[hand.jointOffset(f) + k] * kRadToDeg);
+      out << line;
+    }
+    const Vector3 c = plan.contacts.col(f) * 1e3;
+    std::snprintf(line, sizeof line, "   (%.1f, %.1f, %.1f)\n", c.x(), c.y(), c.z());
+    out << line;
+  }
+  const Vector3 p = plan.wrist_in_world.translation() * 1e3;
+  const Eigen::Quaterniond q(plan.wrist_in_world.linear());
+  std::snprintf(line, sizeof line,
+                "wrist: position (%.1f, %.1f, %.1f) mm, orientation (w %.4f, x %.4f, y %.4f, z "
+                "%.4f)\n",
+                p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z());
+  out << line;
+}
+
+int runPlan(const std::string& request_path, std::ostream& out, std::ostream& err,
+            const PlanOutputOptions& options) {
+  try {
+    const PlanRequest request = readPlanRequest(request_path);
+    const PlannedGrasp plan = planRequest(request);
+    if (options.svg_path) {
+      std::ofstream svg(*options.svg_path);
+      if (!svg) {
+        err << "graspctl plan: " << *options.svg_path << ": cannot write file\n";
+        return 1;
+      }
+      writePlanSvg(request, plan, svg);
+    }
+    if (options.table)
+      writePlanTable(request, plan, out);
+    else
+      out << planJson(request, plan).dump(2) << "\n";
+    return plan.result.feasible ? 0 : 3;
+  } catch (const InvalidInput& e) {
+    err << "graspctl plan: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace graspd::graspctl

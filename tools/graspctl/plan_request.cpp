@@ -1,0 +1,321 @@
+// Parsing and validating plan requests; see plan_request.hpp and docs/graspctl-plan.md.
+#include "plan_request.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <iterator>
+#include <numbers>
+
+#include "config/document_file.hpp"
+#include "planner_core/closing_posture.hpp"
+#include "planner_core/deviated_quality.hpp"
+#include "planner_core/external_wrench_set.hpp"
+#include "planner_core/invalid_input.hpp"
+
+namespace graspd::graspctl {
+
+using namespace graspd::planner;
+using namespace graspd::config;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+double positive(const Json& parent, const char* key, const std::string& path) {
+  const std::string field = fieldPath(path, key);
+  if (!parent.contains(key)) throw InvalidInput(field, "is required");
+  const double v = readNumber(parent[key], field);
+  if (!(std::isfinite(v) && v > 0.0)) throw InvalidInput(field, "must be a finite number > 0");
+  return v;
+}
+
+double numberOr(const Json& parent, const char* key, const std::string& path, double fallback) {
+  return parent.contains(key) ? readNumber(parent[key], fieldPath(path, key)) : fallback;
+}
+
+Vector3 positiveVector(const Json& parent, const char* key, const std::string& path) {
+  const std::string field = fieldPath(path, key);
+  if (!parent.contains(key)) throw InvalidInput(field, "is required");
+  const Vector3 v = readVector3(parent[key], field);
+  if (!(v.minCoeff() > 0.0)) throw InvalidInput(field, "every entry must be > 0 (m)");
+  return v;
+}
+
+ObjectRequest parseObject(const Json& o) {
+  requireObject(o, "object");
+  rejectUnknownKeys(o, "object", {"shape", "dimensions", "pose"});
+  if (!o.contains("shape")) throw InvalidInput("object.shape", "is required");
+  ObjectRequest out;
+  out.shape = readString(o["shape"], "object.shape");
+  if (!o.contains("dimensions")) throw InvalidInput("object.dimensions", "is required");
+  const Json& d = requireObject(o["dimensions"], "object.dimensions");
+  out.dimensions = d;
+  const std::string p = "object.dimensions";
+  if (out.shape == "sphere") {
+    rejectUnknownKeys(d, p, {"radius"});
+    out.model = makeSphere(positive(d, "radius", p));
+  } else if (out.shape == "cylinder") {
+    rejectUnknownKeys(d, p, {"radius", "height"});
+    out.model = makeCylinder(positive(d, "radius", p), positive(d, "height", p));
+  } else if (out.shape == "box") {
+    rejectUnknownKeys(d, p, {"size"});
+    out.model = makeBox(0.5 * positiveVector(d, "size", p));
+  } else if (out.shape == "ellipsoid") {
+    rejectUnknownKeys(d, p, {"semi_axes"});
+    out.model = makeEllipsoid(positiveVector(d, "semi_axes", p));
+  } else {
+    throw InvalidInput("object.shape",
+                       "must be sphere, cylinder, box or ellipsoid, got \"" + out.shape + "\"");
+  }
+  if (o.contains("pose")) {
+    const Json& pose = requireObject(o["pose"], "object.pose");
+    rejectUnknownKeys(pose, "object.pose", {"position", "orientation"});
+    if (pose.contains("position"))
+      out.pose.translation() = readVector3(pose["position"], "object.pose.position");
+    if (pose.contains("orientation")) {
+      const Json& q = requireArray(pose["orientation"], "object.pose.orientation");
+      if (q.size() != 4) throw InvalidInput("object.pose.orientation", "must be [w, x, y, z]");
+      Eigen::Quaterniond quat(
+          readNumber(q[0], "object.pose.orientation"), readNumber(q[1], "object.pose.orientation"),
+          readNumber(q[2], "object.pose.orientation"), readNumber(q[3], "object.pose.orientation"));
+      if (!(quat.norm() > 1e-9))
+        throw InvalidInput("object.pose.orientation", "must be a non-zero quaternion");
+      out.pose.linear() = quat.normalized().toRotationMatrix();
+    }
+  }
+  return out;
+}
+
+std::vector<Vector3> parseGravityStates(const Json& t) {
+  std::vector<Vector3> states;
+  if (t.contains("gravity_states")) {
+    const Json& list = requireArray(t["gravity_states"], "task.gravity_states");
+    for (std::size_t k = 0; k < list.size(); ++k)
+      states.push_back(readVector3(list[k], "task.gravity_states[" + std::to_string(k) + "]"));
+    return states;
+  }
+  // The seed's form (§7.3.1): the object turned about an axis of {O} through a list of angles.
+  for (const char* key : {"gravity", "rotation_axis", "rotation_deg"}) {
+    if (!t.contains(key))
+      throw InvalidInput("task." + std::string(key),
+                         "is required (or give the states as task.gravity_states)");
+  }
+  const Vector3 g = readVector3(t["gravity"], "task.gravity");
+  const Vector3 axis = readVector3(t["rotation_axis"], "task.rotation_axis");
+  if (!(axis.norm() > 1e-12)) throw InvalidInput("task.rotation_axis", "must be non-zero");
+  const Json& angles = requireArray(t["rotation_deg"], "task.rotation_deg");
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    const double a = readNumber(angles[k], "task.rotation_deg[" + std::to_string(k) + "]") * kDeg;
+    // The object turns by a; gravity, fixed in the world, turns by −a in {O}.
+    states.push_back(Eigen::AngleAxisd(-a, axis.normalized()) * g);
+  }
+  return states;
+}
+
+TaskRequest parseTask(const Json& t, double torque_scale) {
+  requireObject(t, "task");
+  rejectUnknownKeys(t, "task",
+                    {"description", "mass", "gravity_states", "gravity", "rotation_axis",
+                     "rotation_deg", "center_of_mass_uncertainty", "grasp_force", "q_padding"});
+  TaskRequest task;
+  task.mass = positive(t, "mass", "task");
+  task.gravity = parseGravityStates(t);
+  if (task.gravity.empty()) throw InvalidInput("task", "needs at least one state");
+  task.center_of_mass_uncertainty = numberOr(t, "center_of_mass_uncertainty", "task", 0.0);
+  if (!(task.center_of_mass_uncertainty >= 0.0))
+    throw InvalidInput("task.center_of_mass_uncertainty", "must be ≥ 0 (m)");
+  // The wrenches are linear in the centre-of-mass offset, so the box's corners span them all.
+  const Matrix6X external =
+      weightWrenches(task.mass, task.gravity,
+                     centerOfMassSamples(task.center_of_mass_uncertainty,
+                                         task.center_of_mass_uncertainty > 0.0 ? 2 : 1));
+  task.set = taskWrenchSet(external, torque_scale, positive(t, "grasp_force", "task"),
+                           numberOr(t, "q_padding", "task", 0.1));
+  return task;
+}
+
+std::string resolveHand(const Json& doc, const std::string& base_dir) {
+  if (!doc.contains("hand")) throw InvalidInput("hand", "is required (a hand model file)");
+  const std::string given = readString(doc["hand"], "hand");
+  std::filesystem::path path(given);
+  if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
+  if (!std::filesystem::is_regular_file(path))
+    throw InvalidInput("hand", "no hand model at \"" + given + "\" (looked for " +
+                                   path.lexically_normal().string() + ")");
+  return path.lexically_normal().string();
+}
+
+void parseUncertainty(const Json& doc, PlanRequest& r) {
+  r.joint_error = 1.5 * kDeg;
+  r.settings.problem.deviated_points = 4;
+  std::optional<double> radius;
+  if (doc.contains("uncertainty")) {
+    const Json& u = requireObject(doc["uncertainty"], "uncertainty");
+    rejectUnknownKeys(
+        u, "uncertainty",
+        {"joint_error_deg", "deviation_radius", "deviated_points", "friction_reduction"});
+    r.joint_error = numberOr(u, "joint_error_deg", "uncertainty", 1.5) * kDeg;
+    if (!(r.joint_error >= 0.0)) throw InvalidInput("uncertainty.joint_error_deg", "must be ≥ 0");
+    if (u.contains("deviation_radius")) {
+      radius = readNumber(u["deviation_radius"], "uncertainty.deviation_radius");
+      if (!(*radius >= 0.0)) throw InvalidInput("uncertainty.deviation_radius", "must be ≥ 0 (m)");
+    }
+    if (u.contains("deviated_points")) {
+      r.settings.problem.deviated_points =
+          readInteger(u["deviated_points"], "uncertainty.deviated_points");
+      if (r.settings.problem.deviated_points < 1)
+        throw InvalidInput("uncertainty.deviated_points", "must be ≥ 1");
+    }
+    r.friction_reduction = numberOr(u, "friction_reduction", "uncertainty", 1.0);
+    if (!(r.friction_reduction >= 1.0))
+      throw InvalidInput("uncertainty.friction_reduction", "must be ≥ 1 (μ/k)");
+  }
+  if (radius) {
+    r.settings.problem.deviation_radius = *radius;
+    r.deviation_source = "given";
+    return;
+  }
+  // The seed's way (§5.3): the largest fingertip displacement the joint error can cause, here
+  // at mid-range joints of every finger.
+  double largest = 0.0;
+  for (int f = 0; f < r.hand.model.fingerCount(); ++f) {
+    FingerKinematics chain(r.hand.model.fingers[f]);
+    const Eigen::VectorXd q = 0.5 * (r.hand.model.lower[f] + r.hand.model.upper[f]);
+    chain.update(q.data());
+    Eigen::Matrix3Xd j(3, chain.actuated());
+    chain.tipJacobian(j);
+    largest = std::max(largest, contactDeviationRadius(j, r.joint_error));
+  }
+  r.settings.problem.deviation_radius = largest;
+  r.deviation_source = "joint_error";
+}
+
+void parseWeights(const Json& doc, PlanRequest& r) {
+  if (!doc.contains("weights")) return;
+  const Json& w = requireObject(doc["weights"], "weights");
+  rejectUnknownKeys(w, "weights", {"compatibility", "d_prime", "fingers"});
+  auto& p = r.settings.problem;
+  p.weight_compatibility = numberOr(w, "compatibility", "weights", 1.0);
+  p.weight_d_prime = numberOr(w, "d_prime", "weights", 0.0);
+  if (!(p.weight_compatibility > 0.0)) throw InvalidInput("weights.compatibility", "must be > 0");
+  if (!(p.weight_d_prime >= 0.0)) throw InvalidInput("weights.d_prime", "must be ≥ 0");
+  if (w.contains("fingers")) {
+    const Json& fingers = requireObject(w["fingers"], "weights.fingers");
+    p.finger_weights.assign(r.hand.model.fingerCount(), 1.0);
+    for (auto it = fingers.begin(); it != fingers.end(); ++it) {
+      const int f = r.hand.model.fingerIndex(it.key());
+      if (f < 0)
+        throw InvalidInput("weights.fingers." + it.key(), "is not one of the hand's fingers");
+      p.finger_weights[f] = readNumber(it.value(), "weights.fingers." + it.key());
+      if (!(p.finger_weights[f] > 0.0))
+        throw InvalidInput("weights.fingers." + it.key(), "must be > 0");
+    }
+  }
+}
+
+void parseOptimizer(const Json& doc, PlanRequest& r) {
+  if (!doc.contains("optimizer")) return;
+  const Json& o = requireObject(doc["optimizer"], "optimizer");
+  rejectUnknownKeys(o, "optimizer",
+                    {"starts", "seed", "stage1_evaluations", "stage2_evaluations",
+                     "stage2_attempts", "margin_search_steps", "stage2", "force_closure_margin",
+                     "d_prime_margin", "compatibility_damping"});
+  auto& s = r.settings;
+  auto count = [&](const char* key, int& target, int minimum) {
+    if (!o.contains(key)) return;
+    target = readInteger(o[key], fieldPath("optimizer", key));
+    if (target < minimum)
+      throw InvalidInput(fieldPath("optimizer", key), "must be ≥ " + std::to_string(minimum));
+  };
+  count("starts", s.starts, 1);
+  count("stage1_evaluations", s.stage1_evaluations, 1);
+  count("stage2_evaluations", s.stage2_evaluations, 1);
+  count("stage2_attempts", s.stage2_attempts, 1);
+  count("margin_search_steps", s.margin_search_steps, 0);
+  if (o.contains("seed")) {
+    const int seed = readInteger(o["seed"], "optimizer.seed");
+    if (seed < 0) throw InvalidInput("optimizer.seed", "must be ≥ 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (o.contains("stage2")) {
+    if (!o["stage2"].is_boolean()) throw InvalidInput("optimizer.stage2", "must be true or false");
+    s.run_stage2 = o["stage2"].get<bool>();
+  }
+  auto& p = s.problem;
+  p.force_closure_margin = numberOr(o, "force_closure_margin", "optimizer", p.force_closure_margin);
+  p.d_prime_margin = numberOr(o, "d_prime_margin", "optimizer", p.d_prime_margin);
+  p.compatibility_damping =
+      numberOr(o, "compatibility_damping", "optimizer", p.compatibility_damping);
+  if (!(p.force_closure_margin >= 0.0))
+    throw InvalidInput("optimizer.force_closure_margin", "must be ≥ 0");
+  if (!(p.d_prime_margin > 0.0)) throw InvalidInput("optimizer.d_prime_margin", "must be > 0");
+}
+
+void checkReach(const Json& doc, PlanRequest& r) {
+  if (doc.contains("workspace")) {
+    const Json& w = requireObject(doc["workspace"], "workspace");
+    rejectUnknownKeys(w, "workspace", {"center", "radius"});
+    if (w.contains("center")) r.workspace_center = readVector3(w["center"], "workspace.center");
+    if (w.contains("radius")) r.workspace_radius = positive(w, "radius", "workspace");
+  }
+  const double reach = r.workspace_radius + handReach(r.hand.model);
+  const double distance = (r.object.pose.translation() - r.workspace_center).norm();
+  if (distance - r.object.model->boundingRadius() > reach) {
+    throw InvalidInput("object.pose.position",
+                       "the object is out of reach: its surface is " +
+                           std::to_string(distance - r.object.model->boundingRadius()) +
+                           " m from the workspace centre, the wrist reaches " +
+                           std::to_string(r.workspace_radius) + " m and the fingers " +
+                           std::to_string(handReach(r.hand.model)) + " m beyond");
+  }
+}
+
+}  // namespace
+
+PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir) {
+  requireObject(doc, "request");
+  rejectUnknownKeys(doc, "",
+                    {"description", "hand", "object", "friction", "cone_edges", "torque_scale",
+                     "uncertainty", "task", "weights", "optimizer", "workspace"});
+  PlanRequest r;
+  r.hand_path = resolveHand(doc, base_dir);
+  r.hand = loadHandConfig(r.hand_path);
+  if (!doc.contains("object")) throw InvalidInput("object", "is required");
+  r.object = parseObject(doc["object"]);
+  auto& wrench = r.settings.problem.wrench;
+  wrench.model = ContactModel::HardFinger;
+  if (!doc.contains("friction")) throw InvalidInput("friction", "is required");
+  wrench.friction = readNumber(doc["friction"], "friction");
+  if (!(std::isfinite(wrench.friction) && wrench.friction > 0.0))
+    throw InvalidInput("friction", "must be a finite friction coefficient > 0");
+  wrench.cone_edges = doc.contains("cone_edges") ? readInteger(doc["cone_edges"], "cone_edges") : 8;
+  if (wrench.cone_edges < 3) throw InvalidInput("cone_edges", "must be ≥ 3");
+  wrench.torque_scale = doc.contains("torque_scale") ? positive(doc, "torque_scale", "")
+                                                     : r.object.model->boundingRadius();
+  parseUncertainty(doc, r);
+  parseWeights(doc, r);
+  parseOptimizer(doc, r);
+  if (doc.contains("task")) {
+    r.task = parseTask(doc["task"], *wrench.torque_scale);
+    r.settings.problem.q = r.task->set.q;
+    r.settings.problem.task = r.task->set.wrenches;
+  }
+  checkReach(doc, r);
+  return r;
+}
+
+PlanRequest readPlanRequest(const std::string& path) {
+  if (path == "-") {
+    const std::string text((std::istreambuf_iterator<char>(std::cin)),
+                           std::istreambuf_iterator<char>());
+    const auto first = text.find_first_not_of(" \t\r\n");
+    const bool json = first != std::string::npos && text[first] == '{';
+    return parsePlanRequest(json ? parseJson(text, "stdin") : parseYaml(text, "stdin"),
+                            std::filesystem::current_path().string());
+  }
+  const Json doc = readDocumentFile(path);
+  return parsePlanRequest(doc, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace graspd::graspctl
