@@ -51,6 +51,8 @@ TEST_CASE("the DLR/HIT II YAML model carries the planner's constraints") {
   CHECK(m.link_points[2].size() == 6);
   CHECK(m.palm_points.size() == 7);
   CHECK(m.lower[0][1] == Approx(5.0 * std::numbers::pi / 180));
+  REQUIRE(hand.fingertip_cloud);
+  CHECK(hand.fingertip_cloud->nodes.cols() > 100);
   CHECK(m.upper[4][2] == Approx(65.0 * std::numbers::pi / 180));
   // Eq. 5.4's direction: a positive abduction moves a fingertip towards −y of {H}, so the
   // ordering index ≤ middle ≤ … keeps neighbours apart.
@@ -68,6 +70,7 @@ TEST_CASE("the generic three-finger hand: straight and flexed fingertips by hand
   REQUIRE(m.fingerCount() == 3);
   CHECK(m.jointCount() == 9);
   CHECK(m.abduction_order.empty());
+  CHECK_FALSE(hand.fingertip_cloud);
   FingerKinematics a(m.fingers[0]);
   // Straight: 6 + 4.5 cm along the base's x axis, which is z of {H}, from (0.04, 0, 0).
   const double straight[3] = {0.0, 0.0, 0.0};

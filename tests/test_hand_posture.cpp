@@ -67,8 +67,7 @@ TEST_CASE("the SO(3) right Jacobian and the rotation vector round trip") {
     d[k] = kStep;
     numeric.col(k) = (rotationFromVector(r + d) * x - rotationFromVector(r - d) * x) / (2 * kStep);
   }
-  const Matrix3 s = (Matrix3() << 0, -x.z(), x.y(), x.z(), 0, -x.x(), -x.y(), x.x(), 0).finished();
-  const Matrix3 analytic = -rotationFromVector(r) * s * rightJacobianSO3(r);
+  const Matrix3 analytic = -rotationFromVector(r) * crossMatrix(x) * rightJacobianSO3(r);
   CHECK((analytic - numeric).norm() < 1e-8);
   CHECK((rotationVectorFrom(rotationFromVector(r)) - r).norm() < 1e-12);  // |r| < π
   CHECK((rightJacobianSO3(Vector3(1e-6, 0, 0)) - Matrix3::Identity()).norm() < 1e-6);

@@ -47,6 +47,24 @@ std::vector<Contact> contactsAt(const HandModel& h, const ObjectShape& shape,
   return out;
 }
 
+// The deviated contacts of §5.3 around each contact, and the facets of qhull's hull of the
+// nominal wrenches: an independent check of what the planner computes on its own hull.
+struct IndependentCheck {
+  PrimitiveWrenches wrenches;
+  std::vector<FacetPlane> facets;
+  std::vector<std::vector<Contact>> deviated;
+};
+
+IndependentCheck independentCheck(const std::vector<Contact>& contacts, const ObjectShape& shape,
+                                  const WrenchSpaceOptions& options) {
+  IndependentCheck c;
+  c.wrenches = buildPrimitiveWrenches(contacts, options);
+  c.facets = facetPlanes(computeWrenchHull(c.wrenches.wrenches));
+  for (const Contact& k : contacts)
+    c.deviated.push_back(deviatedContacts(shape, k.position, 0.004, 4));
+  return c;
+}
+
 // The RHC recomputed from the kinematics, independently of PostureProblem.
 void requireHandConstraints(const HandModel& h, const ObjectShape& shape,
                             const Eigen::VectorXd& v) {
@@ -70,13 +88,23 @@ void requireHandConstraints(const HandModel& h, const ObjectShape& shape,
   }
 }
 
+// The plan of config/scenarios/seed_cylinder.yaml, made once for the tests that read it.
+struct SeedCylinderPlan {
+  std::shared_ptr<ObjectShape> cylinder = makeCylinder(0.0225, 0.13);
+  HandModel dlr = hand("dlr_hit2.yaml");
+  PlannerSettings settings = seedSettings(*cylinder);
+  PlanResult plan = planGrasp(dlr, *cylinder, settings);
+};
+
+const SeedCylinderPlan& seedCylinderPlan() {
+  static const SeedCylinderPlan p;
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("the seed cylinder plan: RHC, force closure and D' > 0, checked independently") {
-  const auto cylinder = makeCylinder(0.0225, 0.13);
-  const HandModel dlr = hand("dlr_hit2.yaml");
-  const PlannerSettings settings = seedSettings(*cylinder);
-  const PlanResult plan = planGrasp(dlr, *cylinder, settings);
+  const auto& [cylinder, dlr, settings, plan] = seedCylinderPlan();
   REQUIRE(plan.feasible);
   REQUIRE(plan.stage2);
   CHECK_FALSE(plan.failed);
@@ -86,12 +114,9 @@ TEST_CASE("the seed cylinder plan: RHC, force closure and D' > 0, checked indepe
   // Force closure by rank + LP, and D′ on qhull's facets (the planner uses its own hull).
   const auto contacts = contactsAt(dlr, *cylinder, v);
   CHECK(forceClosureByRankAndLp(contacts, settings.problem.wrench).forceClosed());
-  const PrimitiveWrenches w = buildPrimitiveWrenches(contacts, settings.problem.wrench);
-  std::vector<std::vector<Contact>> deviated;
-  for (const Contact& c : contacts)
-    deviated.push_back(deviatedContacts(*cylinder, c.position, 0.004, 4));
-  const double d_prime = deviatedQuality(w, facetPlanes(computeWrenchHull(w.wrenches)), deviated,
-                                         settings.problem.wrench);
+  const IndependentCheck check = independentCheck(contacts, *cylinder, settings.problem.wrench);
+  const double d_prime =
+      deviatedQuality(check.wrenches, check.facets, check.deviated, settings.problem.wrench);
   CHECK(d_prime > 0.0);
   CHECK(d_prime == Approx(plan.final().d_prime).margin(1e-7));
   CHECK(plan.final().q_distance < -settings.problem.force_closure_margin * 0.999);
@@ -165,12 +190,9 @@ TEST_CASE("the seed's task: the plan keeps the task wrench set for every deviate
   REQUIRE(plan.feasible);
   requireHandConstraints(dlr, *cylinder, plan.final().v);
   const auto contacts = contactsAt(dlr, *cylinder, plan.final().v);
-  const PrimitiveWrenches w = buildPrimitiveWrenches(contacts, s.problem.wrench);
-  std::vector<std::vector<Contact>> deviated;
-  for (const Contact& c : contacts)
-    deviated.push_back(deviatedContacts(*cylinder, c.position, 0.004, 4));
-  const TaskRobustness check = taskRobustness(w, facetPlanes(computeWrenchHull(w.wrenches)),
-                                              deviated, s.problem.wrench, task.wrenches);
+  const IndependentCheck c = independentCheck(contacts, *cylinder, s.problem.wrench);
+  const TaskRobustness check =
+      taskRobustness(c.wrenches, c.facets, c.deviated, s.problem.wrench, task.wrenches);
   CHECK(check.holds);
   // d_Q with the task as Q: ≤ −1 means Σ f_n = F_G = 20 N already holds every disturbance.
   CHECK(plan.final().q_distance < -1.0);
@@ -211,10 +233,7 @@ TEST_CASE("infeasible requests name the constraint family that failed") {
 }
 
 TEST_CASE("Monte Carlo robustness: exact joints reproduce the plan, errors cost quality") {
-  const auto cylinder = makeCylinder(0.0225, 0.13);
-  const HandModel dlr = hand("dlr_hit2.yaml");
-  const PlannerSettings s = seedSettings(*cylinder);
-  const PlanResult plan = planGrasp(dlr, *cylinder, s);
+  const auto& [cylinder, dlr, s, plan] = seedCylinderPlan();
   REQUIRE(plan.feasible);
   HandPosture posture(dlr);
   RobustnessSettings r;

@@ -41,6 +41,9 @@ link_masses:   # ASSUMED
   - {row: 3, mass: 0.015, center: [0.0, 0.0125, 0.0]}
 
 tip: [0.0, 0.0, 0.0]   # contact centroid in the fingertip frame (ASSUMED: end of the distal link)
+# The fingertip surface as a point cloud with its tactile corner sensels (synthetic, made by
+# scripts/make_fingertip_cloud.py: the real scan is not public), for the tactile mapping.
+fingertip_cloud: dlr_hit2_fingertip.json
 
 # No-penetration points (eq. 5.5), fingertips excluded. ASSUMED positions and clearances.
 link_points:

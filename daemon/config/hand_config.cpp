@@ -2,6 +2,7 @@
 #include "config/hand_config.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "config/document_file.hpp"
@@ -101,7 +102,7 @@ HandConfig loadHandConfig(const std::string& path) {
   requireObject(doc, path);
   rejectUnknownKeys(doc, "",
                     {"description", "units", "dh_rows", "joints", "link_masses", "tip",
-                     "link_points", "palm_points", "abduction", "fingers"});
+                     "fingertip_cloud", "link_points", "palm_points", "abduction", "fingers"});
   planner::FingerModel chain;
   const Json& rows = requireArray(field(doc, "dh_rows", ""), "dh_rows");
   int actuated = 0;
@@ -189,6 +190,12 @@ HandConfig loadHandConfig(const std::string& path) {
   if (doc.contains("palm_points")) hand.model.palm_points = readPalmPoints(doc["palm_points"]);
   if (doc.contains("abduction")) readAbduction(doc["abduction"], hand.model);
   planner::validateHandModel(hand.model);
+  if (doc.contains("fingertip_cloud")) {
+    // Relative to the hand file, like every path a configuration file names.
+    std::filesystem::path cloud(readString(doc["fingertip_cloud"], "fingertip_cloud"));
+    if (cloud.is_relative()) cloud = std::filesystem::path(path).parent_path() / cloud;
+    hand.fingertip_cloud = loadFingertipCloud(cloud.string());
+  }
   return hand;
 }
 

@@ -7,6 +7,7 @@
 // N·m. Every error is an InvalidInput naming the file's field; nothing is half-loaded.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct JointConfig {
 struct HandConfig {
   planner::HandModel model;         // fingers (same chain, each with its base), limits, points
   std::vector<JointConfig> joints;  // per actuated joint of one finger
+  // The fingertip's surface point cloud (`fingertip_cloud`, a path relative to the hand file),
+  // shared by the tactile mapping; its contact centroid is the chain's `tip`.
+  std::optional<planner::FingertipCloud> fingertip_cloud;
 };
 
 HandConfig loadHandConfig(const std::string& path);

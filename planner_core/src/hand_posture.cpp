@@ -7,16 +7,6 @@
 
 namespace graspd::planner {
 
-namespace {
-
-Matrix3 skew(const Vector3& v) {
-  Matrix3 s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
-}  // namespace
-
 Matrix3 rotationFromVector(const Vector3& r) {
   const double angle = r.norm();
   if (angle < 1e-300) return Matrix3::Identity();
@@ -25,7 +15,7 @@ Matrix3 rotationFromVector(const Vector3& r) {
 
 Matrix3 rightJacobianSO3(const Vector3& r) {
   const double t = r.norm();
-  const Matrix3 k = skew(r);
+  const Matrix3 k = crossMatrix(r);
   // Series below 1e-4 rad keep full precision where the closed form cancels.
   const double a = t < 1e-4 ? 0.5 - t * t / 24.0 : (1.0 - std::cos(t)) / (t * t);
   const double b = t < 1e-4 ? 1.0 / 6.0 - t * t / 120.0 : (t - std::sin(t)) / (t * t * t);
@@ -57,7 +47,7 @@ void HandPosture::update(const Eigen::VectorXd& v) {
 
 void HandPosture::addWristColumns(const Vector3& in_hand, PointJacobian& j) const {
   j.middleCols<3>(joint_count_) = Matrix3::Identity();
-  j.middleCols<3>(joint_count_ + 3) = -rotation_ * skew(in_hand) * right_jacobian_;
+  j.middleCols<3>(joint_count_ + 3) = -rotation_ * crossMatrix(in_hand) * right_jacobian_;
 }
 
 PointJacobian HandPosture::attachedJacobian(int finger, int row, const Vector3& in_hand) const {

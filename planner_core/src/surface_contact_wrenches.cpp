@@ -11,12 +11,6 @@ namespace graspd::planner {
 
 namespace {
 
-Matrix3 skew(const Vector3& v) {
-  Matrix3 s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
 // ∂t/∂n and ∂o/∂n of ContactFrame::fromNormal (same choice of the projected axis).
 void frameDerivatives(const ContactFrame& frame, Matrix3& dt_dn, Matrix3& do_dn) {
   const Vector3& n = frame.normal;
@@ -25,7 +19,7 @@ void frameDerivatives(const ContactFrame& frame, Matrix3& dt_dn, Matrix3& do_dn)
   const Matrix3 du_dn = -(n * axis.transpose() + axis.dot(n) * Matrix3::Identity());
   const Vector3& t = frame.tangent;
   dt_dn = (Matrix3::Identity() - t * t.transpose()) / u.norm() * du_dn;
-  do_dn = skew(n) * dt_dn - skew(t);
+  do_dn = crossMatrix(n) * dt_dn - crossMatrix(t);
 }
 
 }  // namespace
@@ -52,7 +46,7 @@ SurfaceContactWrenches surfaceContactWrenches(const ObjectShape& shape, const Ma
     const ContactFrame frame = ContactFrame::fromNormal(out.contacts[i].normal);
     Matrix3 dt_dn, do_dn;
     frameDerivatives(frame, dt_dn, do_dn);
-    const Matrix3 arm = skew(p - options.center);
+    const Matrix3 arm = crossMatrix(p - options.center);
     for (int j = 0; j < edges; ++j) {
       const int col = i * edges + j;
       const double theta = 2.0 * std::numbers::pi * j / edges;
@@ -62,7 +56,7 @@ SurfaceContactWrenches surfaceContactWrenches(const ObjectShape& shape, const Ma
       const Vector3 s = out.wrenches.forces.col(col);
       Eigen::Matrix<double, 6, 3>& jac = out.jacobians[col];
       jac.topRows<3>() = ds_dp;
-      jac.bottomRows<3>() = (arm * ds_dp - skew(s)) / rho;
+      jac.bottomRows<3>() = (arm * ds_dp - crossMatrix(s)) / rho;
     }
   }
   return out;

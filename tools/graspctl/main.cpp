@@ -37,77 +37,15 @@ constexpr const char* kUsage =
     "                   docs/robustness.md\n"
     "  help             show this text\n";
 
-using Runner = std::function<int(std::istream&)>;
-
-// The shared shape of a subcommand: flags (each sets something), then one FILE or "-".
-int runCommand(const std::string& name, const std::string& usage, int argc, char** argv,
-               const std::function<bool(const std::string&)>& take_flag, const Runner& run) {
-  std::string source;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << usage;
-      return 0;
-    }
-    if (take_flag(arg)) continue;
-    if (source.empty() && (arg == "-" || arg[0] != '-')) {
-      source = arg;
-      continue;
-    }
-    std::cerr << "graspctl " << name << ": unexpected argument \"" << arg << "\"\n" << usage;
-    return 2;
-  }
-  if (source.empty()) {
-    std::cerr << usage;
-    return 2;
-  }
-  if (source == "-") return run(std::cin);
-  std::ifstream file(source);
-  if (!file) {
-    std::cerr << "graspctl " << name << ": " << source << ": cannot open file\n";
-    return 1;
-  }
-  return run(file);
-}
-
-int analyze(int argc, char** argv) {
-  graspd::graspctl::AnalyzeOutputOptions options;
-  return runCommand(
-      "analyze", "usage: graspctl analyze [--no-wrenches] FILE|-\n", argc, argv,
-      [&](const std::string& flag) {
-        if (flag != "--no-wrenches") return false;
-        options.include_wrenches = false;
-        return true;
-      },
-      [&](std::istream& in) {
-        return graspd::graspctl::runAnalyze(in, std::cout, std::cerr, options);
-      });
-}
-
-int forces(int argc, char** argv) {
-  auto format = graspd::graspctl::ForcesOutput::Json;
-  return runCommand(
-      "forces", "usage: graspctl forces [--table] FILE|-\n", argc, argv,
-      [&](const std::string& flag) {
-        if (flag != "--table") return false;
-        format = graspd::graspctl::ForcesOutput::Table;
-        return true;
-      },
-      [&](std::istream& in) {
-        return graspd::graspctl::runForces(in, std::cout, std::cerr, format);
-      });
-}
-
-// The shape of plan and robustness: plain flags, flags with a value, then one REQUEST path or
-// "-" (they take a path, not a stream: a YAML request's folder anchors its relative hand path).
+// The shape of every subcommand: plain flags, flags with a value, then one FILE path or "-".
 struct Flags {
   std::vector<std::string> plain, valued;
 };
 
-int pathCommand(const std::string& name, const std::string& usage, int argc, char** argv,
-                const Flags& flags,
-                const std::function<void(const std::string&, const std::string&)>& set,
-                const std::function<int(const std::string&)>& run) {
+int runSubcommand(const std::string& name, const std::string& usage, int argc, char** argv,
+                  const Flags& flags,
+                  const std::function<void(const std::string&, const std::string&)>& set,
+                  const std::function<int(const std::string&)>& run) {
   auto listed = [](const std::vector<std::string>& list, const std::string& arg) {
     return std::find(list.begin(), list.end(), arg) != list.end();
   };
@@ -146,9 +84,49 @@ int pathCommand(const std::string& name, const std::string& usage, int argc, cha
   return run(source);
 }
 
+// analyze and forces read a stream; plan and robustness take the path itself (a YAML
+// request's folder anchors its relative hand path).
+int withStream(const std::string& name, const std::string& source,
+               const std::function<int(std::istream&)>& run) {
+  if (source == "-") return run(std::cin);
+  std::ifstream file(source);
+  if (!file) {
+    std::cerr << "graspctl " << name << ": " << source << ": cannot open file\n";
+    return 1;
+  }
+  return run(file);
+}
+
+int analyze(int argc, char** argv) {
+  graspd::graspctl::AnalyzeOutputOptions options;
+  return runSubcommand(
+      "analyze", "usage: graspctl analyze [--no-wrenches] FILE|-\n", argc, argv,
+      {{"--no-wrenches"}, {}},
+      [&](const std::string&, const std::string&) { options.include_wrenches = false; },
+      [&](const std::string& source) {
+        return withStream("analyze", source, [&](std::istream& in) {
+          return graspd::graspctl::runAnalyze(in, std::cout, std::cerr, options);
+        });
+      });
+}
+
+int forces(int argc, char** argv) {
+  auto format = graspd::graspctl::ForcesOutput::Json;
+  return runSubcommand(
+      "forces", "usage: graspctl forces [--table] FILE|-\n", argc, argv, {{"--table"}, {}},
+      [&](const std::string&, const std::string&) {
+        format = graspd::graspctl::ForcesOutput::Table;
+      },
+      [&](const std::string& source) {
+        return withStream("forces", source, [&](std::istream& in) {
+          return graspd::graspctl::runForces(in, std::cout, std::cerr, format);
+        });
+      });
+}
+
 int plan(int argc, char** argv) {
   graspd::graspctl::PlanOutputOptions options;
-  return pathCommand(
+  return runSubcommand(
       "plan", "usage: graspctl plan [--table] [--svg FILE] REQUEST|-\n", argc, argv,
       {{"--table"}, {"--svg"}},
       [&](const std::string& flag, const std::string& value) {
@@ -162,7 +140,7 @@ int plan(int argc, char** argv) {
 
 int robustness(int argc, char** argv) {
   graspd::graspctl::RobustnessOptions options;
-  return pathCommand(
+  return runSubcommand(
       "robustness",
       "usage: graspctl robustness [--samples N] [--seed S] [--joint-error-deg E]\n"
       "                           [--friction-reduction K] [--table] REQUEST|-\n",
