@@ -553,10 +553,11 @@ PlanResult planGrasp(const HandModel& hand, const ObjectShape& shape,
   result.active = result.final().constraints.active;
   result.active.insert(result.active.begin(), ConstraintFamily::FingertipOnSurface);
   if (result.stage2) {
+    // At its bound: within 1 % of it (SLSQP stops within its tolerances of an active bound).
     const auto& s = settings.problem;
-    if (result.stage2->q_distance > -s.force_closure_margin * (1 + 1e-3))
+    if (result.stage2->q_distance > -s.force_closure_margin * 1.01)
       result.active.push_back(ConstraintFamily::ForceClosure);
-    if (result.stage2->d_prime < s.d_prime_margin * (1 + 1e-3) + 1e-9)
+    if (result.stage2->d_prime < s.d_prime_margin * 1.01)
       result.active.push_back(ConstraintFamily::DeviatedContacts);
   }
   return result;
