@@ -110,6 +110,12 @@ TEST_CASE("graspctl plan: bad requests are rejected naming the field") {
   CHECK_THAT(failure(requestWith("shape: cylinder", "shape: torus")),
              Catch::Contains("object.shape"));
   CHECK_THAT(failure(requestWith("starts: 48", "starts: 0")), Catch::Contains("optimizer.starts"));
+  CHECK_THAT(failure(requestWith("friction: 0.3", "friction: 0.3\nseed: 4")),
+             Catch::Contains("seed: is given twice"));
+  // The short form: `seed` at the top level, optimizer.seed commented out.
+  const std::string short_seed = "seed: 4\n" + requestWith("  seed: 2 ", "  # ");
+  CHECK(parsePlanRequest(graspd::config::parseYaml(short_seed, "request"), configPath("scenarios"))
+            .settings.seed == 4);
   std::ostringstream out, err;
   CHECK(runPlan("/nonexistent/request.yaml", out, err, {}) == 1);
   CHECK(err.str().find("cannot open") != std::string::npos);

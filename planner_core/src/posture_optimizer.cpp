@@ -24,8 +24,6 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Everything an NLopt callback needs; errors are carried out of the C callbacks, not thrown
-// through them.
 // What an SLSQP run minimises: stage 1's d_Q; stage 2's w₁/c + w₂/D′; or, in the first phase
 // of stage 2 when the stage-1 posture does not yet keep the deviated contacts, the epigraph
 // form max t s.t. t ≤ every margin term (an extra variable t after v).
@@ -39,6 +37,8 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 // the curvature within a few iterations instead.
 constexpr double kStage2Scale = 1e-3;
 
+// Everything an NLopt callback needs; errors are carried out of the C callbacks, not thrown
+// through them.
 struct StageContext {
   explicit StageContext(PostureProblem& p) : problem(p) {}
   PostureProblem& problem;
@@ -77,9 +77,10 @@ struct StageContext {
   }
 };
 
-// SLSQP stops with the equalities met to its own tolerance; a few minimum-norm Gauss–Newton
-// steps put the fingertips on the surface to round-off (the steps are ~1e-7 rad, so nothing
-// else moves measurably).
+// SLSQP's iterates meet the surface equalities only to its tolerance; a few minimum-norm
+// Gauss–Newton steps put the fingertips on the surface to round-off (at the end of a run the
+// correction is ~1e-7 rad, so nothing else moves measurably; a correction beyond 1 cm is not a
+// polish and is left to the report).
 void polishOntoSurface(PostureProblem& problem, Eigen::VectorXd& x, const Eigen::VectorXd& lower,
                        const Eigen::VectorXd& upper) {
   Eigen::VectorXd r;

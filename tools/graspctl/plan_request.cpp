@@ -277,7 +277,7 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir) {
   requireObject(doc, "request");
   rejectUnknownKeys(doc, "",
                     {"description", "hand", "object", "friction", "cone_edges", "torque_scale",
-                     "uncertainty", "task", "weights", "optimizer", "workspace"});
+                     "uncertainty", "task", "weights", "seed", "optimizer", "workspace"});
   PlanRequest r;
   r.hand_path = resolveHand(doc, base_dir);
   r.hand = loadHandConfig(r.hand_path);
@@ -296,6 +296,14 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir) {
   parseUncertainty(doc, r);
   parseWeights(doc, r);
   parseOptimizer(doc, r);
+  if (doc.contains("seed")) {
+    // The short form of optimizer.seed; both at once would be ambiguous.
+    if (doc.contains("optimizer") && doc["optimizer"].contains("seed"))
+      throw InvalidInput("seed", "is given twice (also as optimizer.seed)");
+    const int seed = readInteger(doc["seed"], "seed");
+    if (seed < 0) throw InvalidInput("seed", "must be ≥ 0");
+    r.settings.seed = static_cast<std::uint64_t>(seed);
+  }
   if (doc.contains("task")) {
     r.task = parseTask(doc["task"], *wrench.torque_scale);
     r.settings.problem.q = r.task->set.q;
