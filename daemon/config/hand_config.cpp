@@ -49,6 +49,32 @@ double readClearance(const Json& entry, const std::string& p) {
   return c;
 }
 
+// The `row` of an entry attached to a frame of the chain (link masses, link sample points).
+int readDhRow(const Json& entry, const std::string& p, const planner::FingerModel& chain) {
+  const int row = readInteger(field(entry, "row", p), p + ".row");
+  if (row < 0 || row >= static_cast<int>(chain.rows.size()))
+    throw InvalidInput(p + ".row", "must index a DH row");
+  return row;
+}
+
+std::vector<planner::LinkMass> readLinkMasses(const Json& value,
+                                              const planner::FingerModel& chain) {
+  const Json& masses = requireArray(value, "link_masses");
+  std::vector<planner::LinkMass> out;
+  for (std::size_t k = 0; k < masses.size(); ++k) {
+    const std::string p = "link_masses[" + std::to_string(k) + "]";
+    const Json& m = requireObject(masses[k], p);
+    rejectUnknownKeys(m, p, {"row", "mass", "center"});
+    planner::LinkMass link;
+    link.row = readDhRow(m, p, chain);
+    link.mass = readNumber(field(m, "mass", p), p + ".mass");
+    link.center = readVector3(field(m, "center", p), p + ".center");
+    if (link.mass < 0.0) throw InvalidInput(p + ".mass", "must be ≥ 0 (kg)");
+    out.push_back(link);
+  }
+  return out;
+}
+
 std::vector<planner::LinkSamplePoint> readLinkPoints(const Json& value,
                                                      const planner::FingerModel& chain) {
   const Json& points = requireArray(value, "link_points");
@@ -58,9 +84,7 @@ std::vector<planner::LinkSamplePoint> readLinkPoints(const Json& value,
     const Json& e = requireObject(points[k], p);
     rejectUnknownKeys(e, p, {"row", "point", "clearance"});
     planner::LinkSamplePoint lp;
-    lp.row = readInteger(field(e, "row", p), p + ".row");
-    if (lp.row < 0 || lp.row >= static_cast<int>(chain.rows.size()))
-      throw InvalidInput(p + ".row", "must index a DH row");
+    lp.row = readDhRow(e, p, chain);
     lp.local = readVector3(field(e, "point", p), p + ".point");
     lp.clearance = readClearance(e, p);
     out.push_back(lp);
@@ -146,22 +170,7 @@ HandConfig loadHandConfig(const std::string& path) {
     hand.joints.push_back(jc);
   }
   chain.actuated = actuated;
-  if (doc.contains("link_masses")) {
-    const Json& masses = requireArray(doc["link_masses"], "link_masses");
-    for (std::size_t k = 0; k < masses.size(); ++k) {
-      const std::string p = "link_masses[" + std::to_string(k) + "]";
-      const Json& m = requireObject(masses[k], p);
-      rejectUnknownKeys(m, p, {"row", "mass", "center"});
-      planner::LinkMass link;
-      link.row = readInteger(field(m, "row", p), p + ".row");
-      link.mass = readNumber(field(m, "mass", p), p + ".mass");
-      link.center = readVector3(field(m, "center", p), p + ".center");
-      if (link.row < 0 || link.row >= static_cast<int>(chain.rows.size()))
-        throw InvalidInput(p + ".row", "must index a DH row");
-      if (link.mass < 0.0) throw InvalidInput(p + ".mass", "must be ≥ 0 (kg)");
-      chain.masses.push_back(link);
-    }
-  }
+  if (doc.contains("link_masses")) chain.masses = readLinkMasses(doc["link_masses"], chain);
   if (doc.contains("tip")) chain.tip = readVector3(doc["tip"], "tip");
   Eigen::VectorXd lower(actuated), upper(actuated);
   for (int k = 0; k < actuated; ++k) {

@@ -275,7 +275,6 @@ class Planner {
  public:
   Planner(const HandModel& hand, const ObjectShape& shape, const PlannerSettings& settings)
       : settings_(settings),
-        shape_(shape),
         problem_(HandPosture(hand), shape, withTorqueScale(settings.problem, shape)) {
     const double reach =
         settings.wrist_reach ? *settings.wrist_reach : shape.boundingRadius() + handReach(hand);
@@ -443,7 +442,6 @@ class Planner {
   }
 
   const PlannerSettings& settings_;
-  const ObjectShape& shape_;
   PostureProblem problem_;
   Eigen::VectorXd lower_, upper_;
 };

@@ -68,11 +68,6 @@ Matrix3X PostureProblem::tips(const Eigen::VectorXd& v) {
   return t;
 }
 
-QDistanceResult PostureProblem::qDistanceDetail(const Eigen::VectorXd& v) {
-  const SurfaceContactWrenches sw = surfaceContactWrenches(shape_, tips(v), settings_.wrench);
-  return solver_.distance(sw.wrenches.wrenches, Vector6::Zero(), false);
-}
-
 double PostureProblem::qDistance(const Eigen::VectorXd& v, Eigen::VectorXd* gradient) {
   const SurfaceContactWrenches sw = surfaceContactWrenches(shape_, tips(v), settings_.wrench);
   const QDistanceResult r =

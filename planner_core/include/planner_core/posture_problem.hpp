@@ -87,7 +87,6 @@ class PostureProblem {
   void bounds(double wrist_reach, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
 
   double qDistance(const Eigen::VectorXd& v, Eigen::VectorXd* gradient);
-  QDistanceResult qDistanceDetail(const Eigen::VectorXd& v);
   double compatibility(const Eigen::VectorXd& v, Eigen::VectorXd* gradient);
   // D′ of §5.3 (every-wrench rule), or in task mode §7.1.2's worst margin min_k (Λ_k − D_k):
   // the smallest of the margin terms, one per contact and deviated point (term i·S + s), with
