@@ -1,7 +1,10 @@
-// Offline planner benchmarks (issue 3 targets): the full two-stage plan of the seed's cylinder
-// task (< 2 s) and of the plain seed cylinder, stage 1 alone for reference, and 10 000 Monte
-// Carlo robustness samples (< 2 s). The requests are config/scenarios/*.yaml, read through
-// graspctl's parser so the benchmark plans exactly what `graspctl plan` plans.
+// Offline planner benchmarks: the full two-stage plan of the seed's cylinder task (target
+// < 700 ms on two threads) and of the plain seed cylinder (< 400 ms), each on one and on two
+// worker threads side by side (the argument is optimizer.threads); stage 1 alone for
+// reference (it must find a robust stage-1 posture, so it may run several rounds); and 10 000
+// Monte Carlo robustness samples (< 2 s). The requests are config/scenarios/*.yaml, read
+// through graspctl's parser so the benchmark plans exactly what `graspctl plan` plans.
+// Report medians: --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 
 #include "plan_request.hpp"
@@ -25,6 +28,7 @@ void plan(benchmark::State& state, const char* name, bool stage2) {
   const PlanRequest& r = request(name);
   PlannerSettings settings = r.settings;
   settings.run_stage2 = stage2;
+  settings.threads = static_cast<int>(state.range(0));
   bool feasible = false;
   for (auto _ : state) {
     const PlanResult result = planGrasp(r.hand.model, *r.object.model, settings);
@@ -65,10 +69,16 @@ void BM_MonteCarlo10000(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_PlanSeedCylinderTask)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_PlanSeedCylinderTaskStage1Only)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_PlanSeedCylinder)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_PlanSeedCylinderStage1Only)->Unit(benchmark::kMillisecond)->Iterations(3);
+// One and two worker threads side by side (the argument), three plans per measurement.
+void threadCounts(benchmark::internal::Benchmark* b, std::initializer_list<int> threads) {
+  b->ArgName("threads")->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+  for (const int t : threads) b->Arg(t);
+}
+
+BENCHMARK(BM_PlanSeedCylinderTask)->Apply([](auto* b) { threadCounts(b, {1, 2}); });
+BENCHMARK(BM_PlanSeedCylinderTaskStage1Only)->Apply([](auto* b) { threadCounts(b, {2}); });
+BENCHMARK(BM_PlanSeedCylinder)->Apply([](auto* b) { threadCounts(b, {1, 2}); });
+BENCHMARK(BM_PlanSeedCylinderStage1Only)->Apply([](auto* b) { threadCounts(b, {2}); });
 BENCHMARK(BM_MonteCarlo10000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 BENCHMARK_MAIN();

@@ -1,5 +1,6 @@
 # planner_core: the mathematics of graspd (models, grasp analysis, Q-distance, LPs).
-# A plain library: no threads, no I/O, no DDS, no drivers.
+# A plain library: no I/O, no DDS, no drivers; the offline planner alone forks and joins worker
+# threads inside a plan (job_pool.hpp).
 add_library(planner_core
   src/closing_posture.cpp
   src/contact.cpp
@@ -26,6 +27,9 @@ add_library(planner_core
   src/object_shape.cpp
   src/posture_problem.cpp
   src/posture_optimizer.cpp
+  src/posture_stages.cpp
+  src/job_pool.cpp
+  src/solid_clearance.cpp
   src/primitive_wrenches.cpp
   src/q_distance.cpp
   src/q_distance_reference.cpp
@@ -40,5 +44,5 @@ add_library(planner_core
 )
 target_include_directories(planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_core
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE Qhull::qhull_r glpk::glpk nlopt::nlopt)

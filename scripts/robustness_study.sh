@@ -3,20 +3,22 @@
 # seed_cylinder.yaml) with optimiser seeds 1..N, and for each runs `graspctl robustness`
 # (10 000 samples, joint errors uniform in ±E°, μ in [0.2, 0.3]) on the two-stage plan, on what
 # stage 1 alone answers and on the naive closing posture. Prints a Markdown table.
-#   usage: scripts/robustness_study.sh [GRASPCTL] [SEEDS] [JOINT_ERROR_DEG]
+#   usage: scripts/robustness_study.sh [GRASPCTL] [SEEDS] [JOINT_ERROR_DEG] [OBJECTIVE]
+# OBJECTIVE is optimizer.objective of stage 2: compatibility (the seed's, default) or margin.
 # Needs python3 (to read the JSON). Deterministic: the same arguments give the same table.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 graspctl=${1:-build/release/tools/graspctl/graspctl}
 seeds=${2:-10}
 error=${3:-1.5}
+objective=${4:-compatibility}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 echo "| seed | plan | D' | P(fc) two-stage | P(fc) stage 1 alone | P(fc) closing | median d_Q two-stage | median d_Q stage 1 |"
 echo "|---|---|---|---|---|---|---|---|"
 for seed in $(seq 1 "$seeds"); do
-  sed -e "s/^  seed: [0-9]*/  seed: $seed/" -e "s#\.\./hands/#$PWD/config/hands/#" \
+  sed -e "s/^  seed: [0-9]*/  seed: $seed\n  objective: $objective/" -e "s#\.\./hands/#$PWD/config/hands/#" \
     config/scenarios/seed_cylinder.yaml > "$work/request.yaml"
   "$graspctl" plan "$work/request.yaml" > "$work/plan.json" || true
   "$graspctl" robustness --joint-error-deg "$error" "$work/request.yaml" > "$work/mc.json"

@@ -9,6 +9,11 @@ target_link_libraries(test_support PUBLIC planner_core Catch2::Catch2)
 # -Wmaybe-uninitialized inside std::function; it is not our code.
 set_source_files_properties(support/test_main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
+# Plan requests for random objects: the planner's property test and its reliability study.
+add_library(random_plan_requests STATIC support/random_plan_requests.cpp)
+target_include_directories(random_plan_requests PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(random_plan_requests PUBLIC graspd_config)
+
 function(graspd_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE test_support)
@@ -21,7 +26,7 @@ graspd_test(test_dense_simplex test_dense_simplex.cpp)
 graspd_test(test_q_distance test_q_distance.cpp test_q_distance_gradient.cpp)
 graspd_test(test_force_closure test_force_closure.cpp test_wrench_hull.cpp test_simplicial_hull.cpp)
 graspd_test(test_quality_measures test_quality_measures.cpp)
-graspd_test(test_object_shapes test_object_shapes.cpp test_deviated_quality.cpp
+graspd_test(test_object_shapes test_object_shapes.cpp test_solid_clearance.cpp test_deviated_quality.cpp
             test_independent_contact_regions.cpp)
 graspd_test(test_force_optimizer test_force_optimizer.cpp)
 graspd_test(test_graspctl test_graspctl_analyze.cpp test_graspctl_forces.cpp test_graspctl_plan.cpp)
@@ -56,10 +61,15 @@ set_tests_properties("graspctl: plan rejects a negative radius with a named fiel
 
 # The offline planner: hand models, derivatives, the two-stage optimisation, robustness.
 graspd_test(test_planner test_hand_model.cpp test_hand_posture.cpp test_posture_optimizer.cpp)
-target_link_libraries(test_planner PRIVATE graspd_config)
+target_link_libraries(test_planner PRIVATE graspd_config graspctl_commands random_plan_requests)
 target_compile_definitions(test_planner PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME "graspctl: forces for the seed posture of Fig. 7.6"
          COMMAND graspctl forces ${PROJECT_SOURCE_DIR}/config/forces/seed_posture_fig7_6.json)
 set_tests_properties("graspctl: forces for the seed posture of Fig. 7.6" PROPERTIES
                      PASS_REGULAR_EXPRESSION "\"feasible\": true")
+
+# The planner's reliability study (docs/robustness.md), run by hand.
+add_executable(planner_reliability_study planner_reliability_study.cpp)
+target_link_libraries(planner_reliability_study PRIVATE random_plan_requests graspctl_commands)
+target_compile_definitions(planner_reliability_study PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 #include "planner_core/contact.hpp"
@@ -110,45 +111,55 @@ TEST_CASE("reduced friction and theta_max by hand") {
   REQUIRE(reducedFriction(0.3, 0.004, 0.0225) == Approx(0.113933).epsilon(1e-5));
   REQUIRE(reducedFriction(0.3, 0.0, 0.0225) == 0.3);
   // The seed's online numbers, δp = 1 cm on r = 2.25 cm with μ = 0.3, leave no friction at all.
-  REQUIRE(reducedFriction(0.3, 0.01, 0.0225) < 0.0);
+  REQUIRE(reducedFriction(0.3, 0.01, 0.0225) == 0.0);
 }
 
-TEST_CASE("margins of a symmetric pinch by hand") {
-  // Two antipodal fingers on x at ±r plus one on y: G⁺'s torque block per contact is known only
-  // numerically, so check the margins against their definition through the result's forces.
+TEST_CASE("margins of a four-finger cross worked by hand") {
+  // Four fingers at ±r x̂ and ±r ŷ, normals to the centre c = 0. Then Σ p_i = 0 and
+  // Σ S(p_i)S(p_i)ᵀ = Σ (r² I − p_i p_iᵀ) = r² diag(2, 2, 4), so G Gᵀ = diag(4 I, r² diag(2, 2, 4))
+  // and the torque block of G⁺ = Gᵀ(G Gᵀ)⁻¹ for contact i is −S(p_i) diag(1/2, 1/2, 1/4)/r²,
+  // whose largest singular value is 1/(2r) for every contact (S(x̂) diag(·) has singular values
+  // 1/2, 1/4, 0 over r). Hence κ = δp √(1+μ²)/(2r) (7.15), for every contact.
   RobustForceProblem p;
-  const double r = 0.03;
-  for (const Vector3& n : {Vector3(-1, 0, 0), Vector3(1, 0, 0), Vector3(0, -1, 0)}) {
+  const double r = 0.03, mu = 0.5, dp = 0.001;
+  const double j_norms[3] = {0.05, 0.03, 0.02};
+  for (const Vector3& n :
+       {Vector3(-1, 0, 0), Vector3(1, 0, 0), Vector3(0, -1, 0), Vector3(0, 1, 0)}) {
     FingerContact f;
     f.position = -r * n;
     f.normal = n;
-    f.jacobian = 0.05 * Eigen::Matrix3d::Identity();
+    f.jacobian = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < 3; ++k) f.jacobian(k, k) = j_norms[k];  // ‖J_k‖ = 0.05, 0.03, 0.02 m
     f.torque_limits = Eigen::Vector3d::Constant(1.0);
     p.contacts.push_back(f);
   }
-  p.friction = 0.5;
-  p.contact_uncertainty = 0.001;
+  p.friction = mu;
+  p.contact_uncertainty = dp;
   p.curvature_radius = r;
   p.wrenches = weightWrenches(0.1, {Vector3(0, 0, -9.81)}, {Vector3::Zero()});
+  const double kappa = dp * std::sqrt(1 + mu * mu) / (2 * r);
+  CHECK(marginCoefficients(p).isApprox(Eigen::VectorXd::Constant(4, kappa), 1e-12));
   ForceOptimizer optimizer;
   const RobustForceResult result = optimizer.solve(p);
   REQUIRE(result.feasible());
   const WrenchForces& w = result.per_wrench[0];
-  REQUIRE(result.sum_normal_force == Approx(w.sum_normal_force));
-  for (int i = 0; i < 3; ++i) {
-    // |δτ_ik| = √(1+μ²) δp f_n,i + ‖J_k‖ ‖δf_i‖ with ‖J_k‖ = 0.05.
+  double sum_fn = 0.0;
+  for (int i = 0; i < 4; ++i) sum_fn += p.contacts[i].normal.dot(w.forces.col(i));
+  for (int i = 0; i < 4; ++i) {
+    INFO("contact " << i);
+    CHECK(w.force_margins[i] == Approx(kappa * sum_fn).epsilon(1e-12));
+    // 7.17: |δτ_ik| = √(1+μ²) δp f_n,i + ‖J_k‖ κ Σ f_n, with the numbers above.
     const double fn = p.contacts[i].normal.dot(w.forces.col(i));
-    for (int k = 0; k < 3; ++k) {
-      REQUIRE(w.torque_margins[i][k] ==
-              Approx(std::sqrt(1.25) * 0.001 * fn + 0.05 * w.force_margins[i]));
-    }
+    for (int k = 0; k < 3; ++k)
+      CHECK(w.torque_margins[i][k] ==
+            Approx(std::sqrt(1 + mu * mu) * dp * fn + j_norms[k] * kappa * sum_fn).epsilon(1e-12));
   }
-  // The two antipodal fingers are mirror images: equal margins.
-  REQUIRE(w.force_margins[0] == Approx(w.force_margins[1]));
-  // Holding 0.981 N along z by friction μ′ with the normal raised by the margins: Σ f_n is at
-  // least 0.981 / μ′.
-  REQUIRE(w.sum_normal_force >= 0.981 / result.reduced_friction * (1 - 1e-9));
-  REQUIRE(verifyForces(p, result).passed());
+  // 0.981 N along z held by friction μ′ on normal forces cut by the margins: every contact's
+  // usable normal force is f_n − κ Σ f_n, so μ′ (Σ f_n − 4κ Σ f_n) ≥ 0.981.
+  const double mu_reduced = std::tan(std::atan(mu) - 2 * std::asin(dp / (2 * r)));
+  CHECK(result.reduced_friction == Approx(mu_reduced).epsilon(1e-12));
+  CHECK(sum_fn >= 0.981 / (mu_reduced * (1 - 4 * kappa)) * (1 - 1e-9));
+  CHECK(verifyForces(p, result).passed());
 }
 
 TEST_CASE("every feasible answer holds on the exact cone, balances every wrench and matches GLPK") {
@@ -206,6 +217,32 @@ bool anyOfKind(const RobustForceResult& r, ForceConstraint::Kind kind) {
 }
 }  // namespace
 
+TEST_CASE("verification recomputes what it checks: a tampered answer fails") {
+  RobustForceProblem p = pinch(1.0, 0.5);
+  p.contact_uncertainty = 0.001;
+  p.curvature_radius = 0.03;
+  ForceOptimizer optimizer;
+  const RobustForceResult good = optimizer.solve(p);
+  REQUIRE(good.feasible());
+  const ForceVerification ok = verifyForces(p, good);
+  CHECK(ok.passed());
+  CHECK(ok.worst_internal_force_spread < 1e-9);
+  CHECK(ok.reduced_friction == Approx(good.reduced_friction).epsilon(1e-14));
+  // A result that claims more friction than the problem leaves is judged by the problem's μ′.
+  RobustForceResult claims = good;
+  claims.reduced_friction = 0.5;
+  CHECK(verifyForces(p, claims).reduced_friction == Approx(good.reduced_friction));
+  // One wrench's forces given an extra squeeze of their own (balanced, inside the cones): each
+  // set still balances its wrench, but they no longer share one internal force.
+  RobustForceResult mixed = good;
+  mixed.per_wrench[1].forces.col(0) += 0.2 * p.contacts[0].normal;
+  mixed.per_wrench[1].forces.col(1) += 0.2 * p.contacts[1].normal;
+  const ForceVerification v = verifyForces(p, mixed);
+  CHECK(v.worst_equilibrium_residual < 1e-9);
+  CHECK(v.worst_internal_force_spread == Approx(0.2 * std::sqrt(2.0)).epsilon(1e-9));
+  CHECK_FALSE(v.passed());
+}
+
 TEST_CASE("infeasible problems say which constraints conflict") {
   ForceOptimizer optimizer;
   // Weak joints: holding 1 N by friction needs ~2 N of squeeze, 0.1 N·m with 5 cm levers.
@@ -216,7 +253,12 @@ TEST_CASE("infeasible problems say which constraints conflict") {
   REQUIRE_THAT(weak.reason, Catch::Contains("torque limit"));
   REQUIRE(anyOfKind(weak, ForceConstraint::Kind::Friction));  // the squeeze that needs the torque
   // Every named constraint names a real wrench of the set.
-  for (const auto& c : weak.conflicting) REQUIRE(c.wrench < 54);
+  // 2 gravity directions × 27 centre-of-mass samples = 54 wrenches, indexed from 0.
+  REQUIRE(pinch(0.02, 0.5).wrenches.cols() == 54);
+  for (const auto& c : weak.conflicting) {
+    REQUIRE(c.wrench >= 0);
+    REQUIRE(c.wrench < 54);
+  }
   REQUIRE(optimizer.solve(pinch(1.0, 0.5)).feasible());  // strong joints: fine
 
   // Pushing from one side only: friction alone cannot hold the object.
@@ -235,12 +277,12 @@ TEST_CASE("infeasible problems say which constraints conflict") {
 TEST_CASE("uncertainty beyond the friction angle and unbalanceable wrenches are reported") {
   ForceOptimizer optimizer;
   RobustForceProblem p = pinch(1.0, 0.3);
-  p.contact_uncertainty = 0.01;  // the seed's δp_max on the seed's r: μ′ < 0
+  p.contact_uncertainty = 0.01;  // the seed's δp_max on the seed's r: no friction left
   p.curvature_radius = 0.0225;
   const RobustForceResult tilted = optimizer.solve(p);
   REQUIRE(tilted.status == RobustForceResult::Status::FrictionTooLow);
-  REQUIRE(tilted.reduced_friction < 0.0);
-  REQUIRE_THAT(tilted.reason, Catch::Contains("μ′ ≤ 0"));
+  REQUIRE(tilted.reduced_friction == 0.0);
+  REQUIRE_THAT(tilted.reason, Catch::Contains("μ′ = 0"));
 
   RobustForceProblem pair = pinch(1.0, 0.5);
   pair.contacts.pop_back();  // two antipodal fingers cannot resist a torque about their axis
@@ -287,4 +329,35 @@ TEST_CASE("a warm start from the previous basis reproduces the cold answer in fe
   REQUIRE(again.feasible());
   REQUIRE(again.sum_normal_force == Approx(reference.sum_normal_force).epsilon(1e-9));
   REQUIRE(again.lp_iterations < reference.lp_iterations);
+}
+
+TEST_CASE("mu prime at and beyond the friction angle: no friction, never a wrapped-round cone") {
+  // θ_max = atan μ exactly when δp = 2r sin(atan(μ)/2): just below it some friction is left,
+  // at and above it none — however large δp grows (the printed tan(atan μ − θ) would give
+  // 6.67 at δp = 3.8 cm and 0.30 at 4.5 cm on r = 2.25 cm, μ = 0.3).
+  const double mu = 0.3, r = 0.0225;
+  const double boundary = 2 * r * std::sin(std::atan(mu) / 2);  // 6.53 mm
+  REQUIRE(boundary == Approx(0.006534).epsilon(1e-3));
+  REQUIRE(reducedFriction(mu, 0.99 * boundary, r) > 0.0);
+  REQUIRE(reducedFriction(mu, 0.99 * boundary, r) < 0.01);
+  for (const double dp : {boundary * (1 + 1e-12), 0.01, 0.038, 0.045, 0.05, 1.0}) {
+    INFO("dp = " << dp);
+    REQUIRE(reducedFriction(mu, dp, r) == 0.0);
+  }
+  // A chord of the diameter or longer lets the normal turn all the way round.
+  REQUIRE(normalTiltBound(0.045, r) == Approx(std::numbers::pi));
+  REQUIRE(normalTiltBound(0.05, r) == Approx(std::numbers::pi));
+  REQUIRE(normalTiltBound(0.038, r) == Approx(2 * std::asin(0.038 / 0.045)));
+  // The optimiser reports it as friction_too_low with the reason, not as a failed LP.
+  RobustForceProblem p = pinch(1.0, mu);
+  p.curvature_radius = r;
+  for (const double dp : {0.038, 0.045}) {
+    p.contact_uncertainty = dp;
+    ForceOptimizer optimizer;
+    const RobustForceResult result = optimizer.solve(p);
+    INFO("dp = " << dp << ": " << result.reason);
+    REQUIRE(result.status == RobustForceResult::Status::FrictionTooLow);
+    REQUIRE(result.reduced_friction == 0.0);
+    REQUIRE_THAT(result.reason, Catch::Contains("friction angle"));
+  }
 }

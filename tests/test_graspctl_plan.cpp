@@ -90,10 +90,16 @@ TEST_CASE("graspctl plan: the table and the SVG drawing") {
   CHECK(s.find("</svg>") != std::string::npos);
   for (const char* view : {"top: x right, y up", "front: x right, z up", "side: y right, z up"})
     CHECK(s.find(view) != std::string::npos);
-  // Five contacts and twenty deviated points in each of three views, plus the legend's keys.
-  std::size_t contacts = 0, pos = 0;
-  while ((pos = s.find("fill:#d62728", pos)) != std::string::npos) ++contacts, ++pos;
-  CHECK(contacts == 3 * 5 + 1);
+  // Five contacts and twenty deviated points in each of three views, plus one legend key each.
+  const auto count = [&](const char* style) {
+    std::size_t n = 0, pos = 0;
+    while ((pos = s.find(style, pos)) != std::string::npos) ++n, ++pos;
+    return n;
+  };
+  CHECK(count("fill:#d62728") == 3 * 5 + 1);
+  CHECK(count("fill:#f39c12") == 3 * 5 * 4 + 1);
+  // Two palm plates of the DLR/HIT II per view, plus the legend's key.
+  CHECK(count("fill:#f2e3c9") == 3 * 2 + 1);
 }
 
 TEST_CASE("graspctl plan: bad requests are rejected naming the field") {
@@ -109,16 +115,44 @@ TEST_CASE("graspctl plan: bad requests are rejected naming the field") {
   CHECK_THAT(failure(requestWith("cone_edges: 8", "cone_edge: 8")), Catch::Contains("cone_edge"));
   CHECK_THAT(failure(requestWith("shape: cylinder", "shape: torus")),
              Catch::Contains("object.shape"));
-  CHECK_THAT(failure(requestWith("starts: 48", "starts: 0")), Catch::Contains("optimizer.starts"));
+  CHECK_THAT(failure(requestWith("  seed: 1 ", "  starts: 0\n  seed: 1 ")),
+             Catch::Contains("optimizer.starts"));
+  CHECK_THAT(failure(requestWith("  seed: 1 ", "  threads: -1\n  seed: 1 ")),
+             Catch::Contains("optimizer.threads"));
+  CHECK_THAT(failure(requestWith("  seed: 1 ", "  time_budget_s: 0\n  seed: 1 ")),
+             Catch::Contains("optimizer.time_budget_s"));
+  CHECK_THAT(failure(requestWith("  seed: 1 ", "  rounds: 0\n  seed: 1 ")),
+             Catch::Contains("optimizer.rounds"));
   CHECK_THAT(failure(requestWith("friction: 0.3", "friction: 0.3\nseed: 4")),
              Catch::Contains("seed: is given twice"));
   // The short form: `seed` at the top level, optimizer.seed commented out.
-  const std::string short_seed = "seed: 4\n" + requestWith("  seed: 2 ", "  # ");
+  const std::string short_seed =
+      "seed: 4\n" + requestWith("optimizer:\n  seed: 1 ", "optimizer:\n  starts: 16\n  # ");
   CHECK(parsePlanRequest(graspd::config::parseYaml(short_seed, "request"), configPath("scenarios"))
             .settings.seed == 4);
   std::ostringstream out, err;
   CHECK(runPlan("/nonexistent/request.yaml", out, err, {}) == 1);
   CHECK(err.str().find("cannot open") != std::string::npos);
+}
+
+TEST_CASE("graspctl plan: stage 2 off is no licence to claim a robust plan") {
+  // 2 cm of deviation on the 2.25 cm cylinder: stage 1 is force closed, nothing is robust.
+  std::string yaml = requestWith("deviation_radius: 0.004", "deviation_radius: 0.02");
+  const std::string hand = "hand: ../hands/dlr_hit2.yaml";
+  yaml.replace(yaml.find(hand), hand.size(), "hand: " + configPath("hands/dlr_hit2.yaml"));
+  yaml.replace(yaml.find("  seed: 1 "), 9, "  stage2: false\n  rounds: 2\n  seed: 1 ");
+  const std::string path = "plan_stage1_only.yaml";
+  std::ofstream(path) << yaml;
+  std::ostringstream out, err;
+  CHECK(runPlan(path, out, err, {}) == 3);
+  const Json plan = Json::parse(out.str());
+  CHECK(plan["feasible"] == false);
+  CHECK(plan["robust"] == false);
+  CHECK(plan["force_closure"] == true);
+  CHECK(plan["failed_constraint"] == "deviated_contacts");
+  CHECK(plan["d_prime"].get<double>() <= 0.0);
+  CHECK_THAT(plan["failure"].get<std::string>(), Catch::Contains("stage 2 is off"));
+  std::remove(path.c_str());
 }
 
 TEST_CASE("graspctl robustness: the plan, stage 1 alone and the closing posture") {

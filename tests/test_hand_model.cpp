@@ -1,5 +1,5 @@
 // Hand models from YAML: the document reader's typing rules and errors, the DLR/HIT II and the
-// generic three-finger hand loaded with their sample points and ordering, and forward
+// generic three-finger hand loaded with their solids and ordering, and forward
 // kinematics of the three-finger hand against poses computed by hand.
 #include <catch2/catch.hpp>
 
@@ -48,8 +48,13 @@ TEST_CASE("the DLR/HIT II YAML model carries the planner's constraints") {
   CHECK(m.fingerIndex("sixth") == -1);
   CHECK(m.abduction_joint == 0);
   CHECK(m.abduction_order == std::vector<int>{1, 2, 3, 4});
-  CHECK(m.link_points[2].size() == 6);
-  CHECK(m.palm_points.size() == 7);
+  REQUIRE(m.link_capsules[2].size() == 3);
+  CHECK(m.link_capsules[2][0].row == 1);
+  CHECK(m.link_capsules[2][0].to.x() == Approx(0.055));
+  CHECK(m.link_capsules[2][2].radius == Approx(0.003));
+  REQUIRE(m.palm_plates.size() == 2);
+  CHECK(m.palm_plates[0].corners.size() == 6);
+  CHECK(m.palm_plates[0].half_thickness == Approx(0.005));
   CHECK(m.lower[0][1] == Approx(5.0 * std::numbers::pi / 180));
   REQUIRE(hand.fingertip_cloud);
   CHECK(hand.fingertip_cloud->nodes.cols() > 100);
@@ -101,8 +106,15 @@ TEST_CASE("bad hand files fail naming the field") {
   m.abduction_order = {1, 1};
   CHECK_THROWS_WITH(validateHandModel(m), Catch::Contains("abduction.order"));
   m = loadHandConfig(configPath("hands/dlr_hit2.yaml")).model;
-  m.link_points[0][0].clearance = -1.0;
-  CHECK_THROWS_WITH(validateHandModel(m), Catch::Contains("link_points.clearance"));
+  m.link_capsules[0][0].radius = -1.0;
+  CHECK_THROWS_WITH(validateHandModel(m), Catch::Contains("link_capsules.radius"));
+  m = loadHandConfig(configPath("hands/dlr_hit2.yaml")).model;
+  m.palm_plates[0].corners[2].x() = 0.01;  // 1 cm out of the plate's plane
+  CHECK_THROWS_WITH(validateHandModel(m),
+                    Catch::Contains("palm_plates[0].corners") && Catch::Contains("one plane"));
+  m = loadHandConfig(configPath("hands/dlr_hit2.yaml")).model;
+  std::swap(m.palm_plates[0].corners[1], m.palm_plates[0].corners[2]);  // a bow tie
+  CHECK_THROWS_WITH(validateHandModel(m), Catch::Contains("convex polygon in order"));
   m = loadHandConfig(configPath("hands/dlr_hit2.yaml")).model;
   m.lower[2][1] = m.upper[2][1];
   CHECK_THROWS_WITH(validateHandModel(m), Catch::Contains("fingers[2].limits"));

@@ -73,7 +73,7 @@ TEST_CASE("the SO(3) right Jacobian and the rotation vector round trip") {
   CHECK((rightJacobianSO3(Vector3(1e-6, 0, 0)) - Matrix3::Identity()).norm() < 1e-6);
 }
 
-TEST_CASE("posture Jacobians of fingertips, link points and palm points match differences") {
+TEST_CASE("posture Jacobians of fingertips, link points and hand points match differences") {
   std::mt19937_64 rng(11);
   for (const HandModel& hand : {dlr(), threeFinger()}) {
     HandPosture p(hand);
@@ -83,16 +83,20 @@ TEST_CASE("posture Jacobians of fingertips, link points and palm points match di
       for (int f = 0; f < hand.fingerCount(); ++f) {
         const Eigen::MatrixXd num = numericJacobian(p, v, [&] { return p.tip(f); });
         CHECK((p.tipJacobian(f) - num).norm() < 1e-8);
-        const int k = static_cast<int>(hand.link_points[f].size()) - 1;
-        const Eigen::MatrixXd num_link = numericJacobian(p, v, [&] { return p.linkPoint(f, k); });
-        CHECK((p.linkPointJacobian(f, k) - num_link).norm() < 1e-8);
+        const LinkCapsule& c = hand.link_capsules[f].back();
+        const Vector3 local = 0.3 * c.from + 0.7 * c.to;
+        const Eigen::MatrixXd num_link =
+            numericJacobian(p, v, [&] { return p.linkPoint(f, c.row, local); });
+        CHECK((p.linkPointJacobian(f, c.row, local) - num_link).norm() < 1e-8);
         // The finger's own Jacobian in {O} is the joint block of its tip Jacobian.
         CHECK((p.fingerJacobianInObject(f) -
                p.tipJacobian(f).middleCols(hand.jointOffset(f), hand.fingers[f].actuated))
                   .norm() < 1e-14);
       }
-      const Eigen::MatrixXd num_palm = numericJacobian(p, v, [&] { return p.palmPoint(1); });
-      CHECK((p.palmPointJacobian(1) - num_palm).norm() < 1e-8);
+      const Vector3 on_palm = hand.palm_plates[0].corners[1];
+      const Eigen::MatrixXd num_palm = numericJacobian(p, v, [&] { return p.handPoint(on_palm); });
+      CHECK((p.handPointJacobian(on_palm) - num_palm).norm() < 1e-8);
+      CHECK((p.toHand(p.handPoint(on_palm)) - on_palm).norm() < 1e-15);
     }
   }
 }
@@ -166,7 +170,7 @@ TEST_CASE("RHC residual Jacobians and the d_Q gradient through the posture match
   // The closing posture from a start: fingertips on the ellipsoid, a generic grasp.
   const auto poses = startWristPoses(problem.posture().hand(), 4, 5);
   std::mt19937_64 rng(3);
-  int differentiable = 0;
+  int differentiable = 0, compared_depths = 0;
   for (const auto& pose : poses) {
     const Eigen::VectorXd v = closingPosture(problem.posture(), *shape, pose);
     const int n = problem.variableCount();
@@ -189,8 +193,18 @@ TEST_CASE("RHC residual Jacobians and the d_Q gradient through the posture match
     Eigen::MatrixXd jac;
     problem.surfaceResiduals(v, r, &jac);
     CHECK((jac - numeric([&](auto&&... a) { problem.surfaceResiduals(a...); })).norm() < 1e-6);
+    // The solids' depth: compared where the solid is within 1 cm of the surface, which is where
+    // the constraint acts; deeper inside, the models' signed distance has the medial axis's
+    // kinks (and an ellipsoid's interior projection its degenerate roots near the centre).
     problem.penetrationResiduals(v, r, &jac);
-    CHECK((jac - numeric([&](auto&&... a) { problem.penetrationResiduals(a...); })).norm() < 1e-6);
+    const Eigen::MatrixXd depth_numeric =
+        numeric([&](auto&&... a) { problem.penetrationResiduals(a...); });
+    for (int row = 0; row < r.size(); ++row) {
+      if (r[row] > 0.01) continue;
+      INFO(problem.solidName(row) << ", depth " << r[row] << " m");
+      CHECK((jac.row(row) - depth_numeric.row(row)).norm() < 1e-6);
+      ++compared_depths;
+    }
 
     // d_Q: compare only where the LP reports a differentiable optimum.
     const SurfaceContactWrenches w = surfaceContactWrenches(*shape, problem.tips(v), s.wrench);
@@ -212,4 +226,5 @@ TEST_CASE("RHC residual Jacobians and the d_Q gradient through the posture match
     CHECK((g - num).norm() < 1e-5 * (1 + num.norm()));
   }
   CHECK(differentiable >= 1);
+  CHECK(compared_depths >= 6);
 }

@@ -2,6 +2,9 @@
 // choice of one node per region keeps the required quality.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <numbers>
+
 #include <algorithm>
 #include <random>
 #include <set>
@@ -137,5 +140,12 @@ TEST_CASE("bad region requests are rejected naming the field") {
   bad = {};
   bad.normal_error = 1.0;  // beyond atan 0.5
   REQUIRE_THROWS_WITH(independentContactRegions(s.graph, s.nodes, s.options, 0.5, bad),
-                      Catch::Contains("no friction cone"));
+                      Catch::Contains("uncertainty.normal_error") && Catch::Contains("no cone"));
+  // Exactly at the friction angle nothing is left; far beyond it (past π/2 + atan μ, where the
+  // printed tan wraps round to a positive value again) neither.
+  for (const double tilt : {std::atan(0.5 / 1.0), std::numbers::pi / 2 + std::atan(0.5) + 0.3}) {
+    bad.normal_error = tilt;
+    REQUIRE_THROWS_WITH(independentContactRegions(s.graph, s.nodes, s.options, 0.5, bad),
+                        Catch::Contains("no cone"));
+  }
 }

@@ -68,17 +68,21 @@ TEST_CASE("friction, cone edges, centre, torque scale and torsion are range chec
   requireFieldError(contacts, options, "torsion", "soft_finger");
 }
 
-TEST_CASE("fewer contacts than the contact model needs is an error") {
+TEST_CASE("no contact is an error; fewer than force closure needs is a grasp to measure") {
   WrenchSpaceOptions options;
+  requireFieldError({}, options, "contacts", "at least one contact");
+  // Two hard fingers and three frictionless ones cannot force-close, but their wrenches are
+  // what d_Q⁺ measures: built, one cone per contact, and the rank + LP test says "not closed".
   auto two = goodContacts();
   two.pop_back();
-  requireFieldError(two, options, "contacts", "at least 3");
+  CHECK(buildPrimitiveWrenches(two, options).size() == 2 * options.cone_edges);
+  CHECK_FALSE(forceClosureByRankAndLp(two, options).forceClosed());
   options.model = ContactModel::Frictionless;
-  requireFieldError(goodContacts(), options, "contacts", "at least 7");
+  CHECK(buildPrimitiveWrenches(goodContacts(), options).size() == 3);
+  CHECK_FALSE(forceClosureByRankAndLp(goodContacts(), options).forceClosed());
   options.model = ContactModel::SoftFinger;
   options.torsion = 0.01;
-  REQUIRE_NOTHROW(buildPrimitiveWrenches(two, options));  // two soft fingers can force-close
-  REQUIRE_THROWS_AS(forceClosureByRankAndLp({two[0]}, options), InvalidInput);
+  CHECK_FALSE(forceClosureByRankAndLp({two[0]}, options).forceClosed());
 }
 
 TEST_CASE("a Q set without the origin in its interior is rejected") {

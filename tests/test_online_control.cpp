@@ -2,7 +2,10 @@
 // fingertip mapping and contact stop — values by hand, and zero allocations per call.
 #include <catch2/catch.hpp>
 
+#include <malloc.h>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 #include "config/hand_config.hpp"
 #include "planner_core/contact_stop.hpp"
@@ -53,9 +56,142 @@ TEST_CASE("flexible-joint law on a hand-computed straight finger") {
   REQUIRE(tau[1] ==
           Approx(0.105 + 9.81 * (0.040 * 0.0275 + 0.020 * 0.0675 + 0.015 * 0.0925)).epsilon(1e-12));
   REQUIRE(theta[4] == Approx(tau[4] / 2.0).epsilon(1e-12));
-  // The spring torque balances gravity and the contact reaction: K(θ − q) = τ.
-  for (int j = 0; j < 15; ++j)
-    REQUIRE((theta[j] - q[j]) * (j % 3 == 2 ? 1.5 : 2.0) == Approx(tau[j]).margin(1e-15));
+}
+
+namespace {
+
+// A finger as a physical flexible-joint system, written without the law or the library's
+// gravity and Jacobian: link q driven by the springs K(θ − q) against gravity (−∂V/∂q by
+// central differences of the potential energy) and the object's push back on the fingertip,
+// −f (Jᵀ by central differences of the tip position), with unit inertia and damping; explicit
+// integration until the link settles.
+Eigen::Vector3d settleLinks(FingerKinematics chain, const Eigen::Vector3d& stiffness,
+                            const double* theta, Eigen::Vector3d q, const Vector3& force,
+                            const Vector3& gravity) {
+  const double h = 1e-7;
+  auto energy = [&](const Eigen::Vector3d& x) {
+    chain.update(x.data());
+    return chain.potentialEnergy(gravity);
+  };
+  auto tip = [&](const Eigen::Vector3d& x) {
+    chain.update(x.data());
+    return Vector3(chain.tipPosition());
+  };
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  const double dt = 2e-4, inertia = 1e-3, damping = 0.1;  // kg·m², N·m·s/rad: settles in ~0.1 s
+  for (int step = 0; step < 10000; ++step) {              // 2 s
+    Eigen::Vector3d load;  // −∂V/∂q − Jᵀ f: what gravity and the object do to the links
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d up = q, down = q;
+      up[k] += h;
+      down[k] -= h;
+      load[k] = -(energy(up) - energy(down)) / (2 * h) - force.dot(tip(up) - tip(down)) / (2 * h);
+    }
+    const Eigen::Vector3d spring =
+        stiffness.cwiseProduct(Eigen::Map<const Eigen::Vector3d>(theta) - q);
+    velocity += dt * (spring + load - damping * velocity) / inertia;
+    q += dt * velocity;
+  }
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("flexible-joint law: a simulated finger settles where the law put it") {
+  // θ from the law for a posture q* and a force f on the object; the simulated links, released
+  // from the open posture, must come to rest at q* — only if θ − q* is K⁻¹(g + Jᵀf) with the
+  // right signs (the seed's printed −Jᵀf with f on the object would park them elsewhere).
+  FlexibleJointLaw law = dlrLaw(false);
+  const auto hand = graspd::config::loadHandConfig(configPath("hands/dlr_hit2.yaml"));
+  double q[15];
+  for (int j = 0; j < 15; ++j) q[j] = 0.1 + 0.05 * (j % 3) + 0.01 * j;  // within the limits
+  Vector3 forces[5];
+  for (int f = 0; f < 5; ++f) forces[f] = Vector3(0.5 + 0.1 * f, -0.3, 0.8);  // N, on the object
+  const Vector3 gravity(0.0, -4.0, -8.9);
+  double theta[15];
+  REQUIRE(law.compute(q, forces, gravity, theta) == FlexibleJointLaw::Status::Ok);
+  for (int f = 0; f < 5; ++f) {
+    INFO("finger " << f);
+    Eigen::Vector3d k;
+    for (int j = 0; j < 3; ++j) k[j] = hand.joints[j].stiffness;
+    const Eigen::Vector3d settled =
+        settleLinks(FingerKinematics(hand.model.fingers[f]), k, theta + 3 * f,
+                    Eigen::Vector3d::Zero(), forces[f], gravity);
+    CHECK((settled - Eigen::Map<const Eigen::Vector3d>(q + 3 * f)).norm() < 1e-6);
+    // With the contact term's sign flipped the links settle visibly elsewhere.
+    double wrong[3];
+    Vector3 flipped[5] = {};
+    flipped[f] = -forces[f];
+    double theta_flipped[15];
+    REQUIRE(law.compute(q, flipped, gravity, theta_flipped) == FlexibleJointLaw::Status::Ok);
+    for (int j = 0; j < 3; ++j) wrong[j] = theta_flipped[3 * f + j];
+    const Eigen::Vector3d elsewhere = settleLinks(FingerKinematics(hand.model.fingers[f]), k, wrong,
+                                                  Eigen::Vector3d::Zero(), forces[f], gravity);
+    CHECK((elsewhere - Eigen::Map<const Eigen::Vector3d>(q + 3 * f)).norm() > 1e-2);
+  }
+}
+
+TEST_CASE("the allocation guard sees every path to the heap") {
+  // A sink the compiler cannot see through, so no allocation is optimised away.
+  static void* volatile sink = nullptr;
+  auto counted = [](auto&& allocate) {
+    const AllocationGuard guard;
+    allocate();
+    return guard.allocations();
+  };
+  CHECK(counted([] {
+          sink = std::malloc(24);
+          std::free(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          sink = std::calloc(3, 8);
+          std::free(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          sink = std::realloc(nullptr, 40);
+          std::free(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          sink = std::aligned_alloc(64, 128);
+          std::free(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          void* p = nullptr;
+          if (posix_memalign(&p, 64, 96) == 0) sink = p;
+          std::free(p);
+        }) >= 1);
+  CHECK(counted([] {
+          sink = memalign(32, 64);
+          std::free(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          sink = valloc(64);
+          std::free(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          sink = new double(1.0);
+          delete static_cast<double*>(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          sink = new double[7];
+          delete[] static_cast<double*>(sink);
+        }) >= 1);
+  struct alignas(64) Wide {
+    double v[8];
+  };
+  CHECK(counted([] {
+          sink = new Wide;
+          delete static_cast<Wide*>(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          sink = new (std::nothrow) Wide[2];
+          delete[] static_cast<Wide*>(sink);
+        }) >= 1);
+  CHECK(counted([] {
+          Eigen::MatrixXd m(9, 9);
+          sink = m.data();
+        }) >= 1);
+  CHECK(counted([] {}) == 0);
 }
 
 TEST_CASE("flexible-joint law rejects non-finite input with a status, not an exception") {
@@ -125,14 +261,31 @@ TEST_CASE("the synthetic fingertip cloud is what its file says") {
 }
 
 TEST_CASE(
-    "fingertip mapping: the table equals the eq. 6.1 search and sensels land where they are "
+    "fingertip mapping: the table equals a brute-force eq. 6.1 and sensels land where they are "
     "wrapped") {
   const FingertipCloud cloud =
       graspd::config::loadFingertipCloud(configPath("hands/dlr_hit2_fingertip.json"));
   const FingertipMap map(cloud);
+  // Eq. 6.1 by brute force, written here: the node whose distances to the four corner nodes
+  // best match the centroid's distances to the four corner sensels (least squares).
+  auto cost = [&](int node, const Eigen::Vector2d& c) {
+    double sum = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double on_tip = (cloud.nodes.col(node) - cloud.nodes.col(cloud.corner_nodes[k])).norm();
+      const double on_array = (c - cloud.corner_array[k]).norm();
+      sum += (on_tip - on_array) * (on_tip - on_array);
+    }
+    return sum;
+  };
   for (int k = 0; k < 200; ++k) {
     const double x = 0.0114 * ((k * 37) % 100) / 100.0, y = 0.0114 * ((k * 61) % 100) / 100.0;
-    REQUIRE(map.nodeFor(x, y) == nearestNodeByDistances(cloud, map.cellCentre(x, y)));
+    const Eigen::Vector2d c = map.cellCentre(x, y);  // the table answers for its cell's centre
+    double best = HUGE_VAL;
+    for (int n = 0; n < cloud.nodes.cols(); ++n) best = std::min(best, cost(n, c));
+    INFO("centroid " << x << ", " << y);
+    REQUIRE(cost(map.nodeFor(x, y), c) == Approx(best).margin(1e-18));
+    // …and the cell centre is within half a cell (0.125 mm per axis) of the centroid.
+    REQUIRE((c - Eigen::Vector2d(x, y)).cwiseAbs().maxCoeff() <= 0.125e-3 + 1e-12);
   }
   // Sensel (i, j) is wrapped at arc (i − 1.5)·pitch and 2 mm + j·pitch behind the tip. Chords on
   // the 8 mm pad are up to ~1 mm shorter than arcs over the array (the seed's eq. 6.1 assumes

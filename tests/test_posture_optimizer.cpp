@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include <numbers>
+#include <random>
 
 #include "config/hand_config.hpp"
+#include "plan_request.hpp"
 #include "planner_core/deviated_quality.hpp"
 #include "planner_core/external_wrench_set.hpp"
 #include "planner_core/force_closure.hpp"
@@ -17,6 +19,7 @@
 #include "planner_core/task_wrench_set.hpp"
 #include "planner_core/wrench_hull.hpp"
 #include "support/config_paths.hpp"
+#include "support/random_plan_requests.hpp"
 
 using namespace graspd::planner;
 using graspd::testing::configPath;
@@ -33,7 +36,7 @@ PlannerSettings seedSettings(const ObjectShape& shape) {
   s.problem.wrench.cone_edges = 8;
   s.problem.wrench.torque_scale = shape.boundingRadius();
   s.problem.deviation_radius = 0.004;
-  s.seed = 2;  // as config/scenarios/seed_cylinder.yaml
+  s.seed = 1;  // as config/scenarios/seed_cylinder.yaml
   return s;
 }
 
@@ -65,7 +68,33 @@ IndependentCheck independentCheck(const std::vector<Contact>& contacts, const Ob
   return c;
 }
 
-// The RHC recomputed from the kinematics, independently of PostureProblem.
+// The smallest signed distance over a fine sampling of a segment (400 points), and of a
+// convex polygon (a fan of triangles, 40 × 40 barycentric samples each): an independent check
+// of solid_clearance.hpp's minimisers.
+double sampledDepth(const ObjectShape& shape, const Vector3& a, const Vector3& b) {
+  double least = HUGE_VAL;
+  for (int k = 0; k <= 400; ++k)
+    least = std::min(least, shape.signedDistance(a + k / 400.0 * (b - a)));
+  return least;
+}
+
+double sampledDepth(const ObjectShape& shape, const std::vector<Vector3>& corners) {
+  double least = HUGE_VAL;
+  for (std::size_t t = 1; t + 1 < corners.size(); ++t) {
+    for (int i = 0; i <= 40; ++i) {
+      for (int j = 0; i + j <= 40; ++j) {
+        const Vector3 x = corners[0] + i / 40.0 * (corners[t] - corners[0]) +
+                          j / 40.0 * (corners[t + 1] - corners[0]);
+        least = std::min(least, shape.signedDistance(x));
+      }
+    }
+  }
+  return least;
+}
+
+// The RHC recomputed from the kinematics, independently of PostureProblem: fingertips on the
+// surface, joint limits, the abduction order, and no part of any link capsule or palm plate
+// inside the object (fine sampling, not the planner's minimisers).
 void requireHandConstraints(const HandModel& h, const ObjectShape& shape,
                             const Eigen::VectorXd& v) {
   HandPosture p(h);
@@ -73,15 +102,21 @@ void requireHandConstraints(const HandModel& h, const ObjectShape& shape,
   for (int f = 0; f < h.fingerCount(); ++f) {
     INFO("finger " << h.finger_names[f]);
     CHECK(std::abs(shape.signedDistance(p.tip(f))) <= 1e-6);
-    for (int k = 0; k < static_cast<int>(h.link_points[f].size()); ++k)
-      CHECK(shape.signedDistance(p.linkPoint(f, k)) >= h.link_points[f][k].clearance - 1e-6);
+    for (const LinkCapsule& c : h.link_capsules[f]) {
+      INFO("capsule on DH row " << c.row);
+      CHECK(sampledDepth(shape, p.linkPoint(f, c.row, c.from), p.linkPoint(f, c.row, c.to)) >=
+            c.radius - 1e-6);
+    }
     for (int k = 0; k < h.fingers[f].actuated; ++k) {
       CHECK(v[h.jointOffset(f) + k] >= h.lower[f][k]);
       CHECK(v[h.jointOffset(f) + k] <= h.upper[f][k]);
     }
   }
-  for (int k = 0; k < static_cast<int>(h.palm_points.size()); ++k)
-    CHECK(shape.signedDistance(p.palmPoint(k)) >= h.palm_points[k].clearance - 1e-6);
+  for (const PalmPlate& plate : h.palm_plates) {
+    std::vector<Vector3> corners;
+    for (const Vector3& c : plate.corners) corners.push_back(p.handPoint(c));
+    CHECK(sampledDepth(shape, corners) >= plate.half_thickness - 1e-6);
+  }
   for (std::size_t j = 0; j + 1 < h.abduction_order.size(); ++j) {
     CHECK(v[h.jointOffset(h.abduction_order[j]) + h.abduction_joint] <=
           v[h.jointOffset(h.abduction_order[j + 1]) + h.abduction_joint] + 1e-6);
@@ -155,6 +190,29 @@ TEST_CASE("plans are deterministic given the seed, and the seed matters") {
   CHECK(c.final().v != a.final().v);
 }
 
+TEST_CASE("the plan is bit for bit the same whatever the thread count") {
+  // Seed 2 on the seed cylinder needs more than one stage-2 attempt, so the batches of
+  // attempts (one per worker) are exercised, not only the parallel starts.
+  const auto cylinder = makeCylinder(0.0225, 0.13);
+  const HandModel dlr = hand("dlr_hit2.yaml");
+  PlannerSettings s = seedSettings(*cylinder);
+  s.seed = 2;
+  s.threads = 1;
+  const PlanResult one = planGrasp(dlr, *cylinder, s);
+  CHECK(one.stage2_attempts > 1);
+  for (const int threads : {2, 3}) {
+    s.threads = threads;
+    const PlanResult many = planGrasp(dlr, *cylinder, s);
+    INFO(threads << " threads");
+    CHECK(many.feasible == one.feasible);
+    CHECK(many.start == one.start);
+    CHECK(many.rounds == one.rounds);
+    CHECK(many.final().v == one.final().v);  // bitwise
+    CHECK(many.final().d_prime == one.final().d_prime);
+    CHECK(many.stage1_best.v == one.stage1_best.v);
+  }
+}
+
 TEST_CASE("a three-finger hand plans a robust grasp of a sphere") {
   const auto sphere = makeSphere(0.035);
   const HandModel three = hand("generic_three_finger.yaml");
@@ -185,7 +243,6 @@ TEST_CASE("the seed's task: the plan keeps the task wrench set for every deviate
   s.problem.q = task.q;
   s.problem.task = task.wrenches;
   s.seed = 1;  // as config/scenarios/seed_cylinder_task.yaml
-  s.starts = 24;
   const PlanResult plan = planGrasp(dlr, *cylinder, s);
   REQUIRE(plan.feasible);
   requireHandConstraints(dlr, *cylinder, plan.final().v);
@@ -216,12 +273,54 @@ TEST_CASE("infeasible requests name the constraint family that failed") {
     s.problem.deviation_radius = 0.02;
     s.starts = 8;
     s.margin_search_steps = 20;
+    s.rounds = 2;
     const PlanResult plan = planGrasp(dlr, *cylinder, s);
     CHECK_FALSE(plan.feasible);
+    CHECK_FALSE(plan.robust);
     REQUIRE(plan.failed);
     CHECK(*plan.failed == ConstraintFamily::DeviatedContacts);
     CHECK(plan.failure.find("D'") != std::string::npos);
     CHECK(plan.stage1.force_closed);  // stage 1 still found a force-closed posture
+    CHECK(plan.rounds == 2);
+    CHECK(plan.stage2_attempts >= 2);
+    // The posture returned is stage 2's best attempt, and it really is what the verdict says:
+    // within the RHC and force closed (checked independently), with D′ ≤ 0 on qhull's facets.
+    REQUIRE(plan.stage2);
+    CHECK(&plan.final() == &*plan.stage2);
+    requireHandConstraints(dlr, *cylinder, plan.final().v);
+    const auto contacts = contactsAt(dlr, *cylinder, plan.final().v);
+    CHECK(forceClosureByRankAndLp(contacts, s.problem.wrench).forceClosed());
+    const auto wrenches = buildPrimitiveWrenches(contacts, s.problem.wrench);
+    std::vector<std::vector<Contact>> deviated;
+    for (const Contact& k : contacts)
+      deviated.push_back(deviatedContacts(*cylinder, k.position, 0.02, 4));
+    const double d_prime = deviatedQuality(
+        wrenches, facetPlanes(computeWrenchHull(wrenches.wrenches)), deviated, s.problem.wrench);
+    CHECK(d_prime <= 0.0);
+    CHECK(d_prime == Approx(plan.final().d_prime).margin(1e-7));
+    CHECK(plan.failure.find(std::to_string(plan.final().d_prime)) != std::string::npos);
+
+    // Stage 2 off: the force-closed stage-1 posture is returned, but not as a robust plan.
+    s.run_stage2 = false;
+    const PlanResult stage1_only = planGrasp(dlr, *cylinder, s);
+    CHECK_FALSE(stage1_only.feasible);
+    CHECK_FALSE(stage1_only.robust);
+    CHECK(stage1_only.final().force_closed);
+    REQUIRE(stage1_only.failed);
+    CHECK(*stage1_only.failed == ConstraintFamily::DeviatedContacts);
+    CHECK(stage1_only.failure.find("stage 2 is off") != std::string::npos);
+  }
+  SECTION("stage 2 off on a reachable deviation: robust only when D' > 0 really holds") {
+    const auto sphere = makeSphere(0.035);
+    const HandModel three = hand("generic_three_finger.yaml");
+    PlannerSettings s = seedSettings(*sphere);
+    s.problem.wrench.friction = 0.5;
+    s.starts = 16;
+    s.run_stage2 = false;
+    const PlanResult plan = planGrasp(three, *sphere, s);
+    CHECK(plan.feasible == plan.robust);
+    CHECK(plan.robust == (plan.final().d_prime > 0.0));
+    CHECK_FALSE(plan.stage2);
   }
   CHECK_THROWS_AS(planGrasp(dlr, *makeSphere(0.03),
                             [] {
@@ -267,4 +366,54 @@ TEST_CASE("Monte Carlo robustness: exact joints reproduce the plan, errors cost 
   CHECK_THROWS_AS(
       graspRobustness(posture, *cylinder, plan.final().v, s.problem.wrench, s.problem.q, r),
       InvalidInput);
+}
+
+TEST_CASE("random objects plan with default settings, and every plan holds up independently") {
+  // Each shape, sizes the hands span, random poses, μ in [0.3, 0.8], both hand models, every
+  // optimiser setting at its default (support/random_plan_requests.hpp). The rate per shape
+  // and per hand over a larger batch is in docs/robustness.md.
+  constexpr int kPerShape = 5;
+  int planned = 0, feasible = 0;
+  for (const char* file : {"dlr_hit2.yaml", "generic_three_finger.yaml"}) {
+    std::mt19937 rng(2026);
+    const std::string hand_path = configPath(std::string("hands/") + file);
+    for (const std::string& shape : graspd::testing::plannedShapes()) {
+      for (int k = 0; k < kPerShape; ++k) {
+        const auto doc = graspd::testing::randomPlanRequest(rng, hand_path, shape);
+        const graspd::graspctl::PlanRequest r = graspd::graspctl::parsePlanRequest(doc, "/");
+        const PlanResult plan = planGrasp(r.hand.model, *r.object.model, r.settings);
+        ++planned;
+        INFO(file << ": " << graspd::testing::describeRequest(doc) << ": " << plan.failure);
+        if (!plan.feasible) {
+          WARN("infeasible: " << file << ", " << graspd::testing::describeRequest(doc) << ": "
+                              << plan.failure);
+          REQUIRE(plan.failed);  // an honest verdict names its family
+          continue;
+        }
+        ++feasible;
+        const Eigen::VectorXd& v = plan.final().v;
+        requireHandConstraints(r.hand.model, *r.object.model, v);
+        // Force closed on fine cones (64 edges, nearly the circular cone) by the rank + LP
+        // test, and robust: D′ (or the task margin) > 0 recomputed on qhull's facets.
+        const auto contacts = contactsAt(r.hand.model, *r.object.model, v);
+        WrenchSpaceOptions fine = r.settings.problem.wrench;
+        fine.cone_edges = 64;
+        CHECK(forceClosureByRankAndLp(contacts, fine).forceClosed());
+        const auto& ws = r.settings.problem.wrench;
+        const auto wrenches = buildPrimitiveWrenches(contacts, ws);
+        std::vector<std::vector<Contact>> deviated;
+        for (const Contact& c : contacts)
+          deviated.push_back(deviatedContacts(*r.object.model, c.position,
+                                              r.settings.problem.deviation_radius,
+                                              r.settings.problem.deviated_points));
+        const double d_prime = deviatedQuality(
+            wrenches, facetPlanes(computeWrenchHull(wrenches.wrenches)), deviated, ws);
+        CHECK(d_prime > 0.0);
+        CHECK(plan.robust);
+      }
+    }
+  }
+  INFO(feasible << " of " << planned << " feasible");
+  CHECK(planned == 2 * 4 * kPerShape);
+  CHECK(feasible >= 0.95 * planned);
 }

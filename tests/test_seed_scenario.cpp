@@ -156,7 +156,7 @@ TEST_CASE("the seed's own delta p of 1 cm on its 2.25 cm cylinder leaves no fric
   REQUIRE(r.status == RobustForceResult::Status::FrictionTooLow);
   // θ_max = 2 asin(0.01 / 0.045) = 25.7° exceeds atan 0.3 = 16.7°.
   REQUIRE(r.theta_max == Approx(2 * std::asin(0.01 / 0.045)));
-  REQUIRE(r.reduced_friction < 0.0);
+  REQUIRE(r.reduced_friction == 0.0);
 }
 
 TEST_CASE(

@@ -17,10 +17,9 @@
 #   ASSUMED (not in the seed; replace with your hand's identified values):
 #     link masses and centres (a nominal 40/20/15 g finger), joint stiffness and torque limits
 #     (order of magnitude for a 10 N fingertip at 0.1 m), the fingertip contact centroid at the
-#     end of the distal link, and the link/palm sample points with their clearances (half the
-#     ~16–20 mm link thickness on the proximal links, less towards the tip so the fingertip can
-#     touch).
-description: DLR/HIT II right hand (seed appendix A; masses, stiffness, torque limits and sample points assumed)
+#     end of the distal link, and the link capsules and palm plates with their radii (half the
+#     ~16 mm proximal link thickness, less towards the tip so the fingertip can touch).
+description: DLR/HIT II right hand (seed appendix A; masses, stiffness, torque limits and solids assumed)
 units: m, rad except *_deg, kg, N*m/rad, N*m
 
 dh_rows:
@@ -45,22 +44,22 @@ tip: [0.0, 0.0, 0.0]   # contact centroid in the fingertip frame (ASSUMED: end o
 # scripts/make_fingertip_cloud.py: the real scan is not public), for the tactile mapping.
 fingertip_cloud: dlr_hit2_fingertip.json
 
-# No-penetration points (eq. 5.5), fingertips excluded. ASSUMED positions and clearances.
-link_points:
-  - {row: 1, point: [0.015, 0.0, 0.0], clearance: 0.008}   # proximal link
-  - {row: 1, point: [0.035, 0.0, 0.0], clearance: 0.008}
-  - {row: 1, point: [0.055, 0.0, 0.0], clearance: 0.007}   # flexion-2 joint
-  - {row: 2, point: [0.0125, 0.0, 0.0], clearance: 0.006}  # medial link
-  - {row: 2, point: [0.025, 0.0, 0.0], clearance: 0.005}   # distal joint
-  - {row: 4, point: [0.0, 0.0, -0.0125], clearance: 0.003} # middle of the distal link
-palm_points:   # the palm plate below the finger bases, ASSUMED
-  - {position: [0.0, 0.035, 0.03], clearance: 0.005}
-  - {position: [0.0, 0.0, 0.03], clearance: 0.005}
-  - {position: [0.0, -0.035, 0.03], clearance: 0.005}
-  - {position: [0.0, 0.035, 0.07], clearance: 0.005}
-  - {position: [0.0, 0.0, 0.07], clearance: 0.005}
-  - {position: [0.0, -0.035, 0.07], clearance: 0.005}
-  - {position: [0.02, 0.03, 0.09], clearance: 0.005}
+# The hand's solids for no penetration (eq. 5.5), ASSUMED dimensions: each link a capsule (a
+# segment in the frame after DH row `row`, swollen by `radius`, half the ~16/12/6 mm link
+# thickness), the palm two plates (convex polygons in {H} swollen by `half_thickness`). The
+# distal capsule stops 12.5 mm short of the tip: the fingertip pad is what touches.
+link_capsules:
+  - {row: 1, from: [0.005, 0.0, 0.0], to: [0.055, 0.0, 0.0], radius: 0.008}   # proximal link, 55 mm
+  - {row: 2, from: [0.0, 0.0, 0.0], to: [0.025, 0.0, 0.0], radius: 0.006}     # medial link, 25 mm
+  - {row: 4, from: [0.0, 0.0, -0.025], to: [0.0, 0.0, -0.0125], radius: 0.003} # distal link up to the pad
+palm_plates:
+  # The palm, in the plane x = 0 of {H} from the wrist to the four finger bases.
+  - corners: [[0.0, -0.05, 0.02], [0.0, 0.045, 0.02], [0.0, 0.045, 0.10], [0.0, 0.01, 0.112],
+              [0.0, -0.02, 0.108], [0.0, -0.05, 0.09]]
+    half_thickness: 0.005
+  # The ball of the thumb, from the palm's thumb side out to the thumb's base.
+  - corners: [[0.0, 0.04, 0.05], [0.055, 0.045, 0.075], [0.055, 0.045, 0.085], [0.0, 0.04, 0.10]]
+    half_thickness: 0.005
 
 abduction:
   joint: 0

@@ -25,15 +25,15 @@ link_masses:
 
 tip: [0.0, 0.0, 0.0]
 
-link_points:
-  - {row: 1, point: [0.02, 0.0, 0.0], clearance: 0.008}
-  - {row: 1, point: [0.06, 0.0, 0.0], clearance: 0.007}
-  - {row: 2, point: [0.02, 0.0, 0.0], clearance: 0.004}
-palm_points:
-  - {position: [0.0, 0.0, 0.0], clearance: 0.01}
-  - {position: [0.02, 0.0, 0.0], clearance: 0.01}
-  - {position: [-0.01, 0.017, 0.0], clearance: 0.01}
-  - {position: [-0.01, -0.017, 0.0], clearance: 0.01}
+# Solids for no penetration (eq. 5.5): link capsules (the distal one stops 20 mm short of the
+# tip, where the pad touches) and the round palm as a hexagonal plate at z = 0 of {H}.
+link_capsules:
+  - {row: 1, from: [0.01, 0.0, 0.0], to: [0.06, 0.0, 0.0], radius: 0.007}
+  - {row: 2, from: [0.0, 0.0, 0.0], to: [0.025, 0.0, 0.0], radius: 0.004}
+palm_plates:
+  - corners: [[0.045, 0.0, 0.0], [0.0225, 0.038971, 0.0], [-0.0225, 0.038971, 0.0],
+              [-0.045, 0.0, 0.0], [-0.0225, -0.038971, 0.0], [0.0225, -0.038971, 0.0]]
+    half_thickness: 0.008
 
 fingers:   # base x along z of {H}, flexion (base z) towards the axis
   - name: a

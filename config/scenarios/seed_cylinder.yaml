@@ -20,6 +20,5 @@ uncertainty:
   friction_reduction: 1.5      # robustness study: μ drawn from [μ/1.5, μ]
 weights: {compatibility: 1.0, d_prime: 0.0}
 optimizer:
-  seed: 2                      # deterministic: the same seed gives the same plan
-  starts: 48
+  seed: 1                      # deterministic: the same seed gives the same plan (the default)
 workspace: {center: [0, 0, 0.3], radius: 0.9}   # ASSUMED PA10 reach about its shoulder

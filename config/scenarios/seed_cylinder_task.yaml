@@ -29,5 +29,4 @@ task:
 weights: {compatibility: 1.0}
 optimizer:
   seed: 1
-  starts: 24
 workspace: {center: [0, 0, 0.3], radius: 0.9}

@@ -43,13 +43,14 @@ Eigen::Isometry3d readTransform(const Json& value, const std::string& path) {
   return t;
 }
 
-double readClearance(const Json& entry, const std::string& p) {
-  const double c = readNumber(field(entry, "clearance", p), p + ".clearance");
-  if (!(c >= 0.0)) throw InvalidInput(p + ".clearance", "must be ≥ 0 (m)");
+double readLength(const Json& entry, const char* key, const std::string& p) {
+  const std::string path = p + "." + key;
+  const double c = readNumber(field(entry, key, p), path);
+  if (!(std::isfinite(c) && c >= 0.0)) throw InvalidInput(path, "must be a finite length ≥ 0 (m)");
   return c;
 }
 
-// The `row` of an entry attached to a frame of the chain (link masses, link sample points).
+// The `row` of an entry attached to a frame of the chain (link masses, link capsules).
 int readDhRow(const Json& entry, const std::string& p, const planner::FingerModel& chain) {
   const int row = readInteger(field(entry, "row", p), p + ".row");
   if (row < 0 || row >= static_cast<int>(chain.rows.size()))
@@ -75,31 +76,37 @@ std::vector<planner::LinkMass> readLinkMasses(const Json& value,
   return out;
 }
 
-std::vector<planner::LinkSamplePoint> readLinkPoints(const Json& value,
-                                                     const planner::FingerModel& chain) {
-  const Json& points = requireArray(value, "link_points");
-  std::vector<planner::LinkSamplePoint> out;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const std::string p = "link_points[" + std::to_string(k) + "]";
-    const Json& e = requireObject(points[k], p);
-    rejectUnknownKeys(e, p, {"row", "point", "clearance"});
-    planner::LinkSamplePoint lp;
-    lp.row = readDhRow(e, p, chain);
-    lp.local = readVector3(field(e, "point", p), p + ".point");
-    lp.clearance = readClearance(e, p);
-    out.push_back(lp);
+std::vector<planner::LinkCapsule> readLinkCapsules(const Json& value,
+                                                   const planner::FingerModel& chain) {
+  const Json& capsules = requireArray(value, "link_capsules");
+  std::vector<planner::LinkCapsule> out;
+  for (std::size_t k = 0; k < capsules.size(); ++k) {
+    const std::string p = "link_capsules[" + std::to_string(k) + "]";
+    const Json& e = requireObject(capsules[k], p);
+    rejectUnknownKeys(e, p, {"row", "from", "to", "radius"});
+    planner::LinkCapsule c;
+    c.row = readDhRow(e, p, chain);
+    c.from = readVector3(field(e, "from", p), p + ".from");
+    c.to = readVector3(field(e, "to", p), p + ".to");
+    c.radius = readLength(e, "radius", p);
+    out.push_back(c);
   }
   return out;
 }
 
-std::vector<planner::PalmSamplePoint> readPalmPoints(const Json& value) {
-  const Json& points = requireArray(value, "palm_points");
-  std::vector<planner::PalmSamplePoint> out;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const std::string p = "palm_points[" + std::to_string(k) + "]";
-    const Json& e = requireObject(points[k], p);
-    rejectUnknownKeys(e, p, {"position", "clearance"});
-    out.push_back({readVector3(field(e, "position", p), p + ".position"), readClearance(e, p)});
+std::vector<planner::PalmPlate> readPalmPlates(const Json& value) {
+  const Json& plates = requireArray(value, "palm_plates");
+  std::vector<planner::PalmPlate> out;
+  for (std::size_t k = 0; k < plates.size(); ++k) {
+    const std::string p = "palm_plates[" + std::to_string(k) + "]";
+    const Json& e = requireObject(plates[k], p);
+    rejectUnknownKeys(e, p, {"corners", "half_thickness"});
+    planner::PalmPlate plate;
+    const Json& corners = requireArray(field(e, "corners", p), p + ".corners");
+    for (std::size_t c = 0; c < corners.size(); ++c)
+      plate.corners.push_back(readVector3(corners[c], p + ".corners[" + std::to_string(c) + "]"));
+    plate.half_thickness = readLength(e, "half_thickness", p);
+    out.push_back(plate);
   }
   return out;
 }
@@ -126,7 +133,7 @@ HandConfig loadHandConfig(const std::string& path) {
   requireObject(doc, path);
   rejectUnknownKeys(doc, "",
                     {"description", "units", "dh_rows", "joints", "link_masses", "tip",
-                     "fingertip_cloud", "link_points", "palm_points", "abduction", "fingers"});
+                     "fingertip_cloud", "link_capsules", "palm_plates", "abduction", "fingers"});
   planner::FingerModel chain;
   const Json& rows = requireArray(field(doc, "dh_rows", ""), "dh_rows");
   int actuated = 0;
@@ -177,9 +184,9 @@ HandConfig loadHandConfig(const std::string& path) {
     lower[k] = hand.joints[k].lower;
     upper[k] = hand.joints[k].upper;
   }
-  const std::vector<planner::LinkSamplePoint> link_points =
-      doc.contains("link_points") ? readLinkPoints(doc["link_points"], chain)
-                                  : std::vector<planner::LinkSamplePoint>{};
+  const std::vector<planner::LinkCapsule> link_capsules =
+      doc.contains("link_capsules") ? readLinkCapsules(doc["link_capsules"], chain)
+                                    : std::vector<planner::LinkCapsule>{};
   const Json& fingers = requireArray(field(doc, "fingers", ""), "fingers");
   if (fingers.empty()) throw InvalidInput("fingers", "needs at least one finger");
   for (std::size_t f = 0; f < fingers.size(); ++f) {
@@ -194,9 +201,9 @@ HandConfig loadHandConfig(const std::string& path) {
     hand.model.fingers.push_back(model);
     hand.model.lower.push_back(lower);
     hand.model.upper.push_back(upper);
-    hand.model.link_points.push_back(link_points);
+    hand.model.link_capsules.push_back(link_capsules);
   }
-  if (doc.contains("palm_points")) hand.model.palm_points = readPalmPoints(doc["palm_points"]);
+  if (doc.contains("palm_plates")) hand.model.palm_plates = readPalmPlates(doc["palm_plates"]);
   if (doc.contains("abduction")) readAbduction(doc["abduction"], hand.model);
   planner::validateHandModel(hand.model);
   if (doc.contains("fingertip_cloud")) {

@@ -102,19 +102,23 @@ Eigen::MatrixXd taskMarginTerms(const PrimitiveWrenches& nominal,
   const auto involving = facetsOfWrench(facets, nominal.size());
   const int per = nominal.size() / nominal.contact_count;
   const int points = deviated.empty() ? 0 : static_cast<int>(deviated[0].size());
-  // D_k: how far facet k must stay from the origin to keep every task wrench inside.
-  Eigen::VectorXd required(facets.size());
-  for (std::size_t k = 0; k < facets.size(); ++k)
-    required[k] = (facets[k].normal.transpose() * task_wrenches).maxCoeff();
+  // D_k: how far facet k must stay from the origin to keep every task wrench inside — one
+  // matrix product for all facets (F × 6 times 6 × T), then the largest per facet.
+  Eigen::MatrixXd normals(facets.size(), 6);
+  for (std::size_t k = 0; k < facets.size(); ++k) normals.row(k) = facets[k].normal.transpose();
+  const Eigen::VectorXd required = (normals * task_wrenches).rowwise().maxCoeff();
   Eigen::MatrixXd terms = Eigen::MatrixXd::Constant(nominal.contact_count, points, kInf);
   for (int i = 0; i < nominal.contact_count; ++i) {
     const Matrix6X w = deviatedWrenches(deviated[i], nominal, options);
     for (int j = 0; j < per; ++j) {
       for (const int k : involving[per * i + j]) {
-        const Eigen::RowVectorXd reach = facets[k].normal.transpose() * w;  // n_k·w_sj' ∀ s, j'
+        const Vector6& n = facets[k].normal;
         for (int s = 0; s < points; ++s) {
-          const double r = rule == ZoneRule::EveryWrench ? reach[per * s + j]
-                                                         : reach.segment(per * s, per).maxCoeff();
+          // Every-wrench rule: w_sj against the facets through its own nominal edge; the
+          // printed rule: the best edge of the deviated point.
+          const double r = rule == ZoneRule::EveryWrench
+                               ? n.dot(w.col(per * s + j))
+                               : (n.transpose() * w.middleCols(per * s, per)).maxCoeff();
           terms(i, s) = std::min(terms(i, s), r - required[k]);
         }
       }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <Eigen/SVD>
 
@@ -12,10 +13,16 @@
 
 namespace graspd::planner {
 
+double normalTiltBound(double contact_uncertainty, double curvature_radius) {
+  if (contact_uncertainty <= 0.0) return 0.0;
+  // A chord of length δp on a circle of radius r turns the normal by 2 asin(δp / 2r); a chord
+  // of the diameter or longer can reach the opposite side: any normal, θ = π.
+  const double half_chord = contact_uncertainty / (2.0 * curvature_radius);
+  return half_chord >= 1.0 ? std::numbers::pi : 2.0 * std::asin(half_chord);
+}
+
 double reducedFriction(double mu, double contact_uncertainty, double curvature_radius) {
-  if (contact_uncertainty <= 0.0) return mu;
-  const double theta = 2.0 * std::asin(contact_uncertainty / (2.0 * curvature_radius));
-  return std::tan(std::atan(mu) - theta);
+  return frictionUnderNormalTilt(mu, normalTiltBound(contact_uncertainty, curvature_radius));
 }
 
 namespace {
@@ -183,15 +190,16 @@ ForceOptimizer::ForceOptimizer() = default;
 RobustForceResult ForceOptimizer::solve(const RobustForceProblem& p) {
   validateRobustForceProblem(p);
   RobustForceResult out;
-  out.theta_max = p.contact_uncertainty > 0
-                      ? 2.0 * std::asin(p.contact_uncertainty / (2.0 * p.curvature_radius))
-                      : 0.0;
-  out.reduced_friction = reducedFriction(p.friction, p.contact_uncertainty, p.curvature_radius);
+  out.theta_max = normalTiltBound(p.contact_uncertainty, p.curvature_radius);
+  out.reduced_friction = frictionUnderNormalTilt(p.friction, out.theta_max);
   if (!(out.reduced_friction > 0.0)) {
     out.status = RobustForceResult::Status::FrictionTooLow;
-    out.reason = "contact uncertainty " + std::to_string(p.contact_uncertainty) +
-                 " m on curvature radius " + std::to_string(p.curvature_radius) +
-                 " m tilts the normal by more than the friction angle: μ′ ≤ 0";
+    out.reason =
+        "contact uncertainty " + std::to_string(p.contact_uncertainty) + " m on curvature radius " +
+        std::to_string(p.curvature_radius) +
+        " m tilts the normal by θ_max = " + std::to_string(out.theta_max) +
+        " rad, at least the friction angle atan μ = " + std::to_string(std::atan(p.friction)) +
+        " rad: no friction is left (μ′ = 0)";
     return out;
   }
   const Formulation f = formulate(p, out.reduced_friction);

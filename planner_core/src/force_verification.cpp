@@ -23,8 +23,18 @@ Eigen::VectorXd marginCoefficients(const RobustForceProblem& p) {
 
 ForceVerification verifyForces(const RobustForceProblem& p, const RobustForceResult& result) {
   ForceVerification v;
-  const double mu = result.reduced_friction;
+  // μ′ from the problem, not from the result: θ_max is the largest turn of the normal over a
+  // chord δp on the radius r (2 asin(δp / 2r)), and the cone that survives it has half-angle
+  // atan μ − θ_max.
+  const double chord = p.contact_uncertainty / (2.0 * p.curvature_radius);
+  const double theta = p.contact_uncertainty > 0.0 ? 2.0 * std::asin(std::min(1.0, chord)) : 0.0;
+  const double mu = std::max(0.0, std::tan(std::max(0.0, std::atan(p.friction) - theta)));
+  v.reduced_friction = mu;
   const Eigen::VectorXd kappa = marginCoefficients(p);
+  // One internal force for the whole set: f_l + G⁺ w_l must be the same for every l.
+  const Eigen::MatrixXd pinv =
+      forceGraspMatrix(p).completeOrthogonalDecomposition().pseudoInverse();
+  Eigen::VectorXd first_internal;
   const double sqrt_mu = std::sqrt(1.0 + p.friction * p.friction);
   for (std::size_t l = 0; l < result.per_wrench.size(); ++l) {
     const WrenchForces& w = result.per_wrench[l];
@@ -50,6 +60,12 @@ ForceVerification verifyForces(const RobustForceProblem& p, const RobustForceRes
       }
     }
     v.worst_equilibrium_residual = std::max(v.worst_equilibrium_residual, net.norm());
+    const Eigen::VectorXd stacked =
+        Eigen::Map<const Eigen::VectorXd>(w.forces.data(), w.forces.size());
+    const Eigen::VectorXd internal = stacked + pinv * p.wrenches.col(static_cast<Eigen::Index>(l));
+    if (l == 0) first_internal = internal;
+    v.worst_internal_force_spread =
+        std::max(v.worst_internal_force_spread, (internal - first_internal).norm());
   }
   return v;
 }

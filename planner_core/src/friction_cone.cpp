@@ -8,6 +8,11 @@
 
 namespace graspd::planner {
 
+double frictionUnderNormalTilt(double mu, double tilt) {
+  const double left = std::atan(mu) - tilt;  // half-angle of the cone that survives the tilt
+  return left > 0.0 ? std::tan(left) : 0.0;
+}
+
 std::string_view toString(EdgeNormalization normalization) {
   return normalization == EdgeNormalization::UnitNormal ? "unit_normal" : "unit_length";
 }

@@ -26,6 +26,7 @@ GraspAnalysis analyzeGrasp(const GraspAnalysisRequest& request) {
   const WrenchHull hull = computeWrenchHull(out.wrenches.wrenches);
   out.hull_facets = hull.facetCount();
   out.volume = hull.volume;
+  out.hull_full_dimensional = hull.full_dimensional;
 
   QDistanceSolver solver(request.q_set.value_or(QSet::regularSimplex()));
   out.q_distance = solver.distance(out.wrenches.wrenches, Vector6::Zero(), /*with_gradient=*/true);

@@ -2,6 +2,7 @@
 #include "planner_core/hand_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "planner_core/invalid_input.hpp"
 
@@ -22,12 +23,39 @@ int HandModel::fingerIndex(const std::string& name) const {
   return it == finger_names.end() ? -1 : static_cast<int>(it - finger_names.begin());
 }
 
+namespace {
+
+// ≥ 3 corners on one plane (within 0.1 mm) turning the same way at every corner.
+void validatePalmPlate(const PalmPlate& plate, const std::string& path) {
+  const auto& c = plate.corners;
+  if (c.size() < 3) throw InvalidInput(path + ".corners", "needs at least 3 corners");
+  if (!(plate.half_thickness >= 0.0))
+    throw InvalidInput(path + ".half_thickness", "must be ≥ 0 (m)");
+  Vector3 normal = Vector3::Zero();
+  for (std::size_t k = 1; k + 1 < c.size(); ++k) normal += (c[k] - c[0]).cross(c[k + 1] - c[0]);
+  if (!(normal.norm() > 1e-12)) throw InvalidInput(path + ".corners", "span no area");
+  normal.normalize();
+  for (const Vector3& p : c) {
+    if (std::abs((p - c[0]).dot(normal)) > 1e-4)
+      throw InvalidInput(path + ".corners", "must lie in one plane (within 0.1 mm)");
+  }
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const Vector3 turn =
+        (c[(k + 1) % c.size()] - c[k]).cross(c[(k + 2) % c.size()] - c[(k + 1) % c.size()]);
+    if (turn.dot(normal) < -1e-12)
+      throw InvalidInput(path + ".corners", "must go round a convex polygon in order");
+  }
+}
+
+}  // namespace
+
 void validateHandModel(const HandModel& hand) {
   const int n = hand.fingerCount();
   if (n == 0) throw InvalidInput("fingers", "needs at least one finger");
   if (static_cast<int>(hand.finger_names.size()) != n || static_cast<int>(hand.lower.size()) != n ||
-      static_cast<int>(hand.upper.size()) != n || static_cast<int>(hand.link_points.size()) != n) {
-    throw InvalidInput("fingers", "names, limits and link points need one entry per finger");
+      static_cast<int>(hand.upper.size()) != n ||
+      static_cast<int>(hand.link_capsules.size()) != n) {
+    throw InvalidInput("fingers", "names, limits and link capsules need one entry per finger");
   }
   for (int f = 0; f < n; ++f) {
     const FingerModel& m = hand.fingers[f];
@@ -38,15 +66,14 @@ void validateHandModel(const HandModel& hand) {
       if (!(hand.lower[f][k] < hand.upper[f][k]))
         throw InvalidInput(p + ".limits", "lower limit must be below the upper limit");
     }
-    for (const LinkSamplePoint& lp : hand.link_points[f]) {
-      if (lp.row < 0 || lp.row >= static_cast<int>(m.rows.size()))
-        throw InvalidInput("link_points.row", "must index a DH row");
-      if (!(lp.clearance >= 0.0)) throw InvalidInput("link_points.clearance", "must be ≥ 0 (m)");
+    for (const LinkCapsule& c : hand.link_capsules[f]) {
+      if (c.row < 0 || c.row >= static_cast<int>(m.rows.size()))
+        throw InvalidInput("link_capsules.row", "must index a DH row");
+      if (!(c.radius >= 0.0)) throw InvalidInput("link_capsules.radius", "must be ≥ 0 (m)");
     }
   }
-  for (const PalmSamplePoint& pp : hand.palm_points) {
-    if (!(pp.clearance >= 0.0)) throw InvalidInput("palm_points.clearance", "must be ≥ 0 (m)");
-  }
+  for (std::size_t k = 0; k < hand.palm_plates.size(); ++k)
+    validatePalmPlate(hand.palm_plates[k], "palm_plates[" + std::to_string(k) + "]");
   if (!hand.abduction_order.empty()) {
     if (hand.abduction_joint < 0)
       throw InvalidInput("abduction.joint", "is required with abduction.order");

@@ -77,23 +77,25 @@ Eigen::Matrix3Xd HandPosture::fingerJacobianInObject(int finger) const {
   return rotation_ * local;
 }
 
-Vector3 HandPosture::linkPoint(int finger, int k) const {
-  const LinkSamplePoint& lp = hand_.link_points[finger][k];
-  return rotation_ * chains_[finger].point(lp.row, lp.local) + translation_;
+Vector3 HandPosture::linkPoint(int finger, int row, const Vector3& local) const {
+  return rotation_ * chains_[finger].point(row, local) + translation_;
 }
 
-PointJacobian HandPosture::linkPointJacobian(int finger, int k) const {
-  const LinkSamplePoint& lp = hand_.link_points[finger][k];
-  return attachedJacobian(finger, lp.row, chains_[finger].point(lp.row, lp.local));
+PointJacobian HandPosture::linkPointJacobian(int finger, int row, const Vector3& local) const {
+  return attachedJacobian(finger, row, chains_[finger].point(row, local));
 }
 
-Vector3 HandPosture::palmPoint(int k) const {
-  return rotation_ * hand_.palm_points[k].position + translation_;
+Vector3 HandPosture::handPoint(const Vector3& in_hand) const {
+  return rotation_ * in_hand + translation_;
 }
 
-PointJacobian HandPosture::palmPointJacobian(int k) const {
+Vector3 HandPosture::toHand(const Vector3& in_object) const {
+  return rotation_.transpose() * (in_object - translation_);
+}
+
+PointJacobian HandPosture::handPointJacobian(const Vector3& in_hand) const {
   PointJacobian j = PointJacobian::Zero(3, variableCount());
-  addWristColumns(hand_.palm_points[k].position, j);
+  addWristColumns(in_hand, j);
   return j;
 }
 

@@ -5,6 +5,7 @@
 #include <queue>
 
 #include "planner_core/deviated_quality.hpp"
+#include "planner_core/friction_cone.hpp"
 #include "planner_core/invalid_input.hpp"
 #include "planner_core/wrench_hull.hpp"
 
@@ -38,10 +39,11 @@ IcrResult independentContactRegions(const SurfaceGraph& surface,
   validate(surface, contact_nodes, alpha, u);
   WrenchSpaceOptions reduced = options;
   reduced.friction = options.friction / u.friction_reduction;
-  if (u.normal_error > 0.0)
-    reduced.friction = std::tan(std::atan(reduced.friction) - u.normal_error);
+  reduced.friction = frictionUnderNormalTilt(reduced.friction, u.normal_error);
   if (!(reduced.friction > 0.0))
-    throw InvalidInput("uncertainty", "leaves no friction cone (μ ≤ 0)");
+    throw InvalidInput(
+        "uncertainty.normal_error",
+        "tilts the normal by at least the friction angle atan(μ/k): no cone is left");
 
   std::vector<Contact> contacts;
   for (const int n : contact_nodes)

@@ -13,6 +13,12 @@ namespace graspd::planner {
 
 namespace {
 
+// √(x² + y²): std::hypot guards against overflow at the cost of a slow library call, and the
+// planner evaluates signed distances millions of times at metre scales where it cannot occur.
+double planarNorm(double x, double y) {
+  return std::sqrt(x * x + y * y);
+}
+
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -67,7 +73,7 @@ class Cylinder final : public ObjectShape {
     return (total - s) * radial + Vector3(0, 0, half_);
   }
   Vector3 project(const Vector3& p) const override {
-    const double rho = std::hypot(p.x(), p.y());
+    const double rho = planarNorm(p.x(), p.y());
     const Vector3 radial = rho > 0 ? Vector3(p.x() / rho, p.y() / rho, 0.0) : Vector3::UnitX();
     const double z = std::clamp(p.z(), -half_, half_);
     if (signedDistance(p) > 0)
@@ -78,13 +84,13 @@ class Cylinder final : public ObjectShape {
     return Vector3(p.x(), p.y(), to_top < to_bottom ? half_ : -half_);
   }
   double signedDistance(const Vector3& p) const override {
-    const double dr = std::hypot(p.x(), p.y()) - r_, dz = std::abs(p.z()) - half_;
-    const double outside = std::hypot(std::max(dr, 0.0), std::max(dz, 0.0));
+    const double dr = planarNorm(p.x(), p.y()) - r_, dz = std::abs(p.z()) - half_;
+    const double outside = planarNorm(std::max(dr, 0.0), std::max(dz, 0.0));
     return outside > 0 ? outside : std::max(dr, dz);
   }
   Vector3 outwardNormal(const Vector3& p) const override {
     const Vector3 q = project(p);
-    const double rho = std::hypot(q.x(), q.y());
+    const double rho = planarNorm(q.x(), q.y());
     const bool on_cap = std::abs(std::abs(q.z()) - half_) < 1e-12 && rho < r_ - 1e-12;
     if (on_cap) return Vector3(0, 0, q.z() > 0 ? 1.0 : -1.0);
     return rho > 0 ? Vector3(q.x() / rho, q.y() / rho, 0.0) : Vector3::UnitX();
@@ -92,22 +98,22 @@ class Cylinder final : public ObjectShape {
   double curvatureRadius(const Vector3& p) const override {
     const Vector3 q = project(p);
     const bool on_cap =
-        std::abs(std::abs(q.z()) - half_) < 1e-12 && std::hypot(q.x(), q.y()) < r_ - 1e-12;
+        std::abs(std::abs(q.z()) - half_) < 1e-12 && planarNorm(q.x(), q.y()) < r_ - 1e-12;
     return on_cap ? kInf : r_;
   }
   // The side normal is the radial direction of p itself (the projection keeps it); caps are flat.
   Matrix3 outwardNormalJacobian(const Vector3& p) const override {
     const Vector3 q = project(p);
-    const double rho_q = std::hypot(q.x(), q.y());
+    const double rho_q = planarNorm(q.x(), q.y());
     const bool on_cap = std::abs(std::abs(q.z()) - half_) < 1e-12 && rho_q < r_ - 1e-12;
-    const double rho = std::hypot(p.x(), p.y());
+    const double rho = planarNorm(p.x(), p.y());
     Matrix3 d = Matrix3::Zero();
     if (on_cap || rho == 0.0) return d;
     const Eigen::Vector2d radial(p.x() / rho, p.y() / rho);
     d.topLeftCorner<2, 2>() = (Eigen::Matrix2d::Identity() - radial * radial.transpose()) / rho;
     return d;
   }
-  double boundingRadius() const override { return std::hypot(r_, half_); }
+  double boundingRadius() const override { return planarNorm(r_, half_); }
 
  private:
   double r_, half_;

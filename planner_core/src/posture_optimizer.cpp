@@ -1,18 +1,16 @@
-// Two-stage posture optimisation with NLopt's SLSQP; see posture_optimizer.hpp.
+// The plan search: rounds of starts, stage 1 and stage 2 on a job pool, honest verdicts; see
+// posture_optimizer.hpp.
 #include "planner_core/posture_optimizer.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <exception>
 #include <limits>
-#include <random>
 #include <sstream>
-
-#include <nlopt.h>
 
 #include "planner_core/closing_posture.hpp"
 #include "planner_core/invalid_input.hpp"
+#include "planner_core/job_pool.hpp"
+#include "posture_stages.hpp"
 
 namespace graspd::planner {
 
@@ -20,546 +18,307 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+double secondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
 }
 
-// What an SLSQP run minimises: stage 1's d_Q; stage 2's w₁/c + w₂/D′; or, in the first phase
-// of stage 2 when the stage-1 posture does not yet keep the deviated contacts, the epigraph
-// form max t s.t. t ≤ every margin term (an extra variable t after v).
-enum class Objective { QDistance, Compatibility, MarginEpigraph };
-
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// SLSQP's first step is the steepest-descent step of an identity Hessian, so the objective's
-// scale sets how far it jumps: stage 2's objectives are O(1) at the start, and a full step
-// would fling the fingertips centimetres off the surface. Scaled down, the BFGS update learns
-// the curvature within a few iterations instead.
-constexpr double kStage2Scale = 1e-3;
-
-// Everything an NLopt callback needs; errors are carried out of the C callbacks, not thrown
-// through them.
-struct StageContext {
-  explicit StageContext(PostureProblem& p) : problem(p) {}
-  PostureProblem& problem;
-  Objective goal = Objective::QDistance;
-  bool force_closure = false;  // d_Q ≤ −m_fc applies
-  bool margin_bound = false;   // every margin term ≥ m_D applies
-  double c_scale = 1.0, d_scale = 1.0;
-  int evaluations = 0;
-  std::exception_ptr error;
-  nlopt_opt opt = nullptr;
-  // The margin terms cost a hull per contact direction; objective and constraints share them.
-  Eigen::VectorXd cached_x, cached_terms;
-  Eigen::MatrixXd cached_jacobian;
-
-  // The best posture seen that meets every constraint of the run: D′ and the task margin jump
-  // where the hull's facets change, so SLSQP's last iterate is not always its best feasible one.
-  Eigen::VectorXd best_x;
-  double best_score = -HUGE_VAL;
-  double stop_score = HUGE_VAL;  // stop the run once a feasible point scores this much
-
-  const Eigen::VectorXd* lower = nullptr;
-  const Eigen::VectorXd* upper = nullptr;
-
-  int nv() const { return problem.variableCount(); }
-  bool epigraph() const { return goal == Objective::MarginEpigraph; }
-
-  const Eigen::VectorXd& terms(const Eigen::VectorXd& v, bool with_jacobian) {
-    const bool hit = cached_x.size() == v.size() && cached_x == v &&
-                     (!with_jacobian || cached_jacobian.size() > 0);
-    if (!hit) {
-      cached_jacobian.resize(0, 0);
-      cached_terms = problem.marginTerms(v, with_jacobian ? &cached_jacobian : nullptr);
-      cached_x = v;
-    }
-    return cached_terms;
-  }
+// One start: its naive closing posture and where stage 1 took it.
+struct Attempt {
+  int start = 0;
+  StageResult closing, stage1;
 };
 
-// SLSQP's iterates meet the surface equalities only to its tolerance; a few minimum-norm
-// Gauss–Newton steps put the fingertips on the surface to round-off (at the end of a run the
-// correction is ~1e-7 rad, so nothing else moves measurably; a correction beyond 1 cm is not a
-// polish and is left to the report).
-void polishOntoSurface(PostureProblem& problem, Eigen::VectorXd& x, const Eigen::VectorXd& lower,
-                       const Eigen::VectorXd& upper) {
-  Eigen::VectorXd r;
-  Eigen::MatrixXd jac;
-  for (int it = 0; it < 20; ++it) {
-    problem.surfaceResiduals(x, r, &jac);
-    if (r.cwiseAbs().maxCoeff() < 1e-13) return;
-    // Variables sitting on a bound do not take part (the clamp would undo their share).
-    for (int k = 0; k < x.size(); ++k)
-      if (x[k] <= lower[k] || x[k] >= upper[k]) jac.col(k).setZero();
-    const Eigen::MatrixXd jjt = jac * jac.transpose();
-    const Eigen::VectorXd step = jac.transpose() * jjt.ldlt().solve(r);
-    if (!step.allFinite() || step.norm() > 1e-2) return;  // not a polish: leave it to the report
-    x = (x - step).cwiseMax(lower).cwiseMin(upper);
-  }
+// Independent streams of one seed (SplitMix64's finaliser): round r's starts and each stage-2
+// attempt's evolution strategy draw from their own stream.
+std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
 }
 
-template <class F>
-void guarded(StageContext& ctx, F&& body) {
-  try {
-    body();
-  } catch (...) {
-    ctx.error = std::current_exception();
-    nlopt_force_stop(ctx.opt);
-  }
-}
-
-double objective(unsigned n, const double* x, double* grad, void* data) {
-  auto& ctx = *static_cast<StageContext*>(data);
-  double value = 0.0;
-  guarded(ctx, [&] {
-    ++ctx.evaluations;
-    const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(x, ctx.nv());
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-    if (ctx.goal == Objective::QDistance) {
-      Eigen::VectorXd gq;
-      value = ctx.problem.qDistance(v, grad ? &gq : nullptr);
-      if (grad) g = gq;
-    } else if (ctx.epigraph()) {
-      value = -kStage2Scale * x[ctx.nv()];
-      g[ctx.nv()] = -kStage2Scale;
-    } else {
-      const auto& s = ctx.problem.settings();
-      Eigen::VectorXd gc;
-      const double c = ctx.problem.compatibility(v, grad ? &gc : nullptr);
-      value = kStage2Scale * s.weight_compatibility * ctx.c_scale / c;
-      if (grad) g = -kStage2Scale * s.weight_compatibility * ctx.c_scale / (c * c) * gc;
-      if (s.weight_d_prime > 0.0 && !s.task) {
-        Eigen::Index worst = 0;
-        const double d = ctx.terms(v, grad).minCoeff(&worst);
-        const double floor = s.d_prime_margin;
-        value += kStage2Scale * s.weight_d_prime * ctx.d_scale / std::max(d, floor);
-        if (grad && d > floor)
-          g -= kStage2Scale * s.weight_d_prime * ctx.d_scale / (d * d) *
-               ctx.cached_jacobian.row(worst).transpose();
-      }
-    }
-    if (grad) Eigen::Map<Eigen::VectorXd>(grad, n) = g;
-  });
-  return value;
-}
-
-void surfaceConstraint(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                       void* data) {
-  auto& ctx = *static_cast<StageContext*>(data);
-  guarded(ctx, [&] {
-    const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(x, ctx.nv());
-    Eigen::VectorXd r;
-    Eigen::MatrixXd jac;
-    ctx.problem.surfaceResiduals(v, r, grad ? &jac : nullptr);
-    Eigen::Map<Eigen::VectorXd>(result, m) = r;
-    if (grad) {
-      auto out = Eigen::Map<RowMajor>(grad, m, n);
-      out.setZero();
-      out.leftCols(ctx.nv()) = jac;
-    }
-  });
-}
-
-constexpr double kSlack = 1e-7;  // SLSQP's iterates meet their linearisations to ~1e-8
-
-// The RHC and, when asked, force closure at x (fingertips already polished onto the surface).
-bool meetsConstraints(PostureProblem& problem, const Eigen::VectorXd& x, bool force_closure) {
-  Eigen::VectorXd r;
-  problem.surfaceResiduals(x, r, nullptr);
-  if (r.cwiseAbs().maxCoeff() > kSlack) return false;
-  problem.abductionResiduals(x, r, nullptr);
-  if (r.size() && r.maxCoeff() > kSlack) return false;
-  problem.penetrationResiduals(x, r, nullptr);
-  if (r.size() && r.maxCoeff() > kSlack) return false;
-  return !force_closure ||
-         problem.qDistance(x, nullptr) <= -problem.settings().force_closure_margin + kSlack;
-}
-
-// Records an iterate that, once its fingertips are polished onto the surface, meets every
-// constraint of the run and scores better than the best so far (score: the smallest margin term
-// in the epigraph phase, c otherwise).
-void track(StageContext& ctx, const Eigen::VectorXd& v, const Eigen::VectorXd& r, int rows) {
-  if (rows > 0 && r.head(rows).maxCoeff() > 1e-5) return;
-  Eigen::VectorXd surface;
-  ctx.problem.surfaceResiduals(v, surface, nullptr);
-  if (surface.cwiseAbs().maxCoeff() > 1e-4) return;
-  Eigen::VectorXd x = v;
-  polishOntoSurface(ctx.problem, x, *ctx.lower, *ctx.upper);
-  const double c = ctx.problem.compatibility(x, nullptr);
-  if (!ctx.epigraph() && c <= ctx.best_score) return;
-  if (!meetsConstraints(ctx.problem, x, true)) return;
-  const double margin = ctx.problem.deviatedMargin(x, nullptr);
-  if (ctx.margin_bound && margin < ctx.problem.settings().d_prime_margin) return;
-  const double score = ctx.epigraph() ? margin : c;
-  if (score <= ctx.best_score) return;
-  ctx.best_score = score;
-  ctx.best_x = x;
-  if (score >= ctx.stop_score) nlopt_force_stop(ctx.opt);
-}
-
-int inequalityCount(const StageContext& ctx) {
-  return ctx.problem.abductionCount() + ctx.problem.penetrationCount() +
-         (ctx.force_closure ? 1 : 0) +
-         (ctx.margin_bound || ctx.epigraph() ? ctx.problem.marginTermCount() : 0);
-}
-
-void inequalityConstraint(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                          void* data) {
-  auto& ctx = *static_cast<StageContext*>(data);
-  guarded(ctx, [&] {
-    const int nv = ctx.nv();
-    const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(x, nv);
-    Eigen::VectorXd r(m), part;
-    Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(m, n), part_jac;
-    int row = 0;
-    auto append = [&](const Eigen::VectorXd& values, const Eigen::MatrixXd& rows) {
-      r.segment(row, values.size()) = values;
-      if (grad) jac.block(row, 0, values.size(), nv) = rows;
-      row += static_cast<int>(values.size());
-    };
-    ctx.problem.abductionResiduals(v, part, grad ? &part_jac : nullptr);
-    append(part, part_jac);
-    ctx.problem.penetrationResiduals(v, part, grad ? &part_jac : nullptr);
-    append(part, part_jac);
-    const auto& s = ctx.problem.settings();
-    if (ctx.force_closure) {
-      Eigen::VectorXd g;
-      part = Eigen::VectorXd::Constant(
-          1, ctx.problem.qDistance(v, grad ? &g : nullptr) + s.force_closure_margin);
-      append(part, grad ? Eigen::MatrixXd(g.transpose()) : Eigen::MatrixXd());
-    }
-    if (ctx.margin_bound || ctx.epigraph()) {
-      // m_D − term ≤ 0, or in the epigraph t − term ≤ 0.
-      const Eigen::VectorXd& terms = ctx.terms(v, grad);
-      const double bound = ctx.epigraph() ? x[nv] : s.d_prime_margin;
-      const int first = row;
-      append(Eigen::VectorXd::Constant(terms.size(), bound) - terms,
-             grad ? Eigen::MatrixXd(-ctx.cached_jacobian) : Eigen::MatrixXd());
-      if (grad && ctx.epigraph()) jac.block(first, nv, terms.size(), 1).setOnes();
-    }
-    Eigen::Map<Eigen::VectorXd>(result, m) = r;
-    if (grad) Eigen::Map<RowMajor>(grad, m, n) = jac;
-    if (ctx.force_closure)
-      track(ctx, v, r, m - (ctx.epigraph() ? ctx.problem.marginTermCount() : 0));
-  });
-}
-
-std::string statusText(nlopt_result r) {
-  switch (r) {
-    case NLOPT_SUCCESS:
-      return "success";
-    case NLOPT_STOPVAL_REACHED:
-      return "stopval_reached";
-    case NLOPT_FTOL_REACHED:
-      return "ftol_reached";
-    case NLOPT_XTOL_REACHED:
-      return "xtol_reached";
-    case NLOPT_MAXEVAL_REACHED:
-      return "maxeval_reached";
-    case NLOPT_MAXTIME_REACHED:
-      return "maxtime_reached";
-    case NLOPT_ROUNDOFF_LIMITED:
-      return "roundoff_limited";
-    case NLOPT_FORCED_STOP:
-      return "forced_stop";
-    case NLOPT_OUT_OF_MEMORY:
-      return "out_of_memory";
-    case NLOPT_INVALID_ARGS:
-      return "invalid_args";
-    default:
-      return "failure";
-  }
-}
-
-class Planner {
- public:
-  Planner(const HandModel& hand, const ObjectShape& shape, const PlannerSettings& settings)
-      : settings_(settings),
-        problem_(HandPosture(hand), shape, withTorqueScale(settings.problem, shape)) {
-    const double reach =
-        settings.wrist_reach ? *settings.wrist_reach : shape.boundingRadius() + handReach(hand);
-    problem_.bounds(reach, lower_, upper_);
-  }
-
-  PostureProblem& problem() { return problem_; }
-
-  const Eigen::VectorXd& lower() const { return lower_; }
-  const Eigen::VectorXd& upper() const { return upper_; }
-  void polish(Eigen::VectorXd& x) { polishOntoSurface(problem_, x, lower_, upper_); }
-
-  StageResult evaluate(const Eigen::VectorXd& v) {
-    StageResult s;
-    s.v = v;
-    s.constraints = problem_.report(v, lower_, upper_, 1e-7);
-    const double tol = settings_.rhc_tolerance;
-    s.rhc_satisfied = s.constraints.surface <= tol && s.constraints.abduction <= tol &&
-                      s.constraints.penetration <= tol && s.constraints.joint_limits <= 1e-12;
-    s.q_distance = s.constraints.q_distance;
-    s.force_closed = s.q_distance < 0.0;
-    s.compatibility = problem_.compatibility(v, nullptr);
-    s.d_prime = s.constraints.d_prime;
-    return s;
-  }
-
-  // Stage 1 from `start`.
-  StageResult stage1(const Eigen::VectorXd& start) {
-    const auto t0 = Clock::now();
-    int evaluations = 0;
-    Eigen::VectorXd x = start.cwiseMax(lower_).cwiseMin(upper_);
-    const std::string status = slsqp(x, Objective::QDistance, false, false,
-                                     settings_.stage1_evaluations, HUGE_VAL, evaluations);
-    return finish(x, status, evaluations, t0);
-  }
-
-  // Stage 2 from a stage-1 posture: while the margin terms (D′ or the task margin per contact
-  // and deviated point) are short of twice their bound, first raise the smallest (the
-  // epigraph, stopping once it is reached, with RHC and force closure held), then maximise the
-  // compatibility index with every constraint.
-  StageResult stage2(const Eigen::VectorXd& start) {
-    const auto t0 = Clock::now();
-    int evaluations = 0;
-    Eigen::VectorXd x = start.cwiseMax(lower_).cwiseMin(upper_);
-    const double target = 2 * problem_.settings().d_prime_margin;
-    std::string status;
-    if (problem_.deviatedMargin(x, nullptr) < target) {
-      status = slsqp(x, Objective::MarginEpigraph, true, false, settings_.stage2_evaluations,
-                     target, evaluations);
-      polish(x);
-      if (problem_.deviatedMargin(x, nullptr) < target)
-        status = raiseMargin(x, target, evaluations);
-      // Phase 1 did not reach a posture that keeps the deviated contacts: maximising c under a
-      // bound it cannot meet would only wander.
-      if (problem_.deviatedMargin(x, nullptr) < problem_.settings().d_prime_margin)
-        return finish(x, status, evaluations, t0);
-    }
-    status = slsqp(x, Objective::Compatibility, true, true, settings_.stage2_evaluations, HUGE_VAL,
-                   evaluations);
-    return finish(x, status, evaluations, t0);
-  }
-
- private:
-  // Where D′ jumps (the hull's facets change as contacts slide) SLSQP's model of it breaks
-  // down; a (1+1) evolution strategy along the surface constraints' tangent space climbs
-  // through the jumps: random steps, projected so the fingertips stay on the surface, polished,
-  // kept when they meet the RHC and force closure and raise the margin. Deterministic (seeded).
-  std::string raiseMargin(Eigen::VectorXd& x, double target, int& evaluations) {
-    std::mt19937_64 rng(settings_.seed * 0x9E3779B97F4A7C15ULL + evaluations);
-    std::normal_distribution<double> normal(0.0, 1.0);
-    const int nv = problem_.variableCount(), w = problem_.posture().wristIndex();
-    Eigen::VectorXd scale = Eigen::VectorXd::Ones(nv);
-    scale.segment<3>(w).setConstant(0.02);     // m per unit step
-    scale.segment<3>(w + 3).setConstant(0.2);  // rad per unit step
-    double best = problem_.deviatedMargin(x, nullptr), sigma = 0.05;
-    Eigen::VectorXd r;
-    Eigen::MatrixXd jac;
-    for (int it = 0; it < settings_.margin_search_steps && best < target; ++it) {
-      ++evaluations;
-      Eigen::VectorXd step(nv);
-      for (int k = 0; k < nv; ++k) step[k] = sigma * scale[k] * normal(rng);
-      problem_.surfaceResiduals(x, r, &jac);
-      step -= jac.transpose() * (jac * jac.transpose()).ldlt().solve(jac * step);
-      Eigen::VectorXd y = (x + step).cwiseMax(lower_).cwiseMin(upper_);
-      polish(y);
-      const double m =
-          meetsConstraints(problem_, y, true) ? problem_.deviatedMargin(y, nullptr) : -HUGE_VAL;
-      if (m > best) {
-        best = m;
-        x = y;
-        sigma = std::min(1.0, sigma * 1.5);
-      } else {
-        sigma = std::max(1e-4, sigma * 0.85);
-      }
-    }
-    return best >= target ? "target_reached" : "margin_search_exhausted";
-  }
-
-  StageResult finish(Eigen::VectorXd& x, const std::string& status, int evaluations,
-                     Clock::time_point t0) {
-    polish(x);
-    StageResult s = evaluate(x);
-    s.solver_status = status;
-    s.evaluations = evaluations;
-    s.seconds = secondsSince(t0);
-    return s;
-  }
-
-  // One SLSQP run from v; v becomes its best feasible point (or its last iterate when it saw
-  // none). `stop_score`: in stage 2, a feasible point scoring this ends the run.
-  std::string slsqp(Eigen::VectorXd& v, Objective goal, bool force_closure, bool margin_bound,
-                    int max_evaluations, double stop_score, int& evaluations) {
-    StageContext ctx(problem_);
-    ctx.stop_score = stop_score;
-    ctx.lower = &lower_;
-    ctx.upper = &upper_;
-    ctx.goal = goal;
-    ctx.force_closure = force_closure;
-    ctx.margin_bound = margin_bound;
-    const int nv = problem_.variableCount();
-    const int n = nv + (ctx.epigraph() ? 1 : 0);
-    Eigen::VectorXd x(n), lo(n), hi(n);
-    x.head(nv) = v;
-    lo.head(nv) = lower_;
-    hi.head(nv) = upper_;
-    if (ctx.epigraph()) {
-      x[nv] = problem_.deviatedMargin(v, nullptr);
-      lo[nv] = -HUGE_VAL;
-      hi[nv] = HUGE_VAL;
-    }
-    if (goal == Objective::Compatibility) {
-      ctx.c_scale = problem_.compatibility(v, nullptr);
-      // 1/D′ is weighed against the grasp's own quality scale |d_Q|: w₂ = 1 makes a D′ of the
-      // size of |d_Q| count as much as the starting c.
-      ctx.d_scale = std::abs(problem_.qDistance(v, nullptr));
-    }
-    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
-    ctx.opt = opt;
-    nlopt_set_lower_bounds(opt, lo.data());
-    nlopt_set_upper_bounds(opt, hi.data());
-    nlopt_set_min_objective(opt, objective, &ctx);
-    const std::vector<double> eq_tol(problem_.surfaceCount(), 1e-10);
-    nlopt_add_equality_mconstraint(opt, problem_.surfaceCount(), surfaceConstraint, &ctx,
-                                   eq_tol.data());
-    const int m = inequalityCount(ctx);
-    const std::vector<double> in_tol(m, 1e-10);
-    if (m > 0) nlopt_add_inequality_mconstraint(opt, m, inequalityConstraint, &ctx, in_tol.data());
-    nlopt_set_xtol_rel(opt, 1e-7);
-    nlopt_set_ftol_rel(opt, 1e-9);
-    nlopt_set_maxeval(opt, max_evaluations);
-    double f = 0.0;
-    const nlopt_result status = nlopt_optimize(opt, x.data(), &f);
-    nlopt_destroy(opt);
-    evaluations += ctx.evaluations;
-    if (ctx.error) std::rethrow_exception(ctx.error);
-    v = ctx.best_x.size() ? ctx.best_x : Eigen::VectorXd(x.head(nv));
-    if (status == NLOPT_FORCED_STOP) return "target_reached";
-    return statusText(status);
-  }
-
-  static PostureProblemSettings withTorqueScale(PostureProblemSettings s,
-                                                const ObjectShape& shape) {
-    if (!s.wrench.torque_scale) s.wrench.torque_scale = shape.boundingRadius();
-    return s;
-  }
-
-  const PlannerSettings& settings_;
-  PostureProblem problem_;
-  Eigen::VectorXd lower_, upper_;
-};
-
-// Ranks stage results: RHC first, then force closure, then the smaller d_Q.
+// Ranks stage-1 results: RHC first, then force closure, then the smaller d_Q.
 bool better(const StageResult& a, const StageResult& b) {
   if (a.rhc_satisfied != b.rhc_satisfied) return a.rhc_satisfied;
   if (a.force_closed != b.force_closed) return a.force_closed;
   return a.q_distance < b.q_distance;
 }
 
+// Ranks what a failed search reached: RHC first, then force closure, then the larger margin.
+bool closerToFeasible(const StageResult& a, const StageResult& b) {
+  if (a.rhc_satisfied != b.rhc_satisfied) return a.rhc_satisfied;
+  if (a.force_closed != b.force_closed) return a.force_closed;
+  return a.d_prime > b.d_prime;
+}
+
+bool meetsEverything(const StageResult& s) {
+  return s.rhc_satisfied && s.force_closed && s.d_prime > 0.0;
+}
+
 std::pair<ConstraintFamily, std::string> worstRhc(const StageResult& s, double tol) {
   const ConstraintReport& c = s.constraints;
   std::ostringstream text;
+  if (c.joint_limits > 1e-12) {
+    text << "a joint is " << c.joint_limits << " rad beyond its limit";
+    return {ConstraintFamily::JointLimits, text.str()};
+  }
   if (c.surface / tol >= std::max(c.penetration, c.abduction) / tol) {
     text << "a fingertip stays " << c.surface << " m off the surface";
     return {ConstraintFamily::FingertipOnSurface, text.str()};
   }
   if (c.penetration >= c.abduction) {
-    text << "a link or palm point is " << c.penetration << " m inside its clearance";
+    text << "the " << c.deepest_solid << " reaches " << c.penetration << " m into the object";
     return {ConstraintFamily::NoPenetration, text.str()};
   }
   text << "the abduction ordering is violated by " << c.abduction << " rad";
   return {ConstraintFamily::AbductionOrder, text.str()};
 }
 
+// The family that fails at `s` and a line that says by how much.
+std::pair<ConstraintFamily, std::string> failureAt(const StageResult& s, double tol, bool task) {
+  if (!s.rhc_satisfied) return worstRhc(s, tol);
+  if (!s.force_closed)
+    return {ConstraintFamily::ForceClosure,
+            "the posture is not force closed (d_Q = " + std::to_string(s.q_distance) + ")"};
+  return {ConstraintFamily::DeviatedContacts,
+          std::string(task ? "a deviated contact loses the task (task margin "
+                           : "a deviated contact loses force closure (D' ") +
+              std::to_string(s.d_prime) + " ≤ 0)"};
+}
+
+class PlanSearch {
+ public:
+  PlanSearch(const HandModel& hand, const ObjectShape& shape, const PlannerSettings& settings)
+      : hand_(hand), shape_(shape), settings_(settings), pool_(settings.threads) {
+    runners_.reserve(pool_.threads());
+    for (int w = 0; w < pool_.threads(); ++w) {
+      runners_.emplace_back(hand, shape, settings);
+      runners_.back().problem().useJobPool(&pool_);
+    }
+  }
+
+  PlanResult run() {
+    start_time_ = Clock::now();
+    for (int round = 0; round < settings_.rounds; ++round) {
+      if (round > 0 && budgetSpent()) {
+        result_.time_budget_spent = true;
+        break;
+      }
+      ++result_.rounds;
+      std::vector<Attempt> attempts = stage1Round(round);
+      if (round == 0) {
+        result_.start = attempts.front().start;
+        result_.closing = attempts.front().closing;
+        result_.stage1 = result_.stage1_best = attempts.front().stage1;
+      }
+      noteBestStage1(attempts.front());
+      if (settings_.run_stage2 ? stage2Round(attempts, round) : pickStage1(attempts)) break;
+    }
+    return finish();
+  }
+
+ private:
+  bool budgetSpent() const {
+    return secondsBetween(start_time_, Clock::now()) >= settings_.time_budget;
+  }
+
+  // Stage 1 from every start of the round, in parallel; sorted best first (stable: start order
+  // breaks ties).
+  std::vector<Attempt> stage1Round(int round) {
+    const auto t0 = Clock::now();
+    const std::uint64_t seed = round == 0 ? settings_.seed : streamSeed(settings_.seed, round);
+    const auto poses = startWristPoses(hand_, settings_.starts, seed);
+    std::vector<Attempt> attempts(settings_.starts);
+    pool_.run(settings_.starts, [&](int k, int worker) {
+      StageRunner& runner = runners_[worker];
+      const Eigen::VectorXd v0 = closingPosture(runner.problem().posture(), shape_, poses[k])
+                                     .cwiseMax(runner.lower())
+                                     .cwiseMin(runner.upper());
+      attempts[k] = {k, runner.evaluate(v0), runner.stage1(v0)};
+    });
+    std::stable_sort(attempts.begin(), attempts.end(),
+                     [](const Attempt& a, const Attempt& b) { return better(a.stage1, b.stage1); });
+    stage1_seconds_ += secondsBetween(t0, Clock::now());
+    return attempts;
+  }
+
+  void noteBestStage1(const Attempt& a) {
+    if (!best_stage1_ || better(a.stage1, best_stage1_->stage1)) best_stage1_ = a;
+  }
+
+  // The force-closed stage-1 postures within the RHC, largest D′ first (stage 1's optimum is
+  // often degenerate — many postures share the best d_Q — so D′ says which to try first).
+  std::vector<Attempt> candidates(const std::vector<Attempt>& attempts) const {
+    std::vector<Attempt> out;
+    for (const Attempt& a : attempts)
+      if (a.stage1.rhc_satisfied && a.stage1.force_closed) out.push_back(a);
+    std::stable_sort(out.begin(), out.end(), [](const Attempt& a, const Attempt& b) {
+      return a.stage1.d_prime > b.stage1.d_prime;
+    });
+    if (static_cast<int>(out.size()) > settings_.stage2_attempts)
+      out.resize(settings_.stage2_attempts);
+    return out;
+  }
+
+  // Stage 2 on the round's candidates: the first alone (its finite differences fan out over
+  // the pool), then batches of one candidate per worker. The first success in candidate order
+  // is the plan, whatever the batches were.
+  bool stage2Round(const std::vector<Attempt>& attempts, int round) {
+    const std::vector<Attempt> todo = candidates(attempts);
+    const auto t0 = Clock::now();
+    std::vector<StageResult> done(todo.size());
+    auto attempt = [&](int k, int worker) {
+      const std::uint64_t seed = streamSeed(settings_.seed, (std::uint64_t(round) << 32) + k);
+      done[k] = runners_[worker].stage2(todo[k].stage1.v, seed);
+    };
+    bool found = false;
+    int next = 0;
+    while (next < static_cast<int>(todo.size()) && !found) {
+      if (next > 0 && budgetSpent()) {
+        result_.time_budget_spent = true;
+        break;
+      }
+      const int batch = next == 0 ? 1 : std::min<int>(pool_.threads(), todo.size() - next);
+      if (next == 0) {
+        attempt(0, 0);
+      } else {
+        pool_.run(batch, [&](int k, int worker) { attempt(next + k, worker); });
+      }
+      for (int k = next; k < next + batch && !found; ++k) {
+        ++result_.stage2_attempts;
+        if (meetsEverything(done[k])) {
+          found = true;
+          adopt(todo[k], done[k]);
+        } else if (!best_stage2_ || closerToFeasible(done[k], *best_stage2_)) {
+          best_stage2_ = done[k];
+          best_stage2_attempt_ = todo[k];
+        }
+      }
+      next += batch;
+    }
+    stage2_seconds_ += secondsBetween(t0, Clock::now());
+    return found;
+  }
+
+  // Stage 2 off: the best force-closed stage-1 posture that is also robust, if any.
+  bool pickStage1(const std::vector<Attempt>& attempts) {
+    for (const Attempt& a : attempts) {
+      if (meetsEverything(a.stage1)) {
+        result_.start = a.start;
+        result_.closing = a.closing;
+        result_.stage1 = a.stage1;
+        result_.feasible = true;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void adopt(const Attempt& a, const StageResult& s2) {
+    result_.start = a.start;
+    result_.closing = a.closing;
+    result_.stage1 = a.stage1;
+    result_.stage2 = s2;
+    result_.feasible = true;
+  }
+
+  PlanResult finish() {
+    const bool task = settings_.problem.task.has_value();
+    if (!result_.feasible) {
+      if (best_stage2_) {
+        // Stage 2 ran and failed: its best attempt is what the search really reached.
+        result_.start = best_stage2_attempt_.start;
+        result_.closing = best_stage2_attempt_.closing;
+        result_.stage1 = best_stage2_attempt_.stage1;
+        result_.stage2 = best_stage2_;
+      } else if (best_stage1_) {
+        result_.start = best_stage1_->start;
+        result_.closing = best_stage1_->closing;
+        result_.stage1 = best_stage1_->stage1;
+      }
+      describeFailure(task);
+    }
+    result_.robust = result_.final().d_prime > 0.0;
+    result_.stage1.seconds = stage1_seconds_;
+    if (result_.stage2) result_.stage2->seconds = stage2_seconds_;
+    markActive();
+    return std::move(result_);
+  }
+
+  void describeFailure(bool task) {
+    const StageResult& at = result_.final();
+    const auto [family, detail] = failureAt(at, settings_.rhc_tolerance, task);
+    result_.failed = family;
+    std::ostringstream text;
+    if (!result_.stage1.rhc_satisfied) {
+      text << "no start reached a posture within the hand constraints: " << detail;
+    } else if (!result_.stage1.force_closed) {
+      text << "no posture within the hand constraints is force closed (best d_Q = "
+           << result_.stage1.q_distance << ")";
+    } else if (!settings_.run_stage2) {
+      text << "stage 2 is off and no force-closed stage-1 posture is robust: " << detail;
+    } else {
+      text << "no posture " << (task ? "keeps the task for every deviated contact" : "keeps D' > 0")
+           << ": the best of " << result_.stage2_attempts << " stage-2 attempts in "
+           << result_.rounds << (result_.rounds == 1 ? " round" : " rounds") << " ends where "
+           << detail;
+    }
+    if (result_.time_budget_spent)
+      text << " (the time budget of " << settings_.time_budget << " s is spent)";
+    result_.failure = text.str();
+  }
+
+  void markActive() {
+    result_.active = result_.final().constraints.active;
+    result_.active.insert(result_.active.begin(), ConstraintFamily::FingertipOnSurface);
+    if (result_.feasible && result_.stage2) {
+      // At its bound: within 1 % of it (SLSQP stops within its tolerances of an active bound).
+      const auto& s = settings_.problem;
+      if (result_.stage2->q_distance > -s.force_closure_margin * 1.01)
+        result_.active.push_back(ConstraintFamily::ForceClosure);
+      if (result_.stage2->d_prime < s.d_prime_margin * 1.01)
+        result_.active.push_back(ConstraintFamily::DeviatedContacts);
+    }
+  }
+
+  const HandModel& hand_;
+  const ObjectShape& shape_;
+  const PlannerSettings& settings_;
+  JobPool pool_;
+  std::vector<StageRunner> runners_;  // one per worker
+  Clock::time_point start_time_;
+  double stage1_seconds_ = 0.0, stage2_seconds_ = 0.0;
+  std::optional<Attempt> best_stage1_;
+  std::optional<StageResult> best_stage2_;
+  Attempt best_stage2_attempt_;
+  PlanResult result_;
+};
+
+void validatePlannerSettings(const PlannerSettings& s) {
+  if (s.starts < 1) throw InvalidInput("starts", "must be ≥ 1");
+  if (s.rounds < 1) throw InvalidInput("rounds", "must be ≥ 1");
+  if (s.stage2_attempts < 1) throw InvalidInput("stage2_attempts", "must be ≥ 1");
+  if (s.threads < 0) throw InvalidInput("threads", "must be ≥ 0 (0: one per core)");
+  if (!(s.time_budget > 0.0)) throw InvalidInput("time_budget", "must be > 0 (s)");
+}
+
 }  // namespace
+
+std::string_view toString(Stage2Objective objective) {
+  switch (objective) {
+    case Stage2Objective::Compatibility:
+      return "compatibility";
+    case Stage2Objective::Margin:
+      return "margin";
+  }
+  return "unknown";
+}
 
 PlanResult planGrasp(const HandModel& hand, const ObjectShape& shape,
                      const PlannerSettings& settings) {
-  if (settings.starts < 1) throw InvalidInput("starts", "must be ≥ 1");
-  Planner planner(hand, shape, settings);
-  const auto poses = startWristPoses(hand, settings.starts, settings.seed);
-  struct Attempt {
-    int start;
-    StageResult closing, stage1;
-  };
-  std::vector<Attempt> attempts;
-  for (int k = 0; k < settings.starts; ++k) {
-    Attempt a{k, {}, {}};
-    const Eigen::VectorXd v0 = closingPosture(planner.problem().posture(), shape, poses[k])
-                                   .cwiseMax(planner.lower())
-                                   .cwiseMin(planner.upper());
-    a.closing = planner.evaluate(v0);
-    a.stage1 = planner.stage1(v0);
-    attempts.push_back(std::move(a));
-  }
-  std::stable_sort(attempts.begin(), attempts.end(),
-                   [](const Attempt& a, const Attempt& b) { return better(a.stage1, b.stage1); });
-  double stage1_seconds = 0.0;
-  for (const Attempt& a : attempts) stage1_seconds += a.stage1.seconds;
-
-  PlanResult result;
-  result.start = attempts.front().start;
-  result.closing = attempts.front().closing;
-  result.stage1 = attempts.front().stage1;
-  result.stage1.seconds = stage1_seconds;
-  result.stage1_best = result.stage1;
-  if (!result.stage1.rhc_satisfied) {
-    const auto [family, detail] = worstRhc(result.stage1, settings.rhc_tolerance);
-    result.failed = family;
-    result.failure = "no start reached a posture within the hand constraints: " + detail;
-  } else if (!result.stage1.force_closed) {
-    result.failed = ConstraintFamily::ForceClosure;
-    result.failure = "no posture within the hand constraints is force closed (best d_Q = " +
-                     std::to_string(result.stage1.q_distance) + ")";
-  } else if (!settings.run_stage2) {
-    result.feasible = true;
-  } else {
-    // Stage 1's optimum is often degenerate (many postures share the best d_Q), so stage 2
-    // tries the force-closed ones in the order of the margin it must establish.
-    std::vector<Attempt> candidates;
-    for (const Attempt& a : attempts)
-      if (a.stage1.rhc_satisfied && a.stage1.force_closed) candidates.push_back(a);
-    std::stable_sort(candidates.begin(), candidates.end(), [](const Attempt& a, const Attempt& b) {
-      return a.stage1.d_prime > b.stage1.d_prime;
-    });
-    double best_margin = -std::numeric_limits<double>::infinity();
-    double stage2_seconds = 0.0;
-    int tried = 0;
-    for (const Attempt& a : candidates) {
-      if (tried == settings.stage2_attempts) break;
-      ++tried;
-      StageResult s2 = planner.stage2(a.stage1.v);
-      stage2_seconds += s2.seconds;
-      const bool ok = s2.rhc_satisfied && s2.force_closed && s2.d_prime > 0.0;
-      if (ok) {
-        result.start = a.start;
-        result.closing = a.closing;
-        result.stage1 = a.stage1;
-        result.stage1.seconds = stage1_seconds;
-        s2.seconds = stage2_seconds;
-        result.stage2 = std::move(s2);
-        result.feasible = true;
-        break;
-      }
-      best_margin = std::max(best_margin, s2.d_prime);
-    }
-    if (!result.feasible) {
-      result.failed = ConstraintFamily::DeviatedContacts;
-      result.failure = std::string(settings.problem.task ? "no posture keeps the task for every "
-                                                           "deviated contact"
-                                                         : "no posture keeps D' > 0") +
-                       " (best margin " + std::to_string(best_margin) + " after " +
-                       std::to_string(tried) + " stage-2 attempts)";
-    }
-  }
-  result.active = result.final().constraints.active;
-  result.active.insert(result.active.begin(), ConstraintFamily::FingertipOnSurface);
-  if (result.stage2) {
-    // At its bound: within 1 % of it (SLSQP stops within its tolerances of an active bound).
-    const auto& s = settings.problem;
-    if (result.stage2->q_distance > -s.force_closure_margin * 1.01)
-      result.active.push_back(ConstraintFamily::ForceClosure);
-    if (result.stage2->d_prime < s.d_prime_margin * 1.01)
-      result.active.push_back(ConstraintFamily::DeviatedContacts);
-  }
-  return result;
+  validatePlannerSettings(settings);
+  PlanSearch search(hand, shape, settings);
+  return search.run();
 }
 
 }  // namespace graspd::planner

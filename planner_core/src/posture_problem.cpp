@@ -7,6 +7,7 @@
 #include "planner_core/deviated_quality.hpp"
 #include "planner_core/friction_cone.hpp"
 #include "planner_core/invalid_input.hpp"
+#include "planner_core/solid_clearance.hpp"
 #include "planner_core/surface_contact_wrenches.hpp"
 
 namespace graspd::planner {
@@ -131,15 +132,20 @@ std::vector<std::vector<Contact>> PostureProblem::deviatedContactsAt(const Matri
   return out;
 }
 
-Eigen::VectorXd PostureProblem::marginTermsAt(const Matrix3X& t) {
+void PostureProblem::useJobPool(JobPool* pool) {
+  pool_ = pool;
+  difference_hulls_.resize(pool ? pool->threads() : 1);
+}
+
+Eigen::VectorXd PostureProblem::marginTermsAt(const Matrix3X& t, SimplicialHull& hull) const {
   const int terms = marginTermCount();
   std::vector<Contact> contacts;
   for (int f = 0; f < t.cols(); ++f)
     contacts.push_back({t.col(f), -shape_.outwardNormal(t.col(f))});
   const PrimitiveWrenches w = buildPrimitiveWrenches(contacts, settings_.wrench);
   // Too few wrenches to span 6-D: as far from holding as the planner measures.
-  if (!hull_.compute(w.wrenches)) return Eigen::VectorXd::Constant(terms, -1.0);
-  const std::vector<FacetPlane> facets = facetPlanes(hull_);
+  if (!hull.compute(w.wrenches)) return Eigen::VectorXd::Constant(terms, -1.0);
+  const std::vector<FacetPlane> facets = facetPlanes(hull);
   const auto deviated = deviatedContactsAt(t);
   Eigen::MatrixXd m = settings_.task
                           ? taskMarginTerms(w, facets, deviated, settings_.wrench, *settings_.task)
@@ -150,26 +156,36 @@ Eigen::VectorXd PostureProblem::marginTermsAt(const Matrix3X& t) {
 
 Eigen::VectorXd PostureProblem::marginTerms(const Eigen::VectorXd& v, Eigen::MatrixXd* jacobian) {
   const Matrix3X t = tips(v);
-  const Eigen::VectorXd value = marginTermsAt(t);
+  const Eigen::VectorXd value = marginTermsAt(t, hull_);
   if (!jacobian) return value;
   // Forward differences along each contact's tangent plane: the fingertips are held on the
-  // surface by the equality constraints, so the normal derivative is left out (zero); every
-  // term comes from the same hull, so the cost is 2 hulls per contact for all terms.
+  // surface by the equality constraints, so the normal derivative is left out (zero). Each
+  // difference is a hull of its own, independent of the others: they run as jobs on the pool
+  // (one hull workspace per worker) and are summed in contact order afterwards, so the result
+  // does not depend on the thread count.
   constexpr double h = 1e-6;
-  const int terms = marginTermCount();
-  std::vector<Eigen::MatrixXd> by_contact(t.cols(), Eigen::MatrixXd::Zero(terms, 3));
-  Matrix3X moved = t;
-  for (int f = 0; f < t.cols(); ++f) {
+  const int terms = marginTermCount(), contacts = static_cast<int>(t.cols());
+  std::vector<Vector3> directions(2 * contacts);
+  for (int f = 0; f < contacts; ++f) {
     const ContactFrame frame = ContactFrame::fromNormal(shape_.outwardNormal(t.col(f)));
-    for (const Vector3& dir : {frame.tangent, frame.bitangent}) {
-      moved.col(f) = t.col(f) + h * dir;
-      by_contact[f] += (marginTermsAt(moved) - value) / h * dir.transpose();
-    }
-    moved.col(f) = t.col(f);
+    directions[2 * f] = frame.tangent;
+    directions[2 * f + 1] = frame.bitangent;
+  }
+  std::vector<Eigen::VectorXd> slopes(2 * contacts);
+  auto difference = [&](int k, int worker) {
+    Matrix3X moved = t;
+    moved.col(k / 2) += h * directions[k];
+    slopes[k] = (marginTermsAt(moved, difference_hulls_[worker]) - value) / h;
+  };
+  if (pool_) {
+    pool_->run(2 * contacts, difference);
+  } else {
+    for (int k = 0; k < 2 * contacts; ++k) difference(k, 0);
   }
   posture_.update(v);
   jacobian->setZero(terms, variableCount());
-  for (int f = 0; f < t.cols(); ++f) *jacobian += by_contact[f] * posture_.tipJacobian(f);
+  for (int k = 0; k < 2 * contacts; ++k)
+    *jacobian += slopes[k] * directions[k].transpose() * posture_.tipJacobian(k / 2);
   return value;
 }
 
@@ -189,9 +205,21 @@ int PostureProblem::abductionCount() const {
 
 int PostureProblem::penetrationCount() const {
   const HandModel& hand = posture_.hand();
-  int n = static_cast<int>(hand.palm_points.size());
-  for (const auto& points : hand.link_points) n += static_cast<int>(points.size());
+  int n = static_cast<int>(hand.palm_plates.size());
+  for (const auto& capsules : hand.link_capsules) n += static_cast<int>(capsules.size());
   return n;
+}
+
+std::string PostureProblem::solidName(int row) const {
+  const HandModel& hand = posture_.hand();
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    const int n = static_cast<int>(hand.link_capsules[f].size());
+    if (row < n)
+      return hand.finger_names[f] + " link capsule " + std::to_string(row) + " (DH row " +
+             std::to_string(hand.link_capsules[f][row].row) + ")";
+    row -= n;
+  }
+  return "palm plate " + std::to_string(row);
 }
 
 void PostureProblem::surfaceResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r,
@@ -230,19 +258,29 @@ void PostureProblem::penetrationResiduals(const Eigen::VectorXd& v, Eigen::Vecto
   r.resize(penetrationCount());
   if (jac) jac->resize(penetrationCount(), variableCount());
   int row = 0;
-  auto add = [&](const Vector3& p, double clearance, const PointJacobian& jp) {
-    r[row] = clearance - shape_.signedDistance(p);
-    if (jac) jac->row(row) = -signedDistanceGradient(shape_, p).transpose() * jp;
+  // radius − sd(x*) ≤ 0, with ∂/∂v = −∇sd(x*)ᵀ ∂x*/∂v (x* held fixed in the solid).
+  auto add = [&](const DeepestPoint& deepest, double radius, auto&& point_jacobian) {
+    r[row] = radius - deepest.signed_distance;
+    if (jac)
+      jac->row(row) = -signedDistanceGradient(shape_, deepest.point).transpose() * point_jacobian();
     ++row;
   };
   for (int f = 0; f < hand.fingerCount(); ++f) {
-    for (int k = 0; k < static_cast<int>(hand.link_points[f].size()); ++k)
-      add(posture_.linkPoint(f, k), hand.link_points[f][k].clearance,
-          jac ? posture_.linkPointJacobian(f, k) : PointJacobian());
+    for (const LinkCapsule& c : hand.link_capsules[f]) {
+      const DeepestPoint d = deepestPointOnSegment(shape_, posture_.linkPoint(f, c.row, c.from),
+                                                   posture_.linkPoint(f, c.row, c.to));
+      const Vector3 local = c.from + d.along * (c.to - c.from);
+      add(d, c.radius, [&] { return posture_.linkPointJacobian(f, c.row, local); });
+    }
   }
-  for (int k = 0; k < static_cast<int>(hand.palm_points.size()); ++k)
-    add(posture_.palmPoint(k), hand.palm_points[k].clearance,
-        jac ? posture_.palmPointJacobian(k) : PointJacobian());
+  std::vector<Vector3> corners;
+  for (const PalmPlate& plate : hand.palm_plates) {
+    corners.clear();
+    for (const Vector3& c : plate.corners) corners.push_back(posture_.handPoint(c));
+    const DeepestPoint d = deepestPointOnPolygon(shape_, corners);
+    add(d, plate.half_thickness,
+        [&] { return posture_.handPointJacobian(posture_.toHand(d.point)); });
+  }
 }
 
 ConstraintReport PostureProblem::report(const Eigen::VectorXd& v, const Eigen::VectorXd& lower,
@@ -258,7 +296,9 @@ ConstraintReport PostureProblem::report(const Eigen::VectorXd& v, const Eigen::V
   }
   penetrationResiduals(v, r, nullptr);
   if (r.size() > 0) {
-    rep.penetration = std::max(0.0, r.maxCoeff());
+    Eigen::Index deepest = 0;
+    rep.penetration = std::max(0.0, r.maxCoeff(&deepest));
+    rep.deepest_solid = solidName(static_cast<int>(deepest));
     if (r.maxCoeff() > -tolerance) rep.active.push_back(ConstraintFamily::NoPenetration);
   }
   const int nq = posture_.jointCount();

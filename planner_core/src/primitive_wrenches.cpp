@@ -20,13 +20,9 @@ double defaultTorqueScale(const std::vector<Contact>& contacts, const Vector3& c
 
 void validateWrenchSpaceOptions(const std::vector<Contact>& contacts,
                                 const WrenchSpaceOptions& options) {
-  const int needed = minimumContactsForForceClosure(options.model);
-  if (static_cast<int>(contacts.size()) < needed) {
-    throw InvalidInput("contacts", std::string(toString(options.model)) +
-                                       " contacts need at least " + std::to_string(needed) +
-                                       " contacts to force-close an object, got " +
-                                       std::to_string(contacts.size()));
-  }
+  // Fewer contacts than force closure needs are still a grasp to measure (d_Q⁺ says how far
+  // it is from closure); only no contact at all is not.
+  if (contacts.empty()) throw InvalidInput("contacts", "needs at least one contact");
   if (options.model != ContactModel::Frictionless) {
     validateFriction(options.friction, "friction");
     validateConeEdges(options.cone_edges, "cone_edges");

@@ -1,9 +1,13 @@
-// Allocation counting for AllocationGuard: every path to the heap ends in malloc (operator new
-// in libstdc++, Eigen's aligned allocator), so malloc is what is counted. Under AddressSanitizer
-// (the CI build) its official allocation hooks do the counting; otherwise this executable
-// interposes malloc, calloc and realloc over glibc's.
+// Allocation counting for AllocationGuard. Every path to the heap is counted in every build:
+// malloc, calloc, realloc, aligned_alloc, posix_memalign, memalign, valloc, pvalloc, and
+// through them every form of operator new (plain, array, aligned, nothrow: libstdc++ builds
+// them all on malloc and aligned_alloc) and Eigen's aligned allocator. Under AddressSanitizer
+// (the CI build) its official allocation hooks see every one of them; otherwise this
+// executable interposes each function over glibc's. tests/test_online_control.cpp proves each
+// path is seen.
 #include "support/allocation_guard.hpp"
 
+#include <cerrno>
 #include <cstddef>
 
 namespace {
@@ -29,6 +33,10 @@ extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void* __libc_valloc(std::size_t);
+void* __libc_pvalloc(std::size_t);
+
 void* malloc(std::size_t size) {
   ++allocation_count;
   return __libc_malloc(size);
@@ -40,6 +48,31 @@ void* calloc(std::size_t n, std::size_t size) {
 void* realloc(void* p, std::size_t size) {
   ++allocation_count;
   return __libc_realloc(p, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  ++allocation_count;
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  ++allocation_count;
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  ++allocation_count;
+  // POSIX: a power of two that is a multiple of sizeof(void*), else EINVAL.
+  if (alignment % sizeof(void*) != 0 || (alignment & (alignment - 1)) != 0) return EINVAL;
+  void* p = __libc_memalign(alignment, size);
+  if (!p && size != 0) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void* valloc(std::size_t size) {
+  ++allocation_count;
+  return __libc_valloc(size);
+}
+void* pvalloc(std::size_t size) {
+  ++allocation_count;
+  return __libc_pvalloc(size);
 }
 }
 

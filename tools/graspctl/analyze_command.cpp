@@ -100,6 +100,15 @@ Json analysisToJson(const GraspAnalysisRequest& request, const GraspAnalysis& a,
         a.min_normal_force_sum ? Json(*a.min_normal_force_sum) : Json(nullptr);
   }
   out["hull_facets"] = a.hull_facets;
+  out["hull_full_dimensional"] = a.hull_full_dimensional;
+  // Every measure given as null says why it is not defined for this grasp.
+  Json undefined = Json::object();
+  if (!a.q_distance_gradient)
+    undefined["q_distance_gradient"] =
+        "d_Q is not differentiable here: " + std::string(toString(a.q_distance.differentiability));
+  if (request.resist && !a.min_normal_force_sum)
+    undefined["min_normal_force_sum"] = "no forces inside the contacts' cones balance `resist`";
+  out["not_defined"] = undefined;
   out["torque_scale"] = a.wrenches.torque_scale;
   out["center"] = vectorJson(a.wrenches.center);
   out["contact_model"] = std::string(toString(request.wrench_space.model));

@@ -197,7 +197,8 @@ int runForces(std::istream& in, std::ostream& out, std::ostream& err, ForcesOutp
       o["verification"] = {{"passed", v.passed()},
                            {"equilibrium_residual", v.worst_equilibrium_residual},
                            {"cone_violation", v.worst_cone_violation},
-                           {"torque_violation", v.worst_torque_violation}};
+                           {"torque_violation", v.worst_torque_violation},
+                           {"internal_force_spread", v.worst_internal_force_spread}};
     } else {
       Json conflicting = Json::array();
       for (const auto& c : r.conflicting) conflicting.push_back(constraintJson(c));

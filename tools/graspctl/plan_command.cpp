@@ -89,6 +89,7 @@ Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
   const HandModel& hand = r.hand.model;
   Json out;
   out["feasible"] = res.feasible;
+  out["robust"] = res.robust;
   out["failed_constraint"] = res.failed ? Json(std::string(toString(*res.failed))) : Json(nullptr);
   out["failure"] = res.failure;
   out["hand"] = r.hand_path;
@@ -148,6 +149,12 @@ Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
   out["optimizer"] = Json{{"seed", r.settings.seed},
                           {"starts", r.settings.starts},
                           {"start_used", res.start},
+                          {"rounds_run", res.rounds},
+                          {"stage2_attempts_run", res.stage2_attempts},
+                          {"time_budget_s", r.settings.time_budget},
+                          {"time_budget_spent", res.time_budget_spent},
+                          {"threads", r.settings.threads},
+                          {"objective", std::string(toString(r.settings.objective))},
                           {"force_closure_margin", r.settings.problem.force_closure_margin},
                           {"d_prime_margin", r.settings.problem.d_prime_margin},
                           {"compatibility_damping", r.settings.problem.compatibility_damping}};
@@ -159,10 +166,11 @@ void writePlanTable(const PlanRequest& r, const PlannedGrasp& plan, std::ostream
   const StageResult& fin = res.final();
   const HandModel& hand = r.hand.model;
   char line[200];
-  std::snprintf(line, sizeof line, "%s, %s: d_Q = %.4f, %s = %.5f, c = %.1f, %.2f s\n",
+  std::snprintf(line, sizeof line, "%s, %s, %s: d_Q = %.4f, %s = %.5f, c = %.1f, %.2f s\n",
                 res.feasible ? "feasible" : "NOT feasible",
-                fin.force_closed ? "force closed" : "not force closed", fin.q_distance,
-                r.task ? "task margin" : "D'", fin.d_prime, fin.compatibility, plan.seconds);
+                fin.force_closed ? "force closed" : "not force closed",
+                res.robust ? "robust" : "NOT robust", fin.q_distance, r.task ? "task margin" : "D'",
+                fin.d_prime, fin.compatibility, plan.seconds);
   out << line;
   if (!res.feasible) out << "failed: " << res.failure << "\n";
   std::snprintf(line, sizeof line, "%-10s", "finger");

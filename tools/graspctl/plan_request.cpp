@@ -217,10 +217,11 @@ void parseWeights(const Json& doc, PlanRequest& r) {
 void parseOptimizer(const Json& doc, PlanRequest& r) {
   if (!doc.contains("optimizer")) return;
   const Json& o = requireObject(doc["optimizer"], "optimizer");
-  rejectUnknownKeys(o, "optimizer",
-                    {"starts", "seed", "stage1_evaluations", "stage2_evaluations",
-                     "stage2_attempts", "margin_search_steps", "stage2", "force_closure_margin",
-                     "d_prime_margin", "compatibility_damping"});
+  rejectUnknownKeys(
+      o, "optimizer",
+      {"starts", "seed", "stage1_evaluations", "stage2_evaluations", "stage2_attempts", "rounds",
+       "time_budget_s", "threads", "objective", "margin_search_steps", "stage2",
+       "force_closure_margin", "d_prime_margin", "compatibility_damping"});
   auto& s = r.settings;
   auto count = [&](const char* key, int& target, int minimum) {
     if (!o.contains(key)) return;
@@ -233,10 +234,28 @@ void parseOptimizer(const Json& doc, PlanRequest& r) {
   count("stage2_evaluations", s.stage2_evaluations, 1);
   count("stage2_attempts", s.stage2_attempts, 1);
   count("margin_search_steps", s.margin_search_steps, 0);
+  count("rounds", s.rounds, 1);
+  count("threads", s.threads, 0);
+  if (o.contains("time_budget_s")) {
+    s.time_budget = readNumber(o["time_budget_s"], "optimizer.time_budget_s");
+    if (!(std::isfinite(s.time_budget) && s.time_budget > 0.0))
+      throw InvalidInput("optimizer.time_budget_s", "must be a finite number of seconds > 0");
+  }
   if (o.contains("seed")) {
     const int seed = readInteger(o["seed"], "optimizer.seed");
     if (seed < 0) throw InvalidInput("optimizer.seed", "must be ≥ 0");
     s.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (o.contains("objective")) {
+    const std::string objective = readString(o["objective"], "optimizer.objective");
+    if (objective == "compatibility") {
+      s.objective = Stage2Objective::Compatibility;
+    } else if (objective == "margin") {
+      s.objective = Stage2Objective::Margin;
+    } else {
+      throw InvalidInput("optimizer.objective",
+                         "must be \"compatibility\" or \"margin\", got \"" + objective + "\"");
+    }
   }
   if (o.contains("stage2")) {
     if (!o["stage2"].is_boolean()) throw InvalidInput("optimizer.stage2", "must be true or false");

@@ -102,17 +102,18 @@ void writePlanSvg(const PlanRequest& request, const PlannedGrasp& plan, std::ost
   posture.update(plan.result.final().v);
   const HandModel& hand = request.hand.model;
 
-  std::vector<std::vector<Vector3>> links;
-  std::vector<Vector3> palm;
+  std::vector<std::vector<Vector3>> links, plates;
   double extent = shape.boundingRadius();
   for (int f = 0; f < hand.fingerCount(); ++f) {
     links.push_back(posture.chainPoints(f));
-    palm.push_back(links.back().front());
     for (const Vector3& p : links.back()) extent = std::max(extent, p.cwiseAbs().maxCoeff());
   }
-  for (int k = 0; k < static_cast<int>(hand.palm_points.size()); ++k) {
-    palm.push_back(posture.palmPoint(k));
-    extent = std::max(extent, palm.back().cwiseAbs().maxCoeff());
+  for (const PalmPlate& plate : hand.palm_plates) {
+    plates.emplace_back();
+    for (const Vector3& c : plate.corners) {
+      plates.back().push_back(posture.handPoint(c));
+      extent = std::max(extent, plates.back().back().cwiseAbs().maxCoeff());
+    }
   }
   extent *= 1.1;
 
@@ -150,7 +151,7 @@ void writePlanSvg(const PlanRequest& request, const PlannedGrasp& plan, std::ost
         << "\" height=\"" << kView << "\" style=\"fill:none;stroke:#bbb\"/>\n";
     canvas.text(v.x0, kMargin + kTitle - 8, v.title);
     canvas.polygon(v, outline, kObject);
-    canvas.polygon(v, palm, kPalm);
+    for (const auto& plate : plates) canvas.polygon(v, plate, kPalm);
     for (const auto& chain : links) canvas.polyline(v, chain, kLink);
     for (int node : icr) canvas.dot(v, graph.points.col(node), 1.6, kIcr);
     // Deviated points last: 4 mm from their contact they would hide under its marker.
@@ -173,7 +174,7 @@ void writePlanSvg(const PlanRequest& request, const PlannedGrasp& plan, std::ost
   const std::pair<const char*, const char*> keys[] = {{kContact, "contact"},
                                                       {kDeviated, "deviated points"},
                                                       {kIcr, "ICR (Q_r = Q_s / 2)"},
-                                                      {kPalm, "palm"},
+                                                      {kPalm, "palm plates"},
                                                       {kLink, "finger links"}};
   double x = kMargin + 8;
   for (const auto& [style, label] : keys) {

@@ -3,7 +3,8 @@
 //   f_l = −G⁺ w_l + E λ              for every external wrench w_l of the set, ONE λ;
 //   G   = [G_1 … G_nc],  G_i = [I; S(p_i − c)]   (torque (p_i − c) × f_i; the seed's S(cm − p_i)
 //                                                   has the opposite sign)
-//   μ′  = tan(atan μ − θ_max),  θ_max = 2 asin(δp_max / 2r)
+//   μ′  = tan(atan μ − θ_max),  θ_max = 2 asin(δp_max / 2r)   (μ′ = 0, friction_too_low, once
+//         θ_max ≥ atan μ; θ_max = π once δp_max ≥ 2r)
 //   m_il = ‖δf_c,i,max‖ = κ_i Σ_k f_n,kl,  κ_i = ‖(G⁺)_{i, torque}‖₂ δp_max √(1+μ²)   (7.15)
 //   |δτ_ik,max| = √(1+μ²) δp_max f_n,il + ‖J_i,k‖ m_il                              (7.17)
 //   minimise Σ_i f_n,i  subject to, for every l, i, j, k:
@@ -27,7 +28,11 @@
 
 namespace graspd::planner {
 
-// μ′ of the seed, or a value ≤ 0 when the uncertainty eats the whole friction cone.
+// θ_max = 2 asin(δp_max / 2r), rad: how far the normal can turn between the nominal and the
+// real contact (π once δp_max ≥ 2r: the contact may lie anywhere on the curve).
+double normalTiltBound(double contact_uncertainty, double curvature_radius);
+// μ′ of the seed (frictionUnderNormalTilt at θ_max): 0 when the uncertainty eats the whole
+// friction cone.
 double reducedFriction(double mu, double contact_uncertainty, double curvature_radius);
 
 // The reduced robust LP in inequality form, min cᵀλ s.t. A λ ≥ b (λ free), exactly as

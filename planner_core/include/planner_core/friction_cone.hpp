@@ -33,6 +33,13 @@ void validateFriction(double mu, const std::string& field);
 // Throws InvalidInput unless n_g ≥ 3.
 void validateConeEdges(int edges, const std::string& field);
 
+// The friction coefficient that still holds when the contact normal may tilt by up to `tilt`
+// (rad, ≥ 0) from the nominal one: the cone of half-angle atan μ − tilt, μ′ = tan(atan μ − tilt)
+// (seed eq. 7.14, and the normal uncertainty of the ICRs, §4.2.3). Once the tilt reaches the
+// friction angle no cone is left and the answer is 0 — the printed tan would wrap round and
+// come back positive past π/2 + atan μ, claiming friction the contact does not have.
+double frictionUnderNormalTilt(double mu, double tilt);
+
 class FrictionCone {
  public:
   // `mu` > 0 and `edges` ≥ 3 (validate user input first).

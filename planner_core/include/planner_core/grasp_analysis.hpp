@@ -30,15 +30,18 @@ struct GraspAnalysis {
   double rank_lp_margin = 0.0;  // test (a)'s t*
   int rank_g = 0;
   double epsilon = 0.0;  // Ferrari–Canny, 0 unless force closed
-  double volume = 0.0;   // of co(W)
+  double volume = 0.0;   // of co(W); 0 when the hull is flat (fewer than 6 dimensions)
   int hull_facets = 0;
+  bool hull_full_dimensional = false;           // co(W) spans 6-D (false for too few contacts)
   QDistanceResult q_distance;                   // d_Q⁻ if force closed, else d_Q⁺
   std::optional<Matrix3X> q_distance_gradient;  // 3 × n_c, when differentiable
   double sigma_min_g = 0.0;                     // of the torque-scaled G
   std::optional<double> min_normal_force_sum;   // when `resist` was given and can be resisted
 };
 
-// Validates the request (throws InvalidInput naming the field) and analyses it.
+// Validates the request (throws InvalidInput naming the field) and analyses it. Any grasp with
+// at least one contact is analysed: one that cannot be force closed (too few contacts, a flat
+// hull) gets force_closure false, ε = 0, volume 0 and d_Q⁺ with its gradient.
 GraspAnalysis analyzeGrasp(const GraspAnalysisRequest& request);
 
 }  // namespace graspd::planner

@@ -1,11 +1,13 @@
 // HandModel: what the offline planner needs to know of a multifingered hand — its fingers as
 // kinematic chains (finger_kinematics.hpp), their joint limits, the abduction-ordering rule of
-// seed eq. 5.4, and the sample points on the links and the palm that must stay out of the
-// object (eq. 5.5, fingertips excluded).
+// seed eq. 5.4, and the solid parts of the hand that must stay out of the object (eq. 5.5):
+// each link a capsule, the palm one or more plates (solid_clearance.hpp measures them).
 //
 // Frames and units: everything is in the hand frame {H} (the wrist), metres and radians. A link
-// sample point is attached to the frame after DH row `row` of its finger; `clearance` is the
-// link's half-thickness there: the point must keep at least that distance from the surface.
+// capsule is the segment from–to fixed in the frame after DH row `row` of its finger, swollen
+// by `radius` (the link's half-thickness); a palm plate is a convex planar polygon in {H}
+// swollen by `half_thickness`. The fingertip pad is the one part of the hand allowed to touch:
+// the capsule of the distal link stops short of it.
 #pragma once
 
 #include <string>
@@ -17,23 +19,24 @@
 
 namespace graspd::planner {
 
-struct LinkSamplePoint {
-  int row = 0;                      // DH row whose frame carries the point
-  Vector3 local = Vector3::Zero();  // in that frame, m
-  double clearance = 0.0;           // m, ≥ 0
+struct LinkCapsule {
+  int row = 0;                     // DH row whose frame carries the segment
+  Vector3 from = Vector3::Zero();  // segment ends in that frame, m
+  Vector3 to = Vector3::Zero();
+  double radius = 0.0;  // m, ≥ 0
 };
 
-struct PalmSamplePoint {
-  Vector3 position = Vector3::Zero();  // {H}, m
-  double clearance = 0.0;              // m, ≥ 0
+struct PalmPlate {
+  std::vector<Vector3> corners;  // {H}, m: ≥ 3, coplanar, in order around a convex polygon
+  double half_thickness = 0.0;   // m, ≥ 0
 };
 
 struct HandModel {
   std::vector<std::string> finger_names;
   std::vector<FingerModel> fingers;
-  std::vector<Eigen::VectorXd> lower, upper;              // per finger, per actuated joint, rad
-  std::vector<std::vector<LinkSamplePoint>> link_points;  // per finger
-  std::vector<PalmSamplePoint> palm_points;
+  std::vector<Eigen::VectorXd> lower, upper;            // per finger, per actuated joint, rad
+  std::vector<std::vector<LinkCapsule>> link_capsules;  // per finger
+  std::vector<PalmPlate> palm_plates;
   // Eq. 5.4: q_abd(order[j]) ≤ q_abd(order[j+1]); empty when the hand has no such rule.
   int abduction_joint = -1;
   std::vector<int> abduction_order;
@@ -46,8 +49,9 @@ struct HandModel {
   int fingerIndex(const std::string& name) const;
 };
 
-// Checks the model's consistency (sizes, limits ordered, rows in range, clearances ≥ 0, order
-// indices valid and distinct) and throws InvalidInput naming the field otherwise.
+// Checks the model's consistency (sizes, limits ordered, rows in range, radii ≥ 0, plates
+// planar and convex, order indices valid and distinct) and throws InvalidInput naming the
+// field otherwise.
 void validateHandModel(const HandModel& hand);
 
 }  // namespace graspd::planner

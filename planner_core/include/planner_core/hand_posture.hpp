@@ -46,10 +46,13 @@ class HandPosture {
   PointJacobian tipJacobian(int finger) const;
   // The finger's own 3 × n_a contact Jacobian, expressed in {O} (for force transmission).
   Eigen::Matrix3Xd fingerJacobianInObject(int finger) const;
-  Vector3 linkPoint(int finger, int k) const;
-  PointJacobian linkPointJacobian(int finger, int k) const;
-  Vector3 palmPoint(int k) const;
-  PointJacobian palmPointJacobian(int k) const;
+  // A point fixed in the frame after DH row `row` of finger f (`local` in that frame), in {O}.
+  Vector3 linkPoint(int finger, int row, const Vector3& local) const;
+  PointJacobian linkPointJacobian(int finger, int row, const Vector3& local) const;
+  // A point fixed in the hand frame {H} (the palm), in {O}; and back from {O} to {H}.
+  Vector3 handPoint(const Vector3& in_hand) const;
+  Vector3 toHand(const Vector3& in_object) const;
+  PointJacobian handPointJacobian(const Vector3& in_hand) const;
   // Frame origins of finger f's chain in {O} (base first), for drawings.
   std::vector<Vector3> chainPoints(int finger) const;
 

@@ -6,8 +6,8 @@
 //             s.t. d_Q(0, co(W(v))) ≤ −m_fc                 (eq. 5.6 / 7.6, with a margin)
 //                  D′(v) ≥ m_D   or   task margin ≥ 0       (eq. 5.7 / 7.7)
 //   both:     RHC — joint limits (bounds), fingertips on the surface (equalities, eq. 5.3),
-//             abduction ordering (eq. 5.4), link and palm points outside the object by their
-//             clearance (eq. 5.5).
+//             abduction ordering (eq. 5.4), every link capsule and palm plate outside the
+//             object (eq. 5.5, solid_clearance.hpp).
 //
 // Gradients: d_Q exactly, from the optimal LP basis through the surface-contact wrenches and
 // the posture Jacobians (at kinks the basis's one-sided derivative, see q_distance.hpp); the
@@ -22,10 +22,12 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "planner_core/hand_posture.hpp"
+#include "planner_core/job_pool.hpp"
 #include "planner_core/object_shape.hpp"
 #include "planner_core/primitive_wrenches.hpp"
 #include "planner_core/q_distance.hpp"
@@ -65,7 +67,8 @@ struct PostureProblemSettings {
 struct ConstraintReport {
   double surface = 0.0;       // max |signed distance| of a fingertip, m
   double abduction = 0.0;     // max ordering violation, rad
-  double penetration = 0.0;   // max (clearance − signed distance) of a sample point, m
+  double penetration = 0.0;   // max depth (radius − signed distance) of a hand solid, m
+  std::string deepest_solid;  // which solid that is ("thumb link capsule 0 (DH row 1)", …)
   double joint_limits = 0.0;  // max bound violation, rad
   double q_distance = 0.0;
   double d_prime = 0.0;                  // D′, or the task margin in task mode
@@ -94,12 +97,17 @@ class PostureProblem {
   double deviatedMargin(const Eigen::VectorXd& v, Eigen::VectorXd* gradient);
   int marginTermCount() const { return fingerCount() * settings_.deviated_points; }
   Eigen::VectorXd marginTerms(const Eigen::VectorXd& v, Eigen::MatrixXd* jacobian);
+  // Runs the finite differences of marginTerms as jobs on `pool` (null: on the calling
+  // thread). The pool must outlive its use here.
+  void useJobPool(JobPool* pool);
 
   // Residual vectors (rows) with Jacobians (rows × |v|, may be null):
-  // fingertip signed distances (= 0), ordering q_j − q_{j+1} (≤ 0), clearance − sd (≤ 0).
+  // fingertip signed distances (= 0), ordering q_j − q_{j+1} (≤ 0), and per hand solid (link
+  // capsules finger by finger, then palm plates) radius − min sd over the solid (≤ 0).
   int surfaceCount() const { return fingerCount(); }
   int abductionCount() const;
   int penetrationCount() const;
+  std::string solidName(int penetration_row) const;
   void surfaceResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r, Eigen::MatrixXd* jac);
   void abductionResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r, Eigen::MatrixXd* jac);
   void penetrationResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r, Eigen::MatrixXd* jac);
@@ -112,7 +120,7 @@ class PostureProblem {
   std::vector<std::vector<Contact>> deviatedContactsAt(const Matrix3X& tips) const;
 
  private:
-  Eigen::VectorXd marginTermsAt(const Matrix3X& tips);
+  Eigen::VectorXd marginTermsAt(const Matrix3X& tips, SimplicialHull& hull) const;
   double compatibilityAt(const Eigen::VectorXd& v);
 
   HandPosture posture_;
@@ -120,6 +128,8 @@ class PostureProblem {
   PostureProblemSettings settings_;
   QDistanceSolver solver_;
   SimplicialHull hull_;  // reused: its workspace survives between evaluations
+  JobPool* pool_ = nullptr;
+  std::vector<SimplicialHull> difference_hulls_ = std::vector<SimplicialHull>(1);  // per worker
 };
 
 }  // namespace graspd::planner

@@ -50,8 +50,9 @@ struct PrimitiveWrenches {
 double defaultTorqueScale(const std::vector<Contact>& contacts, const Vector3& center);
 
 // Validates the options against the contacts (μ > 0 unless frictionless, n_g ≥ 3, finite
-// centre, ρ > 0, γ > 0 for soft fingers, enough contacts for the model to force-close) and
-// throws InvalidInput naming the field. `contacts` must already be validated.
+// centre, ρ > 0, γ > 0 for soft fingers, at least one contact; fewer than the model needs to
+// force-close is valid: such a grasp is measured, not refused) and throws InvalidInput naming
+// the field. `contacts` must already be validated.
 void validateWrenchSpaceOptions(const std::vector<Contact>& contacts,
                                 const WrenchSpaceOptions& options);
 
