@@ -164,21 +164,21 @@ class PlanSearch {
   // the pool), then batches of one candidate per worker. The first success in candidate order
   // is the plan, whatever the batches were.
   bool stage2Round(const std::vector<Attempt>& attempts, int round) {
-    const std::vector<Attempt> todo = candidates(attempts);
+    const std::vector<Attempt> pending = candidates(attempts);
     const auto t0 = Clock::now();
-    std::vector<StageResult> done(todo.size());
+    std::vector<StageResult> done(pending.size());
     auto attempt = [&](int k, int worker) {
       const std::uint64_t seed = streamSeed(settings_.seed, (std::uint64_t(round) << 32) + k);
-      done[k] = runners_[worker].stage2(todo[k].stage1.v, seed);
+      done[k] = runners_[worker].stage2(pending[k].stage1.v, seed);
     };
     bool found = false;
     int next = 0;
-    while (next < static_cast<int>(todo.size()) && !found) {
+    while (next < static_cast<int>(pending.size()) && !found) {
       if (next > 0 && budgetSpent()) {
         result_.time_budget_spent = true;
         break;
       }
-      const int batch = next == 0 ? 1 : std::min<int>(pool_.threads(), todo.size() - next);
+      const int batch = next == 0 ? 1 : std::min<int>(pool_.threads(), pending.size() - next);
       if (next == 0) {
         attempt(0, 0);
       } else {
@@ -188,10 +188,10 @@ class PlanSearch {
         ++result_.stage2_attempts;
         if (meetsEverything(done[k])) {
           found = true;
-          adopt(todo[k], done[k]);
+          adopt(pending[k], done[k]);
         } else if (!best_stage2_ || closerToFeasible(done[k], *best_stage2_)) {
           best_stage2_ = done[k];
-          best_stage2_attempt_ = todo[k];
+          best_stage2_attempt_ = pending[k];
         }
       }
       next += batch;
