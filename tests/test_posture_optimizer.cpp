@@ -319,7 +319,12 @@ TEST_CASE("infeasible requests name the constraint family that failed") {
     s.run_stage2 = false;
     const PlanResult plan = planGrasp(three, *sphere, s);
     CHECK(plan.feasible == plan.robust);
-    CHECK(plan.robust == (plan.final().d_prime > 0.0));
+    // The verdict against D′ recomputed on qhull's facets, not the planner's own number.
+    const auto contacts = contactsAt(three, *sphere, plan.final().v);
+    const IndependentCheck check = independentCheck(contacts, *sphere, s.problem.wrench);
+    const double d_prime =
+        deviatedQuality(check.wrenches, check.facets, check.deviated, s.problem.wrench);
+    CHECK(plan.robust == (d_prime > 0.0));
     CHECK_FALSE(plan.stage2);
   }
   CHECK_THROWS_AS(planGrasp(dlr, *makeSphere(0.03),
