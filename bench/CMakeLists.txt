@@ -5,15 +5,15 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_analysis bench_analysis.cpp seed_grasps.cpp)
-target_link_libraries(bench_analysis PRIVATE planner_core benchmark::benchmark)
+target_link_libraries(bench_analysis PRIVATE graspd::planner benchmark::benchmark)
 
 add_executable(bench_forces bench_forces.cpp seed_grasps.cpp)
-target_link_libraries(bench_forces PRIVATE planner_core benchmark::benchmark)
+target_link_libraries(bench_forces PRIVATE graspd::planner benchmark::benchmark)
 
 add_executable(bench_online bench_online.cpp)
-target_link_libraries(bench_online PRIVATE planner_core graspd_config benchmark::benchmark)
+target_link_libraries(bench_online PRIVATE graspd::planner graspd::config benchmark::benchmark)
 target_compile_definitions(bench_online PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_planner bench_planner.cpp)
-target_link_libraries(bench_planner PRIVATE planner_core graspctl_commands benchmark::benchmark)
+target_link_libraries(bench_planner PRIVATE graspd::planner graspctl_commands benchmark::benchmark)
 target_compile_definitions(bench_planner PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

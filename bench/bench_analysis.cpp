@@ -3,12 +3,12 @@
 // GLPK runs the identical Q-distance LPs as the baseline.
 #include <benchmark/benchmark.h>
 
-#include "planner_core/deviated_quality.hpp"
-#include "planner_core/force_closure.hpp"
-#include "planner_core/grasp_analysis.hpp"
-#include "planner_core/independent_contact_regions.hpp"
-#include "planner_core/q_distance_reference.hpp"
-#include "planner_core/wrench_hull.hpp"
+#include "planner/deviated_quality.hpp"
+#include "planner/force_closure.hpp"
+#include "planner/grasp_analysis.hpp"
+#include "planner/independent_contact_regions.hpp"
+#include "planner/q_distance_reference.hpp"
+#include "planner/wrench_hull.hpp"
 #include "seed_grasps.hpp"
 
 using namespace graspd::planner;

@@ -7,10 +7,10 @@
 #include <limits>
 #include <numbers>
 
-#include "planner_core/external_wrench_set.hpp"
-#include "planner_core/force_optimizer.hpp"
-#include "planner_core/force_verification.hpp"
-#include "planner_core/glpk_lp.hpp"
+#include "planner/glpk_lp.hpp"
+#include "planner_online/external_wrench_set.hpp"
+#include "planner_online/force_optimizer.hpp"
+#include "planner_online/force_verification.hpp"
 #include "seed_grasps.hpp"
 
 using namespace graspd::planner;

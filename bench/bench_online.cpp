@@ -5,12 +5,12 @@
 #include <benchmark/benchmark.h>
 
 #include "config/hand_config.hpp"
-#include "planner_core/contact_stop.hpp"
-#include "planner_core/fingertip_mapping.hpp"
-#include "planner_core/flexible_joint_law.hpp"
-#include "planner_core/tactile_centroid.hpp"
+#include "planner_online/contact_detector.hpp"
+#include "planner_online/fingertip_mapping.hpp"
+#include "planner_online/flexible_joint_law.hpp"
+#include "planner_online/tactile_centroid.hpp"
 
-using namespace graspd::planner;
+using namespace graspd::online;
 
 namespace {
 
@@ -34,7 +34,8 @@ void BM_FlexibleJointLaw15(benchmark::State& state) {
   Vector3 forces[5];
   for (auto& f : forces) f = Vector3(0.4, -0.3, 1.2);
   for (auto _ : state) {
-    law.compute(q, forces, Vector3(0, 0, -9.81), theta);
+    const CycleStatus status = law.compute(q, forces, Vector3(0, 0, -9.81), theta);
+    benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(theta);
     q[0] += 1e-9;
   }
@@ -46,7 +47,9 @@ void BM_TactilePipeline5(benchmark::State& state) {
   std::vector<FingerKinematics> fingers;
   for (const FingerModel& m : hand().model.fingers) fingers.emplace_back(m);
   double q[3] = {0.1, 0.5, 0.4};
-  for (auto& f : fingers) f.update(q);
+  for (auto& f : fingers) {
+    if (f.update(q) != CycleStatus::Ok) state.SkipWithError("finger kinematics refused q");
+  }
   ContactDetector detectors[5];
   std::uint8_t frames[5][16];
   for (int f = 0; f < 5; ++f)

@@ -7,12 +7,12 @@
 // Report medians: --benchmark_repetitions=5 --benchmark_report_aggregates_only=true.
 #include <benchmark/benchmark.h>
 
-#include "plan_request.hpp"
-#include "planner_core/grasp_robustness.hpp"
+#include "config/plan_request.hpp"
+#include "planner/grasp_robustness.hpp"
 
 using namespace graspd::planner;
-using graspd::graspctl::PlanRequest;
-using graspd::graspctl::readPlanRequest;
+using graspd::config::PlanRequest;
+using graspd::config::readPlanRequest;
 
 namespace {
 
@@ -59,8 +59,8 @@ void BM_MonteCarlo10000(benchmark::State& state) {
   settings.friction_reduction = r.friction_reduction;
   RobustnessResult mc;
   for (auto _ : state) {
-    mc = graspRobustness(posture, *r.object.model, result.final().v, r.settings.problem.wrench,
-                         r.settings.problem.q, settings);
+    mc = graspRobustness(posture, *r.object.model, result.final().posture,
+                         r.settings.problem.wrench, r.settings.problem.q, settings);
     benchmark::DoNotOptimize(mc.force_closed);
   }
   state.counters["force_closed"] = mc.force_closed;

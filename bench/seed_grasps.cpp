@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "planner_core/q_distance.hpp"
+#include "planner/q_distance.hpp"
 
 namespace graspd::bench {
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "planner_core/primitive_wrenches.hpp"
+#include "planner/primitive_wrenches.hpp"
 
 namespace graspd::bench {
 

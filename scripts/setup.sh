@@ -17,6 +17,7 @@ packages=(
   libyaml-cpp-dev      # yaml-cpp: hand models, scenarios and plan requests written in YAML
   catch2               # Catch2 v2: unit and integration tests, registered with CTest
   libbenchmark-dev     # Google Benchmark: bench/ (performance targets are measured there)
+  clang-tidy           # the naming convention of .clang-tidy, checked by scripts/test.sh
 )
 
 missing=()

@@ -1,5 +1,13 @@
-# graspd_config: reading graspd's YAML and JSON documents (hand models, fingertip clouds,
-# requests) and the typed field readers the command-line front end shares.
-add_library(graspd_config document_file.cpp json_fields.cpp hand_config.cpp)
-target_include_directories(graspd_config PUBLIC ${PROJECT_SOURCE_DIR}/daemon)
-target_link_libraries(graspd_config PUBLIC planner_core nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+# graspd::config: reading graspd's YAML and JSON documents (hand models, fingertip clouds) and
+# validating plan requests — the one place that turns a document into typed, checked settings,
+# shared by graspctl and graspd so both answer a bad request with the same message.
+# Headers under include/config/ (its own include root: linking this exports nothing else).
+add_library(graspd_config
+  src/document_file.cpp
+  src/hand_config.cpp
+  src/json_fields.cpp
+  src/plan_request.cpp
+)
+add_library(graspd::config ALIAS graspd_config)
+target_include_directories(graspd_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(graspd_config PUBLIC graspd::planner nlohmann_json::nlohmann_json PRIVATE yaml-cpp)

@@ -29,6 +29,8 @@ void onFree(const volatile void*) {}
 
 #else
 
+// The C library's own names, interposed: they are not ours to rename.
+// NOLINTBEGIN(readability-identifier-naming)
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -74,7 +76,8 @@ void* pvalloc(std::size_t size) {
   ++allocation_count;
   return __libc_pvalloc(size);
 }
-}
+}  // extern "C"
+   // NOLINTEND(readability-identifier-naming)
 
 #endif
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/LU>
 
-#include "planner_core/glpk_lp.hpp"
+#include "planner/glpk_lp.hpp"
 
 namespace graspd::testing {
 

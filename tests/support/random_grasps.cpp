@@ -3,8 +3,8 @@
 
 namespace graspd::testing {
 
-using planner::Contact;
-using planner::Vector3;
+using online::Contact;
+using online::Vector3;
 
 Vector3 randomUnitVector(std::mt19937& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -27,8 +27,8 @@ std::vector<Contact> randomEllipsoidContacts(std::mt19937& rng, int count, const
   return contacts;
 }
 
-planner::Matrix6X crossPolytope(double r) {
-  planner::Matrix6X w = planner::Matrix6X::Zero(6, 12);
+online::Matrix6X crossPolytope(double r) {
+  online::Matrix6X w = online::Matrix6X::Zero(6, 12);
   for (int i = 0; i < 6; ++i) {
     w(i, 2 * i) = r;
     w(i, 2 * i + 1) = -r;

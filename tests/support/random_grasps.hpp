@@ -5,17 +5,17 @@
 #include <random>
 #include <vector>
 
-#include "planner_core/contact.hpp"
-#include "planner_core/wrench_types.hpp"
+#include "planner_online/contact.hpp"
+#include "planner_online/wrench_types.hpp"
 
 namespace graspd::testing {
 
 // `count` contacts on the ellipsoid with semi-axes `axes` (m), normals into the object.
-std::vector<planner::Contact> randomEllipsoidContacts(std::mt19937& rng, int count,
-                                                      const planner::Vector3& axes);
+std::vector<online::Contact> randomEllipsoidContacts(std::mt19937& rng, int count,
+                                                     const online::Vector3& axes);
 // A random unit vector.
-planner::Vector3 randomUnitVector(std::mt19937& rng);
+online::Vector3 randomUnitVector(std::mt19937& rng);
 // Cross-polytope ±r e_i in 6-D (12 columns).
-planner::Matrix6X crossPolytope(double r);
+online::Matrix6X crossPolytope(double r);
 
 }  // namespace graspd::testing

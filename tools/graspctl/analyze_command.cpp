@@ -4,7 +4,7 @@
 #include <istream>
 #include <ostream>
 
-#include "planner_core/invalid_input.hpp"
+#include "planner_online/invalid_input.hpp"
 
 namespace graspd::graspctl {
 

@@ -5,7 +5,7 @@
 #include <iosfwd>
 
 #include "config/json_fields.hpp"
-#include "planner_core/grasp_analysis.hpp"
+#include "planner/grasp_analysis.hpp"
 
 namespace graspd::graspctl {
 

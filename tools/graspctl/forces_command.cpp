@@ -6,13 +6,13 @@
 #include <istream>
 #include <ostream>
 
-#include "planner_core/force_optimizer.hpp"
-#include "planner_core/force_verification.hpp"
-#include "planner_core/invalid_input.hpp"
+#include "planner_online/force_optimizer.hpp"
+#include "planner_online/force_verification.hpp"
+#include "planner_online/invalid_input.hpp"
 
 namespace graspd::graspctl {
 
-using namespace graspd::planner;
+using namespace graspd::online;
 using namespace graspd::config;
 
 namespace {
@@ -51,26 +51,10 @@ FingerContact parseContact(const Json& c, const std::string& path) {
 }
 
 Json constraintJson(const ForceConstraint& c) {
-  const char* kind = c.kind == ForceConstraint::Kind::Friction      ? "friction"
-                     : c.kind == ForceConstraint::Kind::TorqueUpper ? "torque_upper"
-                                                                    : "torque_lower";
-  return Json{{"kind", kind}, {"contact", c.contact}, {"index", c.index}, {"wrench", c.wrench}};
-}
-
-std::string statusText(RobustForceResult::Status s) {
-  switch (s) {
-    case RobustForceResult::Status::Feasible:
-      return "feasible";
-    case RobustForceResult::Status::Infeasible:
-      return "infeasible";
-    case RobustForceResult::Status::FrictionTooLow:
-      return "friction_too_low";
-    case RobustForceResult::Status::CannotBalance:
-      return "cannot_balance";
-    case RobustForceResult::Status::SolverFailure:
-      return "solver_failure";
-  }
-  return "unknown";
+  return Json{{"kind", std::string(toString(c.kind))},
+              {"contact", c.contact},
+              {"index", c.index},
+              {"wrench", c.wrench}};
 }
 
 void writeTable(const RobustForceProblem& p, const RobustForceResult& r, double elapsed_us,
@@ -78,7 +62,7 @@ void writeTable(const RobustForceProblem& p, const RobustForceResult& r, double 
   char line[160];
   std::snprintf(line, sizeof line,
                 "status %s, mu' = %.4f, largest sum of normal forces %.3f N, %d pivots, %.0f us\n",
-                statusText(r.status).c_str(), r.reduced_friction, r.sum_normal_force,
+                std::string(toString(r.status)).c_str(), r.reduced_friction, r.sum_normal_force,
                 r.lp_iterations, elapsed_us);
   out << line;
   if (!r.feasible()) {
@@ -163,7 +147,7 @@ int runForces(std::istream& in, std::ostream& out, std::ostream& err, ForcesOutp
 
     Json o;
     o["feasible"] = r.feasible();
-    o["status"] = statusText(r.status);
+    o["status"] = std::string(toString(r.status));
     o["reduced_friction"] = r.reduced_friction;
     o["theta_max"] = r.theta_max;
     if (!r.feasible()) o["reason"] = r.reason;

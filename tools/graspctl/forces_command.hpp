@@ -5,14 +5,14 @@
 #include <iosfwd>
 
 #include "config/json_fields.hpp"
-#include "planner_core/robust_force_problem.hpp"
+#include "planner_online/robust_force_problem.hpp"
 
 namespace graspd::graspctl {
 
 using config::Json;
 
-// Parses a problem document (throws planner::InvalidInput naming the field).
-planner::RobustForceProblem parseForcesRequest(const Json& document);
+// Parses a problem document (throws online::InvalidInput naming the field).
+online::RobustForceProblem parseForcesRequest(const Json& document);
 
 enum class ForcesOutput { Json, Table };
 

@@ -152,7 +152,7 @@ int robustness(int argc, char** argv) {
           options.samples = std::stoi(value);
           if (options.samples < 1) throw std::invalid_argument(flag);
         }
-        if (flag == "--seed") options.seed = std::stoull(value);
+        if (flag == "--seed") options.rng_seed = std::stoull(value);
         if (flag == "--joint-error-deg") options.joint_error_deg = std::stod(value);
         if (flag == "--friction-reduction") options.friction_reduction = std::stod(value);
       },

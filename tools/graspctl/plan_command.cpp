@@ -3,12 +3,15 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <iterator>
 #include <numbers>
 #include <ostream>
 
 #include "plan_svg.hpp"
-#include "planner_core/invalid_input.hpp"
+#include "planner_online/invalid_input.hpp"
 
 namespace graspd::graspctl {
 
@@ -30,22 +33,22 @@ Json poseJson(const Eigen::Isometry3d& pose) {
 }
 
 Json stageJson(const StageResult& s) {
-  return Json{{"rhc_satisfied", s.rhc_satisfied},
+  return Json{{"rhc_satisfied", s.meets_hand_constraints},
               {"force_closed", s.force_closed},
               {"q_distance", s.q_distance},
               {"compatibility_index", s.compatibility},
               {"d_prime", s.d_prime},
               {"evaluations", s.evaluations},
               {"seconds", s.seconds},
-              {"solver_status", s.solver_status}};
+              {"solver_status", std::string(toString(s.solver_status))}};
 }
 
-Json jointAnglesJson(const PlanRequest& r, const Eigen::VectorXd& v) {
+Json jointAnglesJson(const config::PlanRequest& r, const Eigen::VectorXd& v) {
   const HandModel& hand = r.hand.model;
   Json out = Json::object();
   for (int f = 0; f < hand.fingerCount(); ++f) {
     Json finger = Json::object();
-    for (int k = 0; k < hand.fingers[f].actuated; ++k)
+    for (int k = 0; k < hand.fingers[f].actuated_count; ++k)
       finger[r.hand.joints[k].name] = v[hand.jointOffset(f) + k] * kRadToDeg;
     out[hand.finger_names[f]] = finger;
   }
@@ -54,7 +57,14 @@ Json jointAnglesJson(const PlanRequest& r, const Eigen::VectorXd& v) {
 
 }  // namespace
 
-PlannedGrasp planRequest(const PlanRequest& request) {
+config::PlanRequest readRequestArgument(const std::string& path) {
+  if (path != "-") return config::readPlanRequest(path);
+  const std::string text((std::istreambuf_iterator<char>(std::cin)),
+                         std::istreambuf_iterator<char>());
+  return config::parsePlanRequestText(text, "stdin", std::filesystem::current_path().string());
+}
+
+PlannedGrasp planRequest(const config::PlanRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
   PlannedGrasp plan;
   plan.result = planGrasp(request.hand.model, *request.object.model, request.settings);
@@ -62,7 +72,7 @@ PlannedGrasp planRequest(const PlanRequest& request) {
   // Re-evaluate the final posture for the world-frame picture.
   PostureProblemSettings problem = request.settings.problem;
   PostureProblem evaluation(HandPosture(request.hand.model), *request.object.model, problem);
-  const Eigen::VectorXd& v = plan.result.final().v;
+  const Eigen::VectorXd& v = plan.result.final().posture;
   const Matrix3X tips = evaluation.tips(v);
   HandPosture& posture = evaluation.posture();
   Eigen::Isometry3d hand_in_object = Eigen::Isometry3d::Identity();
@@ -83,7 +93,7 @@ PlannedGrasp planRequest(const PlanRequest& request) {
   return plan;
 }
 
-Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
+Json planJson(const config::PlanRequest& r, const PlannedGrasp& plan) {
   const PlanResult& res = plan.result;
   const StageResult& fin = res.final();
   const HandModel& hand = r.hand.model;
@@ -93,7 +103,7 @@ Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
   out["failed_constraint"] = res.failed ? Json(std::string(toString(*res.failed))) : Json(nullptr);
   out["failure"] = res.failure;
   out["hand"] = r.hand_path;
-  out["joint_angles_deg"] = jointAnglesJson(r, fin.v);
+  out["joint_angles_deg"] = jointAnglesJson(r, fin.posture);
   out["wrist_pose"] = poseJson(plan.wrist_in_world);
   Json contacts = Json::array();
   for (int f = 0; f < hand.fingerCount(); ++f) {
@@ -107,8 +117,8 @@ Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
   }
   out["contacts"] = contacts;
   out["frame"] = "world: wrist pose, contacts, normals and deviated points; object pose as given";
-  out["object"] = Json{{"shape", r.object.shape},
-                       {"dimensions", r.object.dimensions},
+  out["object"] = Json{{"shape", std::string(r.object.shape())},
+                       {"dimensions", config::dimensionsJson(r.object.dimensions)},
                        {"pose", poseJson(r.object.pose)}};
   const auto& wrench = r.settings.problem.wrench;
   out["friction"] = wrench.friction;
@@ -121,7 +131,7 @@ Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
   out[r.task ? "task_margin" : "d_prime"] = fin.d_prime;
   out["compatibility_index"] = fin.compatibility;
   out["deviation_radius"] = r.settings.problem.deviation_radius;
-  out["deviation_radius_source"] = r.deviation_source;
+  out["deviation_radius_source"] = std::string(config::toString(r.deviation_source));
   out["deviated_points"] = r.settings.problem.deviated_points;
   out["joint_error_deg"] = r.joint_error * kRadToDeg;
   if (r.task) {
@@ -146,7 +156,7 @@ Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
   Json stages = Json{{"closing", stageJson(res.closing)}, {"stage1", stageJson(res.stage1)}};
   if (res.stage2) stages["stage2"] = stageJson(*res.stage2);
   out["stages"] = stages;
-  out["optimizer"] = Json{{"seed", r.settings.seed},
+  out["optimizer"] = Json{{"seed", r.settings.rng_seed},
                           {"starts", r.settings.starts},
                           {"start_used", res.start},
                           {"rounds_run", res.rounds},
@@ -161,7 +171,7 @@ Json planJson(const PlanRequest& r, const PlannedGrasp& plan) {
   return out;
 }
 
-void writePlanTable(const PlanRequest& r, const PlannedGrasp& plan, std::ostream& out) {
+void writePlanTable(const config::PlanRequest& r, const PlannedGrasp& plan, std::ostream& out) {
   const PlanResult& res = plan.result;
   const StageResult& fin = res.final();
   const HandModel& hand = r.hand.model;
@@ -183,8 +193,8 @@ void writePlanTable(const PlanRequest& r, const PlannedGrasp& plan, std::ostream
   for (int f = 0; f < hand.fingerCount(); ++f) {
     std::snprintf(line, sizeof line, "%-10s", hand.finger_names[f].c_str());
     out << line;
-    for (int k = 0; k < hand.fingers[f].actuated; ++k) {
-      std::snprintf(line, sizeof line, " %12.1f", fin.v[hand.jointOffset(f) + k] * kRadToDeg);
+    for (int k = 0; k < hand.fingers[f].actuated_count; ++k) {
+      std::snprintf(line, sizeof line, " %12.1f", fin.posture[hand.jointOffset(f) + k] * kRadToDeg);
       out << line;
     }
     const Vector3 c = plan.contacts.col(f) * 1e3;
@@ -203,7 +213,7 @@ void writePlanTable(const PlanRequest& r, const PlannedGrasp& plan, std::ostream
 int runPlan(const std::string& request_path, std::ostream& out, std::ostream& err,
             const PlanOutputOptions& options) {
   try {
-    const PlanRequest request = readPlanRequest(request_path);
+    const config::PlanRequest request = readRequestArgument(request_path);
     const PlannedGrasp plan = planRequest(request);
     if (options.svg_path) {
       std::ofstream svg(*options.svg_path);

@@ -1,4 +1,4 @@
-// `graspctl plan`: a plan request in (plan_request.hpp), the two-stage posture optimisation,
+// `graspctl plan`: a plan request in (config/plan_request.hpp), the two-stage posture optimisation,
 // the plan out as JSON (docs/graspctl-plan.md), optionally as a table like the seed's Fig. 7.6
 // and as an SVG drawing.
 #pragma once
@@ -8,8 +8,8 @@
 #include <string>
 
 #include "config/json_fields.hpp"
-#include "plan_request.hpp"
-#include "planner_core/posture_optimizer.hpp"
+#include "config/plan_request.hpp"
+#include "planner/posture_optimizer.hpp"
 
 namespace graspd::graspctl {
 
@@ -23,11 +23,16 @@ struct PlannedGrasp {
   double seconds = 0.0;
 };
 
-PlannedGrasp planRequest(const PlanRequest& request);
+// The request named on the command line: a file, or "-" for JSON or YAML on stdin (paths in
+// it resolved against the working directory). Throws InvalidInput as config::readPlanRequest.
+config::PlanRequest readRequestArgument(const std::string& path);
 
-config::Json planJson(const PlanRequest& request, const PlannedGrasp& plan);
+PlannedGrasp planRequest(const config::PlanRequest& request);
+
+config::Json planJson(const config::PlanRequest& request, const PlannedGrasp& plan);
 // Joint angles in degrees per finger and the plan's measures, one line per finger.
-void writePlanTable(const PlanRequest& request, const PlannedGrasp& plan, std::ostream& out);
+void writePlanTable(const config::PlanRequest& request, const PlannedGrasp& plan,
+                    std::ostream& out);
 
 struct PlanOutputOptions {
   bool table = false;

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "planner_core/independent_contact_regions.hpp"
+#include "planner/independent_contact_regions.hpp"
 
 namespace graspd::graspctl {
 
@@ -95,11 +95,11 @@ constexpr const char* kContact = "fill:#d62728;stroke:#000;stroke-width:1";
 
 }  // namespace
 
-void writePlanSvg(const PlanRequest& request, const PlannedGrasp& plan, std::ostream& out) {
+void writePlanSvg(const config::PlanRequest& request, const PlannedGrasp& plan, std::ostream& out) {
   const ObjectShape& shape = *request.object.model;
   const Eigen::Isometry3d to_object = request.object.pose.inverse();
   HandPosture posture(request.hand.model);
-  posture.update(plan.result.final().v);
+  posture.update(plan.result.final().posture);
   const HandModel& hand = request.hand.model;
 
   std::vector<std::vector<Vector3>> links, plates;
@@ -168,8 +168,9 @@ void writePlanSvg(const PlanRequest& request, const PlannedGrasp& plan, std::ost
                 "%s on the %s, object frame {O}: d_Q = %.4f, %s = %.4f, c = %.0f; each view "
                 "spans %.0f mm",
                 request.hand_path.substr(request.hand_path.find_last_of('/') + 1).c_str(),
-                request.object.shape.c_str(), fin.q_distance, request.task ? "task margin" : "D'",
-                fin.d_prime, fin.compatibility, 2 * extent * 1e3);
+                std::string(request.object.shape()).c_str(), fin.q_distance,
+                request.task ? "task margin" : "D'", fin.d_prime, fin.compatibility,
+                2 * extent * 1e3);
   canvas.text(kMargin, legend, summary);
   const std::pair<const char*, const char*> keys[] = {{kContact, "contact"},
                                                       {kDeviated, "deviated points"},

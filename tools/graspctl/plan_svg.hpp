@@ -11,6 +11,6 @@
 
 namespace graspd::graspctl {
 
-void writePlanSvg(const PlanRequest& request, const PlannedGrasp& plan, std::ostream& out);
+void writePlanSvg(const config::PlanRequest& request, const PlannedGrasp& plan, std::ostream& out);
 
 }  // namespace graspd::graspctl

@@ -7,8 +7,8 @@
 #include <ostream>
 
 #include "plan_command.hpp"
-#include "planner_core/grasp_robustness.hpp"
-#include "planner_core/invalid_input.hpp"
+#include "planner/grasp_robustness.hpp"
+#include "planner_online/invalid_input.hpp"
 
 namespace graspd::graspctl {
 
@@ -38,10 +38,10 @@ Json resultJson(const RobustnessResult& r, double seconds) {
 int runRobustness(const std::string& request_path, std::ostream& out, std::ostream& err,
                   const RobustnessOptions& options) {
   try {
-    const PlanRequest request = readPlanRequest(request_path);
+    const config::PlanRequest request = readRequestArgument(request_path);
     RobustnessSettings settings;
     settings.samples = options.samples;
-    settings.seed = options.seed;
+    settings.rng_seed = options.rng_seed;
     settings.joint_error = options.joint_error_deg
                                ? *options.joint_error_deg * std::numbers::pi / 180.0
                                : request.joint_error;
@@ -70,7 +70,7 @@ int runRobustness(const std::string& request_path, std::ostream& out, std::ostre
     for (const auto& [name, stage] : postures) {
       const auto t0 = std::chrono::steady_clock::now();
       const RobustnessResult r =
-          graspRobustness(posture, *request.object.model, stage->v, wrench, q, settings);
+          graspRobustness(posture, *request.object.model, stage->posture, wrench, q, settings);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       Json entry = resultJson(r, s);
       entry["nominal_q_distance"] = stage->q_distance;
@@ -85,7 +85,7 @@ int runRobustness(const std::string& request_path, std::ostream& out, std::ostre
     if (!options.table) {
       Json doc{{"plan_feasible", plan.result.feasible},
                {"samples", settings.samples},
-               {"seed", settings.seed},
+               {"seed", settings.rng_seed},
                {"joint_error_deg", settings.joint_error * 180.0 / std::numbers::pi},
                {"friction", Json{{"planned", wrench.friction},
                                  {"lowest", wrench.friction / settings.friction_reduction}}},

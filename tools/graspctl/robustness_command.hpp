@@ -14,7 +14,7 @@ namespace graspd::graspctl {
 
 struct RobustnessOptions {
   int samples = 10000;
-  std::uint64_t seed = 1;
+  std::uint64_t rng_seed = 1;                // --seed
   std::optional<double> joint_error_deg;     // default: the request's uncertainty
   std::optional<double> friction_reduction;  // default: the request's (k ≥ 1)
   bool table = false;

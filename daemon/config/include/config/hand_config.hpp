@@ -1,0 +1,39 @@
+// HandConfig: a hand model read from a YAML or JSON configuration file (config/hands/*.yaml):
+// the fingers as modified-DH chains with their base transforms, joint limits, stiffness, torque
+// limits, link masses, the link and palm sample points and the abduction ordering the planner
+// keeps; and the fingertip point cloud with its tactile corner sensels (JSON).
+//
+// Units in the files: m, rad (keys ending in _deg are degrees, converted here), kg, N·m/rad,
+// N·m. Every error is an InvalidInput naming the file's field; nothing is half-loaded.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner_online/finger_kinematics.hpp"
+#include "planner_online/fingertip_mapping.hpp"
+#include "planner_online/hand_model.hpp"
+
+namespace graspd::config {
+
+struct JointConfig {
+  std::string name;
+  double lower = 0.0;         // rad
+  double upper = 0.0;         // rad
+  double stiffness = 0.0;     // N·m/rad
+  double torque_limit = 0.0;  // N·m
+};
+
+struct HandConfig {
+  online::HandModel model;          // fingers (same chain, each with its base), limits, points
+  std::vector<JointConfig> joints;  // per actuated joint of one finger
+  // The fingertip's surface point cloud (`fingertip_cloud`, a path relative to the hand file),
+  // shared by the tactile mapping; its contact centroid is the chain's `tip`.
+  std::optional<online::FingertipCloud> fingertip_cloud;
+};
+
+HandConfig loadHandConfig(const std::string& path);
+online::FingertipCloud loadFingertipCloud(const std::string& path);
+
+}  // namespace graspd::config

@@ -1,0 +1,136 @@
+// PostureProblem: the objectives and constraints of the two-stage posture optimisation (seed
+// §5.2–5.3, §7.1) as functions of the posture vector v of hand_posture.hpp, with gradients.
+//
+//   stage 1:  min d_Q(0, co(W(v)))                          (Q: default simplex or the task set)
+//   stage 2:  min w₁/c(v) + w₂/D′(v)                        (§5.3; w₂ = 0 gives §7.1.2's 1/c)
+//             s.t. d_Q(0, co(W(v))) ≤ −m_fc                 (eq. 5.6 / 7.6, with a margin)
+//                  D′(v) ≥ m_D   or   task margin ≥ 0       (eq. 5.7 / 7.7)
+//   both:     RHC — joint limits (bounds), fingertips on the surface (equalities, eq. 5.3),
+//             abduction ordering (eq. 5.4), every link capsule and palm plate outside the
+//             object (eq. 5.5, solid_clearance.hpp).
+//
+// Gradients: d_Q exactly, from the optimal LP basis through the surface-contact wrenches and
+// the posture Jacobians (at kinks the basis's one-sided derivative, see q_distance.hpp); the
+// RHC exactly (signed-distance gradients through the point Jacobians); the compatibility
+// index by central differences of its closed form (it costs microseconds and is smooth); D′
+// and the task margin by forward differences along each contact's tangent plane (they are
+// minima over hull facets whose combinatorics change with the contacts; the normal part is
+// left to the surface equalities), chained exactly through the fingertip Jacobians.
+//
+// Frames and units: {O}, m, rad; d_Q, D′ and the task margin in primitive-wrench units; c in
+// rad²/m² (Σ of squared force-transmission ratios).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/job_pool.hpp"
+#include "planner/object_shape.hpp"
+#include "planner/online_types.hpp"
+#include "planner/primitive_wrenches.hpp"
+#include "planner/q_distance.hpp"
+#include "planner/q_set.hpp"
+#include "planner/simplicial_hull.hpp"
+#include "planner_online/hand_posture.hpp"
+
+namespace graspd::planner {
+
+enum class ConstraintFamily {
+  JointLimits,
+  FingertipOnSurface,
+  AbductionOrder,
+  NoPenetration,
+  ForceClosure,
+  DeviatedContacts,  // D′ > 0, or every deviated point keeps the task (§7.1.2)
+};
+std::string_view toString(ConstraintFamily family);
+
+struct PostureProblemSettings {
+  WrenchSpaceOptions wrench;  // hard finger; center = centre of mass in {O}; torque_scale set
+  QSet q = QSet::regularSimplex();
+  std::optional<Matrix6X> task;     // §7.1.2 task wrenches (primitive units); D′ otherwise
+  double deviation_radius = 0.004;  // m
+  int deviated_points = 4;
+  std::vector<double> finger_weights;  // w_fi of c, empty: all 1
+  // λ, m/rad: c uses [uᵀ(J Jᵀ + λ² I)u]⁻¹. The undamped index grows without bound at
+  // kinematic singularities (a finger that cannot move its tip along u "transmits" infinite
+  // force along it) and SLSQP finds them; λ bounds each term by 1/λ². 0 gives the seed's index.
+  double compatibility_damping = 0.01;
+  double weight_compatibility = 1.0;   // w₁
+  double weight_d_prime = 0.0;         // w₂ (D′ mode only)
+  double force_closure_margin = 1e-3;  // m_fc
+  double d_prime_margin = 1e-4;        // m_D
+};
+
+// Values of every constraint family at a posture (violations ≥ 0, 0 when satisfied).
+struct ConstraintReport {
+  double surface = 0.0;       // max |signed distance| of a fingertip, m
+  double abduction = 0.0;     // max ordering violation, rad
+  double penetration = 0.0;   // max depth (radius − signed distance) of a hand solid, m
+  std::string deepest_solid;  // which solid that is ("thumb link capsule 0 (DH row 1)", …)
+  double joint_limits = 0.0;  // max bound violation, rad
+  double q_distance = 0.0;
+  double d_prime = 0.0;                  // D′, or the task margin in task mode
+  std::vector<ConstraintFamily> active;  // inequalities within tolerance of their bound
+};
+
+class PostureProblem {
+ public:
+  PostureProblem(HandPosture posture, const ObjectShape& shape, PostureProblemSettings settings);
+
+  int variableCount() const { return posture_.variableCount(); }
+  int fingerCount() const { return posture_.hand().fingerCount(); }
+  const PostureProblemSettings& settings() const { return settings_; }
+  const ObjectShape& shape() const { return shape_; }
+  HandPosture& posture() { return posture_; }
+
+  // Bounds of v: joint limits; the wrist within `wrist_reach` (m) of the object centre per
+  // axis; the rotation vector within ±2π.
+  void bounds(double wrist_reach, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+
+  double qDistance(const Eigen::VectorXd& v, Eigen::VectorXd* gradient);
+  double compatibility(const Eigen::VectorXd& v, Eigen::VectorXd* gradient);
+  // D′ of §5.3 (every-wrench rule), or in task mode §7.1.2's worst margin min_k (Λ_k − D_k):
+  // the smallest of the margin terms, one per contact and deviated point (term i·S + s), with
+  // their Jacobian (terms × |v|).
+  double deviatedMargin(const Eigen::VectorXd& v, Eigen::VectorXd* gradient);
+  int marginTermCount() const { return fingerCount() * settings_.deviated_points; }
+  Eigen::VectorXd marginTerms(const Eigen::VectorXd& v, Eigen::MatrixXd* jacobian);
+  // Runs the finite differences of marginTerms as jobs on `pool` (null: on the calling
+  // thread). The pool must outlive its use here.
+  void useJobPool(JobPool* pool);
+
+  // Residual vectors (rows) with Jacobians (rows × |v|, may be null):
+  // fingertip signed distances (= 0), ordering q_j − q_{j+1} (≤ 0), and per hand solid (link
+  // capsules finger by finger, then palm plates) radius − min sd over the solid (≤ 0).
+  int surfaceCount() const { return fingerCount(); }
+  int abductionCount() const;
+  int penetrationCount() const;
+  std::string solidName(int penetration_row) const;
+  void surfaceResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r, Eigen::MatrixXd* jac);
+  void abductionResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r, Eigen::MatrixXd* jac);
+  void penetrationResiduals(const Eigen::VectorXd& v, Eigen::VectorXd& r, Eigen::MatrixXd* jac);
+
+  ConstraintReport report(const Eigen::VectorXd& v, const Eigen::VectorXd& lower,
+                          const Eigen::VectorXd& upper, double tolerance);
+
+  // Contacts at the posture: fingertip positions (3 × n_f) and what the plan output shows.
+  Matrix3X tips(const Eigen::VectorXd& v);
+  std::vector<std::vector<Contact>> deviatedContactsAt(const Matrix3X& tips) const;
+
+ private:
+  Eigen::VectorXd marginTermsAt(const Matrix3X& tips, SimplicialHull& hull) const;
+  double compatibilityAt(const Eigen::VectorXd& v);
+
+  HandPosture posture_;
+  const ObjectShape& shape_;
+  PostureProblemSettings settings_;
+  QDistanceSolver solver_;
+  SimplicialHull hull_;  // reused: its workspace survives between evaluations
+  JobPool* pool_ = nullptr;
+  std::vector<SimplicialHull> difference_hulls_ = std::vector<SimplicialHull>(1);  // per worker
+};
+
+}  // namespace graspd::planner

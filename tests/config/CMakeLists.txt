@@ -1,0 +1,4 @@
+# Tests of graspd::config: plan-request validation, shared by graspctl and graspd.
+graspd_test(test_config_plan_request test_plan_request.cpp)
+target_compile_definitions(test_config_plan_request PRIVATE GRASPCTL_BINARY="$<TARGET_FILE:graspctl>")
+add_dependencies(test_config_plan_request graspctl)
