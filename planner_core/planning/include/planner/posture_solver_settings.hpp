@@ -12,12 +12,13 @@ namespace graspd::planner {
 
 struct SlsqpSettings {
   // m: NLopt's tolerance on each fingertip's signed distance to the surface (an equality).
-  // 1e-10 is far below what the polish then achieves anyway (1e-13).
+  // SLSQP only gets near it; the surface polish then takes the fingertips to 1e-13 m.
   double equality_tolerance = 1e-10;
   // m or rad: tolerance on each inequality row (abduction order, clearance, d_Q, margins).
   double inequality_tolerance = 1e-10;
-  // Relative step and objective change at which a run stops: 1e-7 of v is ~1e-7 rad at the
-  // joints, below the hand's encoder resolution; 1e-9 keeps stage 1 from stopping on a plateau.
+  // Relative step and objective change at which a run stops (NLopt's xtol_rel, ftol_rel). A
+  // step of 1e-7 of v is ~1e-7 rad at the joints, far below the 1.5° joint error the plan must
+  // tolerate. The values are those every stored plan was made with, not tuned separately.
   double x_tolerance_rel = 1e-7;
   double f_tolerance_rel = 1e-9;
   // Scale of stage 2's objectives. SLSQP's first step is the steepest-descent step of an
