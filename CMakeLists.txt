@@ -42,8 +42,11 @@ add_library(nlopt::nlopt UNKNOWN IMPORTED)
 set_target_properties(nlopt::nlopt PROPERTIES IMPORTED_LOCATION "${NLOPT_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${NLOPT_INCLUDE_DIR}")
 
+add_subdirectory(rt)
 add_subdirectory(planner_core)
+add_subdirectory(drivers)
 add_subdirectory(daemon)
+add_subdirectory(mocks)
 add_subdirectory(tools)
 
 if(GRASPD_BUILD_TESTS)

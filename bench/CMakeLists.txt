@@ -17,3 +17,8 @@ target_compile_definitions(bench_online PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOU
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE graspd::planner graspctl_commands benchmark::benchmark)
 target_compile_definitions(bench_planner PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_drivers bench_drivers.cpp)
+target_link_libraries(bench_drivers PRIVATE graspd::wire graspd::driver_loader mock_world_lib benchmark::benchmark)
+target_compile_definitions(bench_drivers PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_drivers graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)

@@ -14,7 +14,7 @@ root=$(pwd)
 # tests/build/rt_probe_planner_header.cpp is meant not to compile (the build test proves it).
 # -Wno-unknown-warning-option: g++ flags clang does not know (tests/CMakeLists.txt sets one).
 run-clang-tidy -p "$build" -j 2 -quiet -extra-arg=-Wno-unknown-warning-option \
-  "^$root/(planner_core|daemon|tools|tests|bench)/(?!.*rt_probe_planner_header)" \
+  "^$root/(planner_core|rt|drivers|mocks|daemon|tools|tests|bench)/(?!.*rt_probe_planner_header)" \
   > "$build/clang-tidy-naming.log" 2>&1 || {
   grep -E 'error:|warning:' "$build/clang-tidy-naming.log" | sort -u >&2
   echo "check_naming: the naming convention of .clang-tidy is broken (full log: $build/clang-tidy-naming.log)" >&2

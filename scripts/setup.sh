@@ -18,6 +18,9 @@ packages=(
   catch2               # Catch2 v2: unit and integration tests, registered with CTest
   libbenchmark-dev     # Google Benchmark: bench/ (performance targets are measured there)
   clang-tidy           # the naming convention of .clang-tidy, checked by scripts/test.sh
+  zlib1g-dev           # zlib's crc32: the CRC-32 of the PA10 and Tekscan frames (drivers/wire)
+  clang                # clang++ for the builds gcc cannot do: libFuzzer targets, ThreadSanitizer
+  libclang-rt-14-dev   # clang's sanitizer and libFuzzer runtimes (tests/sanitizers/)
 )
 
 missing=()

@@ -23,8 +23,21 @@ function(graspd_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
+add_subdirectory(rt)
+add_subdirectory(wire)
+add_subdirectory(drivers)
+add_subdirectory(mocks)
 add_subdirectory(planner_online)
 add_subdirectory(planner)
 add_subdirectory(config)
 add_subdirectory(graspctl)
 add_subdirectory(build)
+
+# Builds with clang sanitizers that cannot share this build (tests/sanitizers/): the lock-free
+# buffers under ThreadSanitizer, and a libFuzzer target per decoder, 20 s each.
+add_test(NAME "sanitizers: ThreadSanitizer stress of the lock-free buffers"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh tsan ${CMAKE_BINARY_DIR}/sanitizer-tsan)
+add_test(NAME "sanitizers: libFuzzer on every decoder, 20 s each"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh fuzz ${CMAKE_BINARY_DIR}/sanitizer-fuzz 20)
+set_tests_properties("sanitizers: ThreadSanitizer stress of the lock-free buffers"
+                     "sanitizers: libFuzzer on every decoder, 20 s each" PROPERTIES TIMEOUT 900)

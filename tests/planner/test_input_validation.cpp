@@ -68,7 +68,7 @@ TEST_CASE("friction, cone edges, centre, torque scale and torsion are range chec
   requireFieldError(contacts, options, "torsion", "soft_finger");
 }
 
-TEST_CASE("no contact is an error; fewer than force closure needs is a grasp to measure") {
+TEST_CASE("no contact is an error, fewer than force closure needs is a grasp to measure") {
   WrenchSpaceOptions options;
   requireFieldError({}, options, "contacts", "at least one contact");
   // Two hard fingers and three frictionless ones cannot force-close, but their wrenches are

@@ -1,0 +1,183 @@
+// Pa10Driver: TCP state in, queued commands out, on the driver's I/O thread.
+#include "pa10_driver.hpp"
+
+#include <cmath>
+
+#include "drivers/plugin_abi.hpp"
+#include "rt/monotonic_clock.hpp"
+#include "transport/socket_fd.hpp"
+#include "transport/stream_receive.hpp"
+
+namespace graspd::drivers {
+namespace {
+
+// A unit quaternion and a finite position (1e-6 tolerance on the norm).
+bool validPose(const WristPose& pose) noexcept {
+  double norm2 = 0.0;
+  for (double q : pose.orientation) {
+    if (!std::isfinite(q)) return false;
+    norm2 += q * q;
+  }
+  for (double x : pose.position)
+    if (!std::isfinite(x)) return false;
+  return std::fabs(norm2 - 1.0) < 1e-6;
+}
+
+wire::arm::Pose toWire(const WristPose& pose) noexcept { return {pose.position, pose.orientation}; }
+
+ArmMode toMode(wire::arm::ArmMode mode) noexcept { return static_cast<ArmMode>(static_cast<std::uint8_t>(mode)); }
+
+}  // namespace
+
+LifecycleResult Pa10Driver::onConfigure(const DriverParameters& parameters) {
+  link_ = transport::parseLinkSettings(parameters, 100);
+  transport::requireHostPort(link_.endpoint);
+  parameters.rejectUnused();
+  return LifecycleResult::success();
+}
+
+LifecycleResult Pa10Driver::onActivate() {
+  latest_.writeFromNonRt(ArmSample{});
+  wire::arm::Command drained;
+  while (commands_.tryPop(drained)) {
+  }
+  io_.start("pa10_io", [this](const std::atomic<bool>& running) { ioLoop(running); });
+  return LifecycleResult::success("connecting to " + link_.endpoint);
+}
+
+LifecycleResult Pa10Driver::onDeactivate() {
+  io_.stop();
+  return LifecycleResult::success();
+}
+
+LifecycleResult Pa10Driver::onRecover() {
+  device_.clearFault();
+  return LifecycleResult::success();
+}
+
+LifecycleResult Pa10Driver::onShutdown() {
+  io_.stop();
+  return LifecycleResult::success();
+}
+
+CycleStatus Pa10Driver::read(ArmSample& out) noexcept {
+  if (isActive()) (void)latest_.readFromRt(out);
+  const CycleStatus status = device_.statusOf(isActive(), out.receive_time_ns, link_.stale_after_ms);
+  return status == CycleStatus::Ok && out.mode == ArmMode::Fault ? CycleStatus::Fault : status;
+}
+
+CycleStatus Pa10Driver::enqueue(const wire::arm::Command& command) noexcept {
+  if (!isActive()) return CycleStatus::Fault;
+  if (!device_.connected()) return CycleStatus::Stale;
+  return commands_.tryPush(command) ? CycleStatus::Ok : CycleStatus::Stale;
+}
+
+CycleStatus Pa10Driver::commandPose(const WristPose& pose, double max_speed, double max_angular_speed) noexcept {
+  if (!validPose(pose) || !(max_speed > 0.0) || !(max_angular_speed > 0.0) || !std::isfinite(max_speed) ||
+      !std::isfinite(max_angular_speed))
+    return CycleStatus::InvalidCommand;
+  scratch_.type = wire::arm::kTypePoseCommand;
+  scratch_.pose = {toWire(pose), max_speed, max_angular_speed};
+  return enqueue(scratch_);
+}
+
+CycleStatus Pa10Driver::commandTrajectory(std::span<const TrajectoryPoint> points) noexcept {
+  if (points.empty() || points.size() > static_cast<std::size_t>(kMaxTrajectoryPoints)) return CycleStatus::InvalidCommand;
+  double previous = -1.0;
+  for (const auto& p : points) {
+    if (!validPose(p.pose) || !std::isfinite(p.time_from_start) || p.time_from_start <= previous)
+      return CycleStatus::InvalidCommand;
+    previous = p.time_from_start;
+  }
+  scratch_.type = wire::arm::kTypeTrajectory;
+  scratch_.trajectory.count = static_cast<int>(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    scratch_.trajectory.waypoints[i] = {points[i].time_from_start, toWire(points[i].pose)};
+  return enqueue(scratch_);
+}
+
+CycleStatus Pa10Driver::stop() noexcept {
+  scratch_.type = wire::arm::kTypeStop;
+  return enqueue(scratch_);
+}
+
+CycleStatus Pa10Driver::hold() noexcept {
+  scratch_.type = wire::arm::kTypeHold;
+  return enqueue(scratch_);
+}
+
+bool Pa10Driver::sendQueued(int fd) {
+  wire::arm::Command command;
+  while (commands_.tryPop(command)) {
+    std::vector<std::uint8_t> bytes;
+    const std::uint32_t sequence = static_cast<std::uint32_t>(counters_.get(kCommandsSent)) + 1;
+    switch (command.type) {
+      case wire::arm::kTypePoseCommand: bytes = wire::arm::encodePoseCommand(sequence, command.pose); break;
+      case wire::arm::kTypeTrajectory: bytes = wire::arm::encodeTrajectory(sequence, command.trajectory); break;
+      case wire::arm::kTypeStop: bytes = wire::arm::encodeStop(sequence); break;
+      default: bytes = wire::arm::encodeHold(sequence); break;
+    }
+    if (!transport::sendAll(fd, bytes, link_.connect_timeout_ms)) return false;
+    counters_.add(kCommandsSent);
+  }
+  return true;
+}
+
+void Pa10Driver::handleState(const wire::FrameView& frame, wire::DecodeCounters& counters) {
+  wire::arm::ArmState state;
+  if (!wire::arm::decodeArmState(frame, state, counters)) return;
+  decoded_.pose = {state.pose.position, state.pose.orientation};
+  std::copy(state.joints.begin(), state.joints.end(), decoded_.joints.begin());
+  decoded_.mode = toMode(state.mode);
+  decoded_.fault_code = state.fault_code;
+  decoded_.command_sequence = state.command_sequence;
+  decoded_.sequence = state.sequence;
+  decoded_.receive_time_ns = rt::monotonicNowNs();
+  latest_.writeFromNonRt(decoded_);
+  counters_.add(kStates);
+  if (state.mode == wire::arm::ArmMode::Fault && !device_.faultLatched())
+    device_.latchFault("arm reports fault code " + std::to_string(state.fault_code));  // until recover()
+}
+
+bool Pa10Driver::serve(int fd, const std::atomic<bool>& running, wire::FrameDecoder& decoder) {
+  std::vector<std::uint8_t> chunk(8 * 1024);
+  decoder.reset();
+  // A short wait: queued commands go out within ~2 ms.
+  return transport::receiveStream(
+      fd, running, 2, chunk,
+      [&](std::span<const std::uint8_t> bytes) {
+        decoder.feed(bytes, [&](const wire::FrameView& frame) { handleState(frame, decoder.counters()); });
+        for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k) counters_.set(k, decoder.counters().errors[k]);
+      },
+      [&] { return sendQueued(fd); });
+}
+
+void Pa10Driver::ioLoop(const std::atomic<bool>& running) {
+  const std::pair<std::string, int> address = transport::parseHostPort(link_.endpoint);
+  wire::FrameDecoder decoder(wire::arm::kMagic, wire::arm::kMaxPayload);
+  device_.run(
+      running, link_, [&] { return transport::connectTcp(address.first, address.second, link_.connect_timeout_ms); },
+      [&](int fd) { return serve(fd, running, decoder); });
+}
+
+DriverDiagnostics Pa10Driver::diagnostics() const {
+  DriverDiagnostics d = device_.diagnostics(link_.endpoint);
+  for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k)
+    d.counters.emplace_back(wire::toString(static_cast<wire::DecodeError>(k)), counters_.get(k));
+  d.counters.emplace_back("states", counters_.get(kStates));
+  d.counters.emplace_back("commands_sent", counters_.get(kCommandsSent));
+  d.counters.emplace_back("connects", device_.connects());
+  d.counters.emplace_back("disconnects", device_.disconnects());
+  return d;
+}
+
+}  // namespace graspd::drivers
+
+namespace {
+std::unique_ptr<graspd::drivers::Driver> makePa10Driver(std::string_view kind) {
+  if (kind == "arm") return std::make_unique<graspd::drivers::Pa10Driver>();
+  return nullptr;
+}
+}  // namespace
+
+GRASPD_DRIVER_PLUGIN(makePa10Driver)

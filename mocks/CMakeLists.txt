@@ -1,0 +1,13 @@
+# mocks/: the simulated world (hand with flexible joints, arm, object, tactile sheet) that speaks
+# the three wire formats, with fault injection; a library for in-process tests and the
+# mock_world program. Uses the drivers' wire formats and transport, and planner_core's models
+# (shapes, finger kinematics, fingertip mapping) through graspd::config's hand and object files.
+add_library(mock_world_lib STATIC
+  world/src/rigid_object.cpp world/src/hand_simulation.cpp world/src/arm_simulation.cpp
+  world/src/tactile_simulation.cpp world/src/world_simulation.cpp world/src/world_config.cpp
+  world/src/stream_server.cpp world/src/mock_world.cpp)
+target_include_directories(mock_world_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/world/include)
+target_link_libraries(mock_world_lib PUBLIC graspd::config graspd::planner graspd::wire graspd::transport graspd::rt)
+
+add_executable(mock_world mock_world_main.cpp)
+target_link_libraries(mock_world PRIVATE mock_world_lib)

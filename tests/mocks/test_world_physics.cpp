@@ -1,0 +1,176 @@
+// The mock world's physics against hand calculations: a released object falls at g; a finger
+// pressed past contact settles where K(θ − q) balances gravity and the contact force (checked
+// with a finite-difference Jacobian and gravity from the potential energy); a pinch with too
+// little normal force slips at the acceleration Coulomb friction leaves, one with enough holds.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "mocks/rigid_object.hpp"
+#include "mocks/world_simulation.hpp"
+#include "planner/object_shape.hpp"
+#include "support/mock_world_config.hpp"
+
+using namespace graspd;
+using mocks::Vector3;
+
+TEST_CASE("An object released in the air falls at g", "[mocks][physics]") {
+  mocks::WorldConfig config = testing::privateWorldConfig();
+  config.object.table_height.reset();
+  config.wrist.translation() = Vector3(-1.0, 0.0, 1.0);  // the hand far away
+  mocks::WorldSimulation world(config);
+  const double z0 = world.object().pose().translation().z();
+  const int steps = static_cast<int>(0.2 / world.stepSize());
+  for (int i = 0; i < steps; ++i) world.step();
+  const double t = steps * world.stepSize();
+  // Semi-implicit Euler gives −g·dt²·n(n+1)/2: within (n+1)/n of ½gt², i.e. 0.05 % here.
+  CHECK(world.object().pose().translation().z() - z0 == Approx(-0.5 * 9.81 * t * t).epsilon(1e-3));
+  CHECK(world.object().velocity().z() == Approx(-9.81 * t).epsilon(1e-3));
+}
+
+TEST_CASE("An object on the table rests on it", "[mocks][physics]") {
+  mocks::WorldConfig config = testing::privateWorldConfig();
+  config.wrist.translation() = Vector3(-1.0, 0.0, 1.0);
+  mocks::WorldSimulation world(config);
+  for (int i = 0; i < 5000; ++i) world.step();  // 0.5 s
+  // Weight 0.981 N on the table's penalty springs: it sinks by about mg/k_total, < 1 mm.
+  CHECK(world.object().pose().translation().z() == Approx(0.25).margin(1e-3));
+  CHECK(world.object().velocity().norm() < 1e-3);
+}
+
+TEST_CASE("A finger pressed past contact settles where K(θ − q) balances gravity and the contact", "[mocks][physics]") {
+  mocks::WorldConfig config = testing::privateWorldConfig();
+  config.object.friction = 0.0;  // frictionless: the contact force is along the normal only
+  config.object.table_height.reset();
+  config.wrist = Eigen::Isometry3d::Identity();
+  const int finger = 1;  // index
+  const std::vector<double> q_touch = {0.0, 0.6, 0.5};
+  // Where the fingertip is at q_touch, and which way it moves as the flexions grow.
+  online::FingerKinematics chain(config.hand.model.fingers[finger]);
+  (void)chain.update(q_touch);
+  const Vector3 tip = chain.tipPosition();
+  std::vector<double> q_more = q_touch;
+  q_more[1] += 1e-3;
+  q_more[2] += 1e-3;
+  (void)chain.update(q_more);
+  const Vector3 motion = (chain.tipPosition() - tip).normalized();
+  // A fixed sphere just touched by the fingertip's contact sphere at q_touch.
+  const double radius = 0.03;
+  const double contact_radius = config.hand_settings.contact_radius;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = tip + motion * (radius + contact_radius);
+  config.object_model.model = planner::makeSphere(radius);
+  config.object_model.pose = pose;
+  mocks::WorldSimulation world(config);
+  world.object().setFixed(true);
+  std::vector<double> q0(15, 0.0);
+  for (int i = 0; i < 15; ++i) q0[static_cast<std::size_t>(i)] = config.hand.model.lower[static_cast<std::size_t>(i / 3)](i % 3);
+  for (int j = 0; j < 3; ++j) q0[static_cast<std::size_t>(3 * finger + j)] = q_touch[static_cast<std::size_t>(j)];
+  world.hand().setPosture(q0);
+  std::vector<double> theta = q0;
+  theta[3 * finger + 1] += 0.25;  // command both flexions 0.25 rad further
+  theta[3 * finger + 2] += 0.25;
+  world.hand().setMotorCommand(theta);
+  for (int i = 0; i < 20000; ++i) world.step();  // 2 s: the motors arrive, the links settle
+  const auto& q = world.hand().jointPosition();
+  std::vector<double> qf(q.begin() + 3 * finger, q.begin() + 3 * finger + 3);
+  REQUIRE(world.contacts()[finger].touching);
+  // Contact force from the penetration, computed here from the geometry alone.
+  (void)chain.update(qf);
+  const Vector3 centre_offset = chain.tipPosition() - pose.translation();
+  const double penetration = radius + contact_radius - centre_offset.norm();
+  REQUIRE(penetration > 0.0);
+  const Vector3 force_on_finger = config.object.law.normal_stiffness * penetration * centre_offset.normalized();
+  // Jacobian by central differences, gravity torques as ∂V/∂q of the potential energy.
+  const Vector3 gravity = online::gravityInHand(Eigen::Quaterniond::Identity());
+  Eigen::Matrix3d jacobian;
+  Eigen::Vector3d gravity_torque;
+  for (int j = 0; j < 3; ++j) {
+    auto plus = qf, minus = qf;
+    plus[static_cast<std::size_t>(j)] += 1e-6;
+    minus[static_cast<std::size_t>(j)] -= 1e-6;
+    (void)chain.update(plus);
+    const Vector3 p_plus = chain.tipPosition();
+    const double v_plus = chain.potentialEnergy(gravity);
+    (void)chain.update(minus);
+    jacobian.col(j) = (p_plus - chain.tipPosition()) / 2e-6;
+    gravity_torque(j) = (v_plus - chain.potentialEnergy(gravity)) / 2e-6;
+  }
+  const Eigen::Vector3d contact_torque = jacobian.transpose() * force_on_finger;
+  for (int j = 0; j < 3; ++j) {
+    const std::size_t i = static_cast<std::size_t>(3 * finger + j);
+    const double spring = world.hand().stiffness(static_cast<int>(i)) * (theta[i] - q[i]);
+    INFO("joint " << j << ": K(θ−q) = " << spring << ", g = " << gravity_torque(j) << ", Jᵀf_finger = " << contact_torque(j));
+    // At rest: K(θ − q) − g(q) + Jᵀ f_finger = 0 (the settled residual is far below 1e-3 N·m).
+    CHECK(spring - gravity_torque(j) + contact_torque(j) == Approx(0.0).margin(1e-3));
+    CHECK(world.hand().jointTorque()[i] == Approx(spring));
+  }
+  CHECK(world.contacts()[finger].normal_force == Approx(force_on_finger.norm()).epsilon(1e-3));
+  CHECK(force_on_finger.norm() > 0.5);  // the spring really pressed (about 0.25 rad·K / lever)
+}
+
+namespace {
+
+// A 4 cm box pinched between two fixed fingertip spheres along x, each pressing `penetration`.
+double pinchDrop(double penetration, double seconds, bool& slid) {
+  mocks::RigidObjectSettings settings;
+  settings.mass = 0.1;
+  settings.friction = 0.3;
+  mocks::RigidObject box(planner::makeBox(Vector3(0.02, 0.02, 0.02)), Eigen::Isometry3d::Identity(), settings);
+  const double r = 0.003;
+  std::vector<mocks::ContactProbe> probes = {{Vector3(0.02 + r - penetration, 0, 0), Vector3::Zero(), r},
+                                             {Vector3(-0.02 - r + penetration, 0, 0), Vector3::Zero(), r}};
+  std::vector<mocks::ContactState> contacts;
+  slid = false;
+  const double dt = 1e-4;
+  for (int i = 0; i < static_cast<int>(seconds / dt); ++i) {
+    box.step(dt, probes, contacts);
+    slid = slid || contacts[0].sliding;
+  }
+  return box.pose().translation().z();
+}
+
+}  // namespace
+
+TEST_CASE("A pinch with too little normal force slips, with enough it holds", "[mocks][physics]") {
+  const double k = mocks::ContactLaw{}.normal_stiffness, mu = 0.3, m = 0.1, g = 9.81;
+  SECTION("2μf_n < mg: slides down at a = g − 2μf_n/m") {
+    const double penetration = 0.2e-3;  // f_n = 0.6 N, friction holds at most 0.36 N of 0.98 N
+    bool slid = false;
+    const double t = 0.05;
+    const double drop = pinchDrop(penetration, t, slid);
+    const double a = g - 2 * mu * k * penetration / m;
+    CHECK(slid);
+    // The stick phase before sliding (< 1 ms) delays the fall a little: 10 % tolerance.
+    CHECK(drop == Approx(-0.5 * a * t * t).epsilon(0.1));
+  }
+  SECTION("2μf_n > mg: sticks, sagging only by the tangential springs") {
+    const double penetration = 1.2e-3;  // f_n = 3.6 N, friction can hold 2.16 N
+    bool slid = false;
+    const double drop = pinchDrop(penetration, 0.5, slid);
+    CHECK_FALSE(slid);
+    // Two tangential springs carry the weight: sag mg/(2k_t) = 0.245 mm.
+    CHECK(drop == Approx(-m * g / (2 * mocks::ContactLaw{}.tangential_stiffness)).margin(0.05e-3));
+  }
+}
+
+TEST_CASE("A push beyond the table friction slides a box, and when it ends friction stops it", "[mocks][physics]") {
+  mocks::WorldConfig config = testing::privateWorldConfig();
+  config.wrist.translation() = Vector3(-1.0, 0.0, 1.0);
+  config.object_model.model = planner::makeBox(Vector3(0.02, 0.02, 0.02));
+  config.object_model.pose = Eigen::Isometry3d::Identity();
+  config.object_model.pose.translation() = Vector3(0.55, 0.0, *config.object.table_height + 0.02);
+  mocks::WorldSimulation world(config);
+  for (int i = 0; i < 2000; ++i) world.step();  // settle on the table
+  const double x0 = world.object().pose().translation().x();
+  const double m = 0.1, g = 9.81, mu = 0.3, force = 1.0, t_push = 0.1;
+  world.push({Vector3(force, 0, 0), Vector3::Zero(), t_push});
+  for (int i = 0; i < 10000; ++i) world.step();  // 1 s: pushed, then sliding to rest
+  // Coulomb by hand: a = (F − μmg)/m for t_push, then decelerating at μg to rest.
+  const double a = (force - mu * m * g) / m, v = a * t_push;
+  const double expected = 0.5 * a * t_push * t_push + v * v / (2 * mu * g);  // 3.5 + 8.5 cm
+  // The table's friction is regularised (viscous below a few mm/s): 10 %.
+  CHECK(world.object().pose().translation().x() - x0 == Approx(expected).epsilon(0.1));
+  CHECK(world.object().velocity().norm() < 1e-2);
+  CHECK(std::fabs(world.object().pose().translation().y()) < 1e-3);
+}

@@ -1,0 +1,31 @@
+# A separate build of the lock-free and decoding parts with clang sanitizers that cannot share a
+# build with the main (ASan + UBSan) one:
+#   GRASPD_SANITIZER_MODE=tsan  rt/ and the lock-free buffer stress tests under ThreadSanitizer
+#   GRASPD_SANITIZER_MODE=fuzz  a libFuzzer target per decoder (ASan + UBSan + fuzzer)
+# run_sanitizer_build.sh configures, builds and runs it; the main build registers both with CTest.
+cmake_minimum_required(VERSION 3.25)
+project(graspd_sanitizer_builds LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(GRASPD_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+find_package(Threads REQUIRED)
+add_compile_options(-Wall -Wextra -g -O1 -fno-omit-frame-pointer)
+
+if(GRASPD_SANITIZER_MODE STREQUAL "tsan")
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+  add_subdirectory(${GRASPD_ROOT}/rt rt)
+  find_package(Catch2 2 REQUIRED)
+  add_executable(tsan_lock_free_buffers ${GRASPD_ROOT}/tests/rt/test_lock_free_buffers.cpp tsan_main.cpp)
+  target_link_libraries(tsan_lock_free_buffers PRIVATE graspd::rt Catch2::Catch2)
+elseif(GRASPD_SANITIZER_MODE STREQUAL "fuzz")
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=fuzzer,address,undefined)
+  add_subdirectory(${GRASPD_ROOT}/drivers/wire wire)
+  foreach(target fuzz_tactile_stream fuzz_arm_stream fuzz_can_frames)
+    add_executable(${target} ${target}.cpp)
+    target_link_libraries(${target} PRIVATE graspd::wire)
+  endforeach()
+else()
+  message(FATAL_ERROR "GRASPD_SANITIZER_MODE must be tsan or fuzz")
+endif()

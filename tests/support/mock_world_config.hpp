@@ -1,0 +1,22 @@
+// The default mock world (config/mock_world.yaml) with endpoints private to this test process,
+// so tests running in parallel never share a socket.
+#pragma once
+
+#include <unistd.h>
+
+#include <atomic>
+#include <string>
+
+#include "mocks/world_config.hpp"
+#include "support/config_paths.hpp"
+
+namespace graspd::testing {
+
+inline mocks::WorldConfig privateWorldConfig() {
+  static std::atomic<int> counter{0};
+  mocks::WorldConfig config = mocks::loadWorldConfig(std::string(GRASPD_SOURCE_DIR) + "/config/mock_world.yaml");
+  config.endpoints.hand = "unix:/tmp/graspd-test-hand-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + ".sock";
+  return config;
+}
+
+}  // namespace graspd::testing
