@@ -10,6 +10,7 @@
 
 #include "driver_test_support.hpp"
 #include "support/allocation_guard.hpp"
+#include "wire/arm_protocol.hpp"
 
 using namespace graspd;
 using drivers::CycleStatus;
@@ -146,6 +147,14 @@ TEST_CASE("PA10 driver: state streams, a pose command moves the arm at its speed
     REQUIRE(world.inject("arm_fault 7") == "ok");
     CHECK(waitFor([&] { return status() == CycleStatus::Fault; }, 1000) >= 0);
     CHECK_THAT(driver->diagnostics().fault, Catch::Contains("fault code 7"));
+    // Reset on the arm's side, recover on graspd's: the arm answers commands again.
+    REQUIRE(world.inject("clear") == "ok");
+    REQUIRE(driver->enterFault("arm: fault code 7").ok);
+    REQUIRE(driver->recover().ok);
+    REQUIRE(driver->activate().ok);
+    CHECK(waitFor([&] { return status() == CycleStatus::Ok && sample.mode == drivers::ArmMode::Stopped; }, kConnectMs) >= 0);
+    CHECK(waitFor([&] { return arm(driver).hold() == CycleStatus::Ok; }, kConnectMs) >= 0);
+    CHECK(waitFor([&] { return status() == CycleStatus::Ok && sample.mode == drivers::ArmMode::Holding; }, 1000) >= 0);
   }
   SECTION("silence: Stale within stale_after_ms (50 ms) and slack") {
     REQUIRE(world.inject("silence arm on") == "ok");
@@ -264,4 +273,19 @@ TEST_CASE("The control socket answers state and refuses unknown commands", "[moc
   CHECK(ask("bogus") == "error: unknown command 'bogus'");
   CHECK(ask("freeze 99 on") == "error: freeze JOINT on|off (JOINT 0..14)");
   CHECK(ask("push 0 0 1 0 0 0 0.1") == "ok");
+}
+
+TEST_CASE("The mock arm counts and ignores bad command frames", "[mocks][integration]") {
+  mocks::MockWorld world(testing::privateWorldConfig());
+  world.start();
+  const auto [host, port] = transport::parseHostPort(world.armEndpoint());
+  auto link = transport::connectTcp(host, port, 1000);
+  REQUIRE(link.fd.valid());
+  wire::arm::PoseCommand pose{{{0.3, 0.0, 0.45}, {1, 0, 0, 0}}, -1.0, 0.5};  // a negative speed limit
+  auto bad_payload = wire::arm::encodePoseCommand(1, pose);
+  auto bad_crc = wire::arm::encodeStop(2);
+  bad_crc[17] ^= 0x01;
+  for (const auto& bytes : {bad_payload, bad_crc}) REQUIRE(transport::sendAll(link.fd.get(), bytes, 500));
+  CHECK(waitFor([&] { return world.snapshot().arm_bad_commands >= 2; }, 2000) >= 0);
+  CHECK(world.snapshot().arm_commands == 0);
 }

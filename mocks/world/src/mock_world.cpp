@@ -124,8 +124,7 @@ void MockWorld::serviceArm(std::int64_t now_ns, std::uint64_t tick_index) {
   const bool was_connected = arm_.connected();
   arm_.receive([&](const wire::FrameView& frame) {
     wire::arm::Command command;
-    wire::DecodeCounters counters;
-    if (!wire::arm::decodeCommand(frame, command, counters)) return;
+    if (!wire::arm::decodeCommand(frame, command, arm_command_errors_)) return;  // counted, ignored
     ++arm_commands_;
     sim_.arm().apply(command);
   });
@@ -291,6 +290,8 @@ std::string MockWorld::executeWorldFault(const std::string& verb, std::istream& 
   tactile_.faults() = StreamFaults{};
   hand_state_ = wire::can::HandState::Operational;
   hand_error_ = 0;
+  sim_.arm().clearFault();
+  bridge_status_.state = wire::tactile::BridgeState::Ok;
   for (int j = 0; j < sim_.hand().jointCount(); ++j) sim_.hand().setFrozen(j, false);
   return "ok";
 }
@@ -308,6 +309,7 @@ void MockWorld::publishSnapshot() {
   s.contacts = sim_.contacts();
   s.hand_commands = hand_commands_;
   s.arm_commands = arm_commands_;
+  s.arm_bad_commands = arm_command_errors_.totalErrors() + arm_.counters().totalErrors();
   s.arm_clients = arm_.clientsAccepted();
   s.tactile_clients = tactile_.clientsAccepted();
   std::lock_guard lock(mutex_);

@@ -24,6 +24,11 @@ class ArmSimulation {
   // The arm drops to Stopped (a disconnect, or fault injection); fault sets Fault with a code.
   void stopNow() { mode_ = wire::arm::ArmMode::Stopped; target_ = pose_; trajectory_.clear(); }
   void setFault(std::uint8_t code) { mode_ = wire::arm::ArmMode::Fault; fault_code_ = code; target_ = pose_; trajectory_.clear(); }
+  // The arm-side reset after a fault: stopped, ready for commands.
+  void clearFault() {
+    if (mode_ == wire::arm::ArmMode::Fault) mode_ = wire::arm::ArmMode::Stopped;
+    fault_code_ = 0;
+  }
 
   const Eigen::Isometry3d& pose() const { return pose_; }
   wire::arm::ArmMode mode() const { return mode_; }

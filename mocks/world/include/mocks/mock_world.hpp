@@ -16,7 +16,8 @@
 //   bridge_status ok|sensor_lost|overload
 //   freeze JOINT on|off                 the link of actuated joint JOINT stops moving
 //   push FX FY FZ TX TY TZ SECONDS      an external wrench on the object ({W}, N, N·m)
-//   clear                               every fault off
+//   clear                               every fault off (the arm reset to stopped; the bridge
+//                                       state is sent again only by bridge_status)
 //   state                               (control socket) one JSON line of the world's state
 #pragma once
 
@@ -43,6 +44,7 @@ struct WorldSnapshot {
   std::vector<ContactState> contacts;
   std::uint64_t hand_commands = 0;  // command frames received
   std::uint64_t arm_commands = 0;
+  std::uint64_t arm_bad_commands = 0;  // command bytes that failed framing or payload checks
   std::uint64_t arm_clients = 0;
   std::uint64_t tactile_clients = 0;
 };
@@ -104,6 +106,7 @@ class MockWorld {
   wire::tactile::BridgeStatus bridge_status_;
   bool send_bridge_status_ = false;
   std::uint64_t hand_commands_ = 0, arm_commands_ = 0;
+  wire::DecodeCounters arm_command_errors_;
 
   mutable std::mutex mutex_;  // guards pending_, replies_ and snapshot_ (world thread ↔ others)
   std::vector<std::pair<std::uint64_t, std::string>> pending_;
