@@ -107,7 +107,8 @@ RealtimeReport setUpRealtimeThread(const RealtimeSettings& s) {
   }
   // Timer slack (50 µs by default for normal threads) would delay every absolute-deadline wake.
   report.results.push_back(prctl(PR_SET_TIMERSLACK, 1UL) == 0 ? granted("timer slack 1 ns")
-                                                              : missing("timer slack 1 ns", errno, "none needed on Linux ≥ 2.6.28"));
+                                                              : missing("timer slack 1 ns", errno,
+                                                                        "needs PR_SET_TIMERSLACK (Linux ≥ 2.6.28); without it wake-ups may be up to 50 µs late"));
   report.results.push_back(applyPriority(s.priority));
   report.refused = s.policy == RealtimePolicy::Require && !report.allGranted();
   return report;

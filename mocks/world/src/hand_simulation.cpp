@@ -21,12 +21,16 @@ HandSimulation::HandSimulation(const config::HandConfig& hand, HandSimulationSet
   command_ = lower_;
   frozen_.assign(q_.size(), false);
   tip_velocity_world_.assign(fingers_.size(), Vector3::Zero());
-  previous_tip_world_.assign(fingers_.size(), Vector3::Constant(std::nan("")));
+  updateChains();
+}
+
+void HandSimulation::updateChains() {
   int offset = 0;
   for (auto& finger : fingers_) {
     (void)finger.update(std::span<const double>(q_.data() + offset, static_cast<std::size_t>(finger.actuatedCount())));
     offset += finger.actuatedCount();
   }
+  previous_tip_world_.assign(fingers_.size(), Vector3::Constant(std::nan("")));  // no velocity yet
 }
 
 void HandSimulation::setMotorCommand(std::span<const double> theta) {
@@ -36,12 +40,7 @@ void HandSimulation::setMotorCommand(std::span<const double> theta) {
 
 void HandSimulation::setPosture(std::span<const double> q) {
   for (std::size_t i = 0; i < q_.size() && i < q.size(); ++i) q_[i] = theta_[i] = command_[i] = std::clamp(q[i], lower_[i], upper_[i]);
-  int offset = 0;
-  for (auto& finger : fingers_) {
-    (void)finger.update(std::span<const double>(q_.data() + offset, static_cast<std::size_t>(finger.actuatedCount())));
-    offset += finger.actuatedCount();
-  }
-  previous_tip_world_.assign(fingers_.size(), Vector3::Constant(std::nan("")));
+  updateChains();
 }
 
 void HandSimulation::setFrozen(int joint, bool frozen) {

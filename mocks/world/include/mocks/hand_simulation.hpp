@@ -56,6 +56,8 @@ class HandSimulation {
   double stiffness(int joint) const { return stiffness_[static_cast<std::size_t>(joint)]; }
 
  private:
+  void updateChains();  // forward kinematics at q_, forgetting the tip velocities
+
   std::vector<online::FingerKinematics> fingers_;
   HandSimulationSettings settings_;
   std::vector<double> q_, theta_, command_, stiffness_, lower_, upper_;
