@@ -48,6 +48,8 @@ add_subdirectory(drivers)
 add_subdirectory(daemon)
 add_subdirectory(mocks)
 add_subdirectory(tools)
+add_subdirectory(systemd)
+add_subdirectory(config)
 
 if(GRASPD_BUILD_TESTS)
   enable_testing()

@@ -18,9 +18,9 @@ wrist:
   orientation: [1, 0, 0, 0]
 endpoints:
   hand: unix:/tmp/graspd-mock-hand.sock   # or a (v)can interface name, e.g. vcan0
-  arm: 127.0.0.1:0                        # 0: the kernel picks a port; mock_world prints it
-  tactile: 127.0.0.1:0
-  control: 127.0.0.1:0
+  arm: 127.0.0.1:47010                    # the ports config/graspd.yaml connects to (0: the
+  tactile: 127.0.0.1:47011                #   kernel picks one; mock_world prints what it got)
+  control: 127.0.0.1:47012
 rates_hz: {physics: 10000, hand_status: 1000, tactile: 200, arm_state: 200}
 physics:
   normal_stiffness: 3000      # N/m
@@ -34,7 +34,7 @@ tactile:
   rows: 8
   cols: 20
   regions: "2,0;2,4;2,8;2,12;2,16"   # top-left sensel of each finger's 4x4 region, finger order of the hand file
-  counts_per_newton: 25
+  counts_per_newton: 300       # a light touch (0.5 N) registers; a sensel saturates at ~2 N of its share
   spread: 0.003
   noise: 1.0
   seed: 1

@@ -11,3 +11,4 @@ target_link_libraries(mock_world_lib PUBLIC graspd::config graspd::planner grasp
 
 add_executable(mock_world mock_world_main.cpp)
 target_link_libraries(mock_world PRIVATE mock_world_lib)
+install(TARGETS mock_world RUNTIME DESTINATION bin)

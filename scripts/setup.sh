@@ -21,6 +21,9 @@ packages=(
   zlib1g-dev           # zlib's crc32: the CRC-32 of the PA10 and Tekscan frames (drivers/wire)
   clang                # clang++ for the builds gcc cannot do: libFuzzer targets, ThreadSanitizer
   libclang-rt-14-dev   # clang's sanitizer and libFuzzer runtimes (tests/sanitizers/)
+  pkg-config           # finds libsystemd for CMake
+  libsystemd-dev       # sd_notify: graspd tells systemd READY, STATUS and WATCHDOG (Type=notify)
+  systemd              # systemd-analyze: the test that verifies systemd/graspd.service
 )
 
 missing=()

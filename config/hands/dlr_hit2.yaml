@@ -39,7 +39,8 @@ link_masses:   # ASSUMED
   - {row: 2, mass: 0.020, center: [0.0125, 0.0, 0.0]}
   - {row: 3, mass: 0.015, center: [0.0, 0.0125, 0.0]}
 
-tip: [0.0, 0.0, 0.0]   # contact centroid in the fingertip frame (ASSUMED: end of the distal link)
+tip: [0.0, 0.0, 0.0]   # contact centroid in the fingertip frame (ASSUMED: end of the distal link; the
+                       # synthetic pad below centres its tactile region here)
 # The fingertip surface as a point cloud with its tactile corner sensels (synthetic, made by
 # scripts/make_fingertip_cloud.py: the real scan is not public), for the tactile mapping.
 fingertip_cloud: dlr_hit2_fingertip.json

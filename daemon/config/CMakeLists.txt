@@ -7,6 +7,8 @@ add_library(graspd_config
   src/hand_config.cpp
   src/json_fields.cpp
   src/plan_request.cpp
+  src/planned_grasp.cpp
+  src/daemon_config.cpp
 )
 add_library(graspd::config ALIAS graspd_config)
 target_include_directories(graspd_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

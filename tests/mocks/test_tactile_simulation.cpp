@@ -11,6 +11,7 @@ TEST_CASE("The sheet shows a contact at the centre of force the online code comp
   const mocks::WorldConfig config = testing::privateWorldConfig();
   mocks::TactileSimulationSettings settings = config.tactile;
   settings.noise = 0.0;
+  settings.counts_per_newton = 25.0;  // a gain that keeps 2 N unsaturated, so the load is exact
   mocks::TactileSimulation sheet(*config.hand.fingertip_cloud, settings);
   const online::FingertipMap map(*config.hand.fingertip_cloud);
   const online::TactileGeometry geometry;

@@ -260,11 +260,14 @@ TEST_CASE("the synthetic fingertip cloud is what its file says") {
   const FingertipCloud cloud =
       graspd::config::loadFingertipCloud(configPath("hands/dlr_hit2_fingertip.json"));
   REQUIRE(cloud.nodes.cols() > 1000);
+  // The pad: a cylinder of 8 mm about the line x = −8 mm, y = 0 (parallel to the distal axis),
+  // the active region's centre at the frame origin (the hand model's tip), 7.7 mm from the
+  // pad's end (2 mm + 1.5 pitches).
   for (int n = 0; n < cloud.nodes.cols(); ++n) {
-    REQUIRE(cloud.nodes.col(n).head<2>().norm() ==
-            Approx(0.008).epsilon(1e-4));  // on the 8 mm pad cylinder
-    REQUIRE(cloud.nodes(0, n) >= -1e-6);   // closing half only
-    REQUIRE(cloud.nodes(2, n) <= 1e-9);    // behind the tip
+    REQUIRE((cloud.nodes.col(n).head<2>() + Eigen::Vector2d(0.008, 0.0)).norm() ==
+            Approx(0.008).epsilon(1e-4));       // on the 8 mm pad cylinder
+    REQUIRE(cloud.nodes(0, n) >= -0.008 - 1e-6);  // closing half only
+    REQUIRE(cloud.nodes(2, n) <= 0.0077 + 1e-9);  // behind the pad's end
   }
 }
 
@@ -302,7 +305,7 @@ TEST_CASE(
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j < 4; ++j) {
       const double phi = (i - 1.5) * pitch / r;
-      const Vector3 wrapped(r * std::cos(phi), r * std::sin(phi), -(0.002 + j * pitch));
+      const Vector3 wrapped(r * (std::cos(phi) - 1.0), r * std::sin(phi), 0.0077 - (0.002 + j * pitch));
       const Vector3 mapped = map.nodePosition(map.nodeFor(i * pitch, j * pitch));
       INFO("sensel " << i << "," << j);
       REQUIRE((mapped - wrapped).norm() < 1.5e-3);
@@ -317,13 +320,15 @@ TEST_CASE("tactile contact point in the hand frame through forward kinematics") 
   FingerKinematics finger(hand.model.fingers[1]);
   const double q[3] = {0.1, 0.6, 0.4};
   REQUIRE(finger.update(q) == CycleStatus::Ok);
-  // The centre of the array (sensel 1.5, 1.5) lies on the pad's centre line, 7.7 mm behind the
-  // tip: in the hand frame that is the fingertip frame's +x by the pad radius, back along z.
+  // The centre of the array (sensel 1.5, 1.5) is the pad point the hand model calls its tip, the
+  // fingertip frame's origin; one pitch along the rows (y) is 3.8 mm back along the frame's z.
   const double mid = 1.5 * 0.0038;
   const Vector3 p = contactPointInHand(finger, map, mid, mid);
   const Eigen::Isometry3d& tip = finger.frame(4);
-  const Vector3 expected = tip * Vector3(0.008, 0.0, -(0.002 + mid));
-  REQUIRE((p - expected).norm() < 1.0e-3);
+  REQUIRE((p - tip * Vector3::Zero()).norm() < 1.0e-3);
+  const Vector3 expected = tip * Vector3(0.0, 0.0, -0.0038);
+  const Vector3 p_row = contactPointInHand(finger, map, mid, mid + 0.0038);
+  REQUIRE((p_row - expected).norm() < 1.0e-3);
   // Gravity seen from a hand turned 90° about world x: world −z is the hand's −y.
   const Vector3 g =
       gravityInHand(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vector3::UnitX())));

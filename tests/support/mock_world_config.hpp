@@ -16,6 +16,7 @@ inline mocks::WorldConfig privateWorldConfig() {
   static std::atomic<int> counter{0};
   mocks::WorldConfig config = mocks::loadWorldConfig(std::string(GRASPD_SOURCE_DIR) + "/config/mock_world.yaml");
   config.endpoints.hand = "unix:/tmp/graspd-test-hand-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + ".sock";
+  config.endpoints.arm = config.endpoints.tactile = config.endpoints.control = "127.0.0.1:0";
   return config;
 }
 

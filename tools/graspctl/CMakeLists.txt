@@ -11,3 +11,4 @@ target_link_libraries(graspctl_commands PUBLIC graspd::planner graspd::config)
 
 add_executable(graspctl main.cpp)
 target_link_libraries(graspctl PRIVATE graspctl_commands)
+install(TARGETS graspctl RUNTIME DESTINATION bin)

@@ -9,25 +9,17 @@
 
 #include "config/json_fields.hpp"
 #include "config/plan_request.hpp"
+#include "config/planned_grasp.hpp"
 #include "planner/posture_optimizer.hpp"
 
 namespace graspd::graspctl {
 
-// What a plan looks like in the world: the posture with its contacts and wrist pose.
-struct PlannedGrasp {
-  planner::PlanResult result;
-  Eigen::Isometry3d wrist_in_world = Eigen::Isometry3d::Identity();
-  planner::Matrix3X contacts;               // world, m
-  planner::Matrix3X normals;                // world, into the object
-  std::vector<planner::Matrix3X> deviated;  // per finger, world
-  double seconds = 0.0;
-};
+using config::PlannedGrasp;
+using config::planRequest;
 
 // The request named on the command line: a file, or "-" for JSON or YAML on stdin (paths in
 // it resolved against the working directory). Throws InvalidInput as config::readPlanRequest.
 config::PlanRequest readRequestArgument(const std::string& path);
-
-PlannedGrasp planRequest(const config::PlanRequest& request);
 
 config::Json planJson(const config::PlanRequest& request, const PlannedGrasp& plan);
 // Joint angles in degrees per finger and the plan's measures, one line per finger.

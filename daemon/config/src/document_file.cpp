@@ -39,7 +39,11 @@ Json plainScalar(const std::string& s) {
   return s;
 }
 
-Json toJson(const YAML::Node& node, const std::string& source) {
+// `path` is the node's field path (fieldPath / "[i]" as json_fields.hpp names fields); every
+// node's line goes into `lines` when it is given.
+Json toJson(const YAML::Node& node, const std::string& source, const std::string& path,
+            SourceLines* lines) {
+  if (lines != nullptr && !path.empty()) lines->emplace(path, node.Mark().line + 1);
   switch (node.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
@@ -49,7 +53,9 @@ Json toJson(const YAML::Node& node, const std::string& source) {
       return node.Tag() == "!" ? Json(node.Scalar()) : plainScalar(node.Scalar());
     case YAML::NodeType::Sequence: {
       Json array = Json::array();
-      for (const YAML::Node& item : node) array.push_back(toJson(item, source));
+      for (const YAML::Node& item : node)
+        array.push_back(
+            toJson(item, source, path + "[" + std::to_string(array.size()) + "]", lines));
       return array;
     }
     case YAML::NodeType::Map: {
@@ -62,7 +68,10 @@ Json toJson(const YAML::Node& node, const std::string& source) {
         if (object.contains(key))
           throw InvalidInput(source, "line " + std::to_string(entry.first.Mark().line + 1) +
                                          ": duplicate key \"" + key + "\"");
-        object[key] = toJson(entry.second, source);
+        const std::string child = fieldPath(path, key);
+        // A key's line is where the key is written (its value may start on the next line).
+        if (lines != nullptr) lines->emplace(child, entry.first.Mark().line + 1);
+        object[key] = toJson(entry.second, source, child, lines);
       }
       return object;
     }
@@ -72,9 +81,9 @@ Json toJson(const YAML::Node& node, const std::string& source) {
 
 }  // namespace
 
-Json parseYaml(const std::string& text, const std::string& source) {
+Json parseYaml(const std::string& text, const std::string& source, SourceLines* lines) {
   try {
-    return toJson(YAML::Load(text), source);
+    return toJson(YAML::Load(text), source, "", lines);
   } catch (const YAML::Exception& e) {
     throw InvalidInput(
         source, "not valid YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
@@ -89,12 +98,12 @@ Json parseJson(const std::string& text, const std::string& source) {
   }
 }
 
-Json readDocumentFile(const std::string& path) {
+Json readDocumentFile(const std::string& path, SourceLines* lines) {
   std::ifstream file(path);
   if (!file) throw InvalidInput(path, "cannot open file");
   std::ostringstream text;
   text << file.rdbuf();
-  if (endsWith(path, ".yaml") || endsWith(path, ".yml")) return parseYaml(text.str(), path);
+  if (endsWith(path, ".yaml") || endsWith(path, ".yml")) return parseYaml(text.str(), path, lines);
   return parseJson(text.str(), path);
 }
 

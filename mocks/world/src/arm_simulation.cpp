@@ -48,10 +48,14 @@ void ArmSimulation::moveToward(const Eigen::Isometry3d& target, double linear_sp
   const Eigen::Vector3d delta = target.translation() - pose_.translation();
   const double step = linear_speed * dt;
   pose_.translation() += delta.norm() <= step ? delta : Eigen::Vector3d(delta.normalized() * step);
-  const Eigen::Quaterniond from(pose_.linear()), to(target.linear());
+  // Unit quaternions on the same hemisphere, and the result renormalised: rounding must not
+  // build up over the 10⁴ steps a second of a long turn.
+  const Eigen::Quaterniond from = Eigen::Quaterniond(pose_.linear()).normalized();
+  Eigen::Quaterniond to = Eigen::Quaterniond(target.linear()).normalized();
+  if (from.dot(to) < 0.0) to.coeffs() = -to.coeffs();
   const double angle = from.angularDistance(to);
   const double turn = angular_speed * dt;
-  pose_.linear() = (angle <= turn ? to : from.slerp(turn / angle, to)).toRotationMatrix();
+  pose_.linear() = (angle <= turn ? to : from.slerp(turn / angle, to)).normalized().toRotationMatrix();
 }
 
 void ArmSimulation::step(double dt) {

@@ -324,7 +324,13 @@ WorldSnapshot MockWorld::snapshot() const {
 std::string MockWorld::stateJson() const {
   std::ostringstream out;
   const Vector3 p = sim_.object().pose().translation();
-  out << "{\"time\":" << sim_.time() << ",\"object_position\":[" << p.x() << "," << p.y() << "," << p.z() << "],\"contacts\":[";
+  const Eigen::Isometry3d& wrist = sim_.arm().pose();
+  const Eigen::Quaterniond w(wrist.linear());
+  out << "{\"time\":" << sim_.time() << ",\"object_position\":[" << p.x() << "," << p.y() << "," << p.z()
+      << "],\"wrist_position\":[" << wrist.translation().x() << "," << wrist.translation().y() << ","
+      << wrist.translation().z() << "],\"wrist_orientation\":[" << w.w() << "," << w.x() << "," << w.y() << ","
+      << w.z() << "],\"arm_mode\":\"" << wire::arm::toString(sim_.arm().mode()) << "\",\"arm_commands\":" << arm_commands_
+      << ",\"contacts\":[";
   const auto& contacts = sim_.contacts();
   for (std::size_t f = 0; f < contacts.size(); ++f)
     out << (f ? "," : "") << "{\"touching\":" << (contacts[f].touching ? "true" : "false")

@@ -101,8 +101,24 @@ void RigidObject::step(double dt, const std::vector<ContactProbe>& probes, std::
     force += contacts[i].force_on_object;
     torque += (contacts[i].point - pose_.translation()).cross(contacts[i].force_on_object);
   }
-  tableForces(force, torque);
+  Vector3 table_force = Vector3::Zero(), table_torque = Vector3::Zero();
+  tableForces(table_force, table_torque);
   if (fixed_) return;
+  // Static friction on the table: the regularised law above creeps under any push, so an object
+  // at rest stays at rest while the rest of the tangential force is within μ·N and the rest of
+  // the torque within μ·N times its bounding radius (the table's rolling resistance, ASSUMED).
+  const double table_normal = table_force.z();
+  const Vector3 push(force.x(), force.y(), 0.0);
+  const bool resting = velocity_.norm() < settings_.rest_speed && angular_velocity_.norm() * shape_->boundingRadius() < settings_.rest_speed;
+  const bool pressed_down = force.z() + table_normal <= 0.1 * settings_.mass * settings_.gravity;  // not lifting off
+  if (table_normal > 0.0 && resting && pressed_down && push.norm() <= settings_.friction * table_normal &&
+      torque.norm() <= settings_.friction * table_normal * shape_->boundingRadius()) {
+    velocity_.setZero();
+    angular_velocity_.setZero();
+    return;
+  }
+  force += table_force;
+  torque += table_torque;
   const Eigen::Matrix3d rotation = pose_.linear();
   const Eigen::Matrix3d inertia_world = rotation * inertia_body_ * rotation.transpose();
   velocity_ += dt * force / settings_.mass;

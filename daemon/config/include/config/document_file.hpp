@@ -7,18 +7,23 @@
 // (42, 4.5e-3, true, null, ~), quoted scalars stay strings; anchors and aliases are resolved.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "config/json_fields.hpp"
 
 namespace graspd::config {
 
+// Where each field of a YAML document is written: field path as json_fields.hpp names fields
+// ("loop.rate_hz", "objects[0].shape") → 1-based line. Lets a reader say "file:line: key".
+using SourceLines = std::map<std::string, int>;
+
 // Throws online::InvalidInput naming the file (and the line for YAML) on any read or syntax
-// error.
-Json readDocumentFile(const std::string& path);
+// error. `lines`, when given, receives every field's line (YAML only).
+Json readDocumentFile(const std::string& path, SourceLines* lines = nullptr);
 
 // `source` names the text in error messages.
-Json parseYaml(const std::string& text, const std::string& source);
+Json parseYaml(const std::string& text, const std::string& source, SourceLines* lines = nullptr);
 Json parseJson(const std::string& text, const std::string& source);
 
 }  // namespace graspd::config

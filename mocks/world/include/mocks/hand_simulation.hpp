@@ -25,7 +25,9 @@ namespace graspd::mocks {
 struct HandSimulationSettings {
   double link_damping = 0.02;   // D, N·m·s/rad: K/D ≈ 10 ms settling of a free link
   double motor_speed = 2.0;     // rad/s, the fastest a motor follows its command
-  double contact_radius = 0.003;  // m, the fingertip sphere around the chain's tip point
+  // m: the fingertip as a sphere whose surface passes through the chain's tip point (centred
+  // contact_radius inside the pad, along the fingertip cloud's normal there)
+  double contact_radius = 0.003;
 };
 
 class HandSimulation {
@@ -57,6 +59,7 @@ class HandSimulation {
 
  private:
   void updateChains();  // forward kinematics at q_, forgetting the tip velocities
+  int lastRow(std::size_t f) const { return static_cast<int>(fingers_[f].model().rows.size()) - 1; }
 
   std::vector<online::FingerKinematics> fingers_;
   HandSimulationSettings settings_;
@@ -64,6 +67,7 @@ class HandSimulation {
   std::vector<bool> frozen_;
   std::vector<Vector3> tip_velocity_world_;
   std::vector<Vector3> previous_tip_world_;
+  std::vector<Vector3> probe_centres_;  // per finger, the contact sphere's centre in its last frame
 };
 
 }  // namespace graspd::mocks

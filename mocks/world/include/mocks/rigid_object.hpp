@@ -61,6 +61,7 @@ struct RigidObjectSettings {
   double friction = 0.3;     // μ at fingertips and table
   std::optional<double> table_height;  // z of the table in {W}; none: no table
   double gravity = 9.81;     // m/s²
+  double rest_speed = 0.002; // m/s: below it an object on the table can stick (static friction)
   ContactLaw law;
 };
 

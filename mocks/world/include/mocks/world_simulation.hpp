@@ -36,6 +36,7 @@ class WorldSimulation {
   RigidObject& object() { return object_; }
   const RigidObject& object() const { return object_; }
   ArmSimulation& arm() { return arm_; }
+  const ArmSimulation& arm() const { return arm_; }
   const std::vector<ContactState>& contacts() const { return contacts_; }
   void push(const Push& push) { push_ = push; }
 

@@ -1,0 +1,155 @@
+// DaemonConfig: graspd's configuration file (config/graspd.yaml; every key is documented in
+// docs/configuration.md) — the hand model, the drivers by plugin name with their parameters,
+// the control loop's rate, priority, CPU and real-time policy, the worker, the command limits,
+// contact detection, the uncertainty defaults, the sequencer's time-outs, the fault thresholds,
+// the record directory, a library of known objects, and the DDS settings the adapter uses.
+//
+// Units: SI inside (m, rad, N, N·m, s); keys ending in _deg are degrees, _ms milliseconds, _hz
+// hertz, converted here. Every error is a ConfigError "FILE:LINE: key.path: expectation";
+// unknown keys are errors. Nothing is half-loaded: loadDaemonConfig returns a whole config or
+// throws.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "config/hand_config.hpp"
+#include "config/json_fields.hpp"
+
+namespace graspd::config {
+
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string file, int line, std::string key, const std::string& expectation);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 0 when the key is missing (the line of its parent)
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+struct DriverChoice {
+  std::string plugin;                                  // name ("pa10") or path of the .so
+  std::vector<std::pair<std::string, std::string>> parameters;  // as written, key → text
+};
+
+enum class RealtimeRequirement { Require, Warn };
+
+struct LoopConfig {
+  double rate_hz = 1000.0;  // the control loop's period is 1 / rate_hz
+  int priority = 80;        // SCHED_FIFO 1 … 98 (99 stays for the kernel's watchdogs)
+  int cpu = -1;             // pinned CPU, −1: any
+  RealtimeRequirement realtime = RealtimeRequirement::Warn;
+  bool lock_memory = true;
+  // Sustained overruns (control_loop.hpp): missed deadlines the loop absorbs, drained per cycle.
+  double overrun_budget = 100.0;
+  double overrun_drain = 0.02;
+  int flight_recorder_cycles = 4000;  // the last N cycles kept for a fault dump (4 s at 1 kHz)
+};
+
+struct WorkerConfig {
+  int nice = 5;             // SCHED_OTHER niceness of the worker (lower priority than the loop)
+  int planner_threads = 1;  // threads of the offline planner's job pool
+  double poll_ms = 0.5;     // how often the worker looks at the newest contacts
+};
+
+struct LimitsConfig {
+  double motor_speed = 1.0;        // rad/s: fastest change of any motor command
+  double closing_speed = 0.4;      // rad/s: fingers toward the planned angles
+  double opening_speed = 0.3;      // rad/s: the slow opening of a safe state
+  double torque_margin = 1.0;      // commanded K(θ − q) ≤ torque_margin · torque limit
+  double fingertip_force = 10.0;   // N: no desired fingertip force above this (DLR/HIT II)
+  double approach_speed = 0.05;    // m/s: the arm's linear speed near the object
+  double transfer_speed = 0.2;     // m/s: the arm's linear speed in free space (to the pre-grasp)
+  double approach_angular_speed = 0.5;  // rad/s
+  Eigen::Vector3d workspace_center{0.0, 0.0, 0.3};  // {W}, m
+  double workspace_radius = 0.9;   // m: no wrist command outside this sphere
+};
+
+struct ContactConfig {
+  double on_load = 60.0;   // raw Tekscan units over the 4 × 4 region
+  double off_load = 25.0;
+  int debounce_frames = 3;
+  int noise_floor = 8;     // raw units subtracted from every sensel
+  double pitch = 0.0038;   // m between sensel centres
+  double torque_residual_threshold = 0.0;  // N·m, 0: tactile alone stops fingers
+  double resolve_distance = 0.001;  // m: contacts moved this far → the worker re-solves
+  double slip_distance = 0.008;     // m: a contact moved this far on the fingertip → slip
+  int lost_cycles = 50;             // cycles without tactile contact and torque → contact lost
+  double lost_torque_fraction = 0.3;  // of the expected contact torque
+};
+
+struct UncertaintyConfig {
+  double contact_uncertainty = 0.004;        // δp_max of the force LP, m
+  double center_of_mass_uncertainty = 0.01;  // m, half-width, when a goal gives none
+  double joint_error = 1.5 * 3.14159265358979323846 / 180.0;  // rad
+};
+
+struct TimeoutConfig {
+  double planning = 30.0;  // s, for every waiting state
+  double reaching = 20.0;
+  double closing = 8.0;
+  double contact = 1.0;
+  double force = 2.0;
+  double holding = 10.0;   // lifting and settling
+  double task_state = 15.0;
+  double release = 15.0;
+};
+
+struct SequenceConfig {
+  Eigen::VectorXd open_posture;   // rad, one per joint: the hand before closing and after release
+  double approach_distance = 0.08;  // m: the pre-grasp pose, this far back along the approach line
+  double preshape_opening = 0.45;   // rad each flexion opens from the plan for the approach (≈ 26°)
+  double approach_clearance = 0.004;  // m the pre-shaped hand keeps off the object on the way in
+  double lift_height = 0.05;      // m: the object is lifted this far before the task
+  double settle_time = 0.5;       // s: held still after each arm motion before it is judged
+  double hold_time = 1.0;         // s in HOLDING and in each task state (a goal may set more)
+  double overshoot = 0.15;        // rad: fingers close this far past the planned angles
+  double object_drop_distance = 0.02;  // m the object may sag in the hand before it counts
+};
+
+struct ObjectEntry {  // an entry of the object library, in the plan request's terms
+  std::string name;
+  Json object;       // shape, dimensions (and optionally pose), as a request's `object`
+  double mass = 0.0;       // kg
+  double friction = 0.0;   // μ
+};
+
+struct DdsConfig {
+  int domain = 0;
+  std::vector<std::string> interfaces;  // empty: shared memory and loopback only
+  double status_rate_hz = 100.0;
+};
+
+struct DaemonConfig {
+  std::string path;                     // the file it came from
+  std::string hand_path;                // resolved
+  HandConfig hand;
+  std::vector<std::string> plugin_directories;  // searched before the built-in directory
+  DriverChoice hand_driver, arm_driver, tactile_driver;
+  LoopConfig loop;
+  WorkerConfig worker;
+  LimitsConfig limits;
+  ContactConfig contact;
+  UncertaintyConfig uncertainty;
+  TimeoutConfig timeouts;
+  SequenceConfig sequence;
+  std::string record_directory;
+  int flight_records_kept = 20;
+  std::vector<ObjectEntry> objects;
+  DdsConfig dds;
+};
+
+// Reads and validates a configuration file (YAML). Relative paths in it (the hand, the record
+// directory, plugin directories) are resolved against the file's folder. Throws ConfigError.
+DaemonConfig loadDaemonConfig(const std::string& path);
+
+}  // namespace graspd::config

@@ -1,0 +1,31 @@
+// PlannedGrasp: the offline planner's answer to a PlanRequest, placed in the world — the posture
+// (joint angles and wrist pose) with its contacts, normals and deviated contact points. graspctl
+// plan prints it; graspd's worker computes it for a goal and the sequencer executes it.
+//
+// Frames and units: the world frame {W} (the arm's base) for the wrist pose, contacts, normals
+// (into the object) and deviated points; m, rad.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "config/plan_request.hpp"
+#include "planner/posture_optimizer.hpp"
+
+namespace graspd::config {
+
+struct PlannedGrasp {
+  planner::PlanResult result;
+  Eigen::Isometry3d wrist_in_world = Eigen::Isometry3d::Identity();
+  planner::Matrix3X contacts;               // {W}, m
+  planner::Matrix3X normals;                // {W}, unit, into the object
+  std::vector<planner::Matrix3X> deviated;  // per finger, {W}
+  double seconds = 0.0;                     // wall time of the planner
+};
+
+// Runs the two-stage planner on the request and places the final posture in the world. Never
+// throws for an infeasible plan (result.feasible says it, result.failure says why).
+PlannedGrasp planRequest(const PlanRequest& request);
+
+}  // namespace graspd::config

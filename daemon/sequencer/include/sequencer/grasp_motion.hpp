@@ -1,0 +1,49 @@
+// The arm and finger targets of a grasp, worked out from the plan (seed §6.1 steps 1–7):
+//   pre-grasp   the planned wrist pose backed off `approach_distance` along the line from the
+//               object's centre to the wrist, so the open fingers come in from outside;
+//   lift        the grasp pose raised `lift_height` along world z;
+//   task state  the lifted pose turned about the object's centre by the rotation R_k that takes
+//               the object from the first state to state k: R_k maps gravity of state k in {O}
+//               onto gravity of the first state (the smallest such rotation), so in state k the
+//               object sees exactly the task's gravity g_k;
+//   closing     each joint's planned angle carried on in the closing direction (open → planned)
+//               by `overshoot` times its travel over the largest travel, clamped to the joint
+//               limits: closed synchronised, every joint passes its planned angle at the same
+//               moment; a finger that meets nothing arrives at the target, which is how a missed
+//               contact is told.
+// Frames: poses in the world {W} (the arm's base), the object's frame {O}; m, rad.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "drivers/arm_driver.hpp"
+#include "planner_online/hand_model.hpp"
+
+namespace graspd::sequencer {
+
+drivers::WristPose toWristPose(const Eigen::Isometry3d& pose);
+Eigen::Isometry3d fromWristPose(const drivers::WristPose& pose);
+
+Eigen::Isometry3d preGraspPose(const Eigen::Isometry3d& wrist, const Eigen::Vector3d& object_centre,
+                               double approach_distance);
+Eigen::Isometry3d liftedPose(const Eigen::Isometry3d& wrist, double lift_height);
+
+// World rotation about the object centre for task state k: R_WO · R_k · R_WOᵀ.
+Eigen::Matrix3d taskRotation(const Eigen::Matrix3d& object_in_world, const Eigen::Vector3d& gravity_first,
+                             const Eigen::Vector3d& gravity_state);
+Eigen::Isometry3d rotatedAbout(const Eigen::Isometry3d& wrist, const Eigen::Vector3d& centre,
+                               const Eigen::Matrix3d& rotation);
+
+Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::VectorXd& open,
+                              const Eigen::VectorXd& planned, double overshoot);
+
+// Distance between two poses: position (m) and angle (rad).
+struct PoseError {
+  double position = 0.0;
+  double angle = 0.0;
+};
+PoseError poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+
+}  // namespace graspd::sequencer

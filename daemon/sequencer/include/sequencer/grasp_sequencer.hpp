@@ -1,0 +1,163 @@
+// GraspSequencer: the grasp procedure as a plain state machine (seed §6.1 steps 1–7, §7.2.2):
+//
+//   IDLE → PLANNING → REACHING → CLOSING → CONTACT → FORCE → HOLDING → TASK → RELEASE → IDLE,
+//   ABORT (back out, then IDLE with the outcome) and FAULT (hold, wait for a reset) from anywhere.
+//
+// It owns no thread, socket or clock: step() takes the newest loop snapshot, any answer of the
+// worker and the time, and returns what to do — a LoopCommand for the control loop, an arm
+// request, a plan or force task for the worker, a flight-record dump, a grasp record. graspd's
+// supervisor carries the actions out; tests drive it with fake answers and a fake clock. Every
+// state that waits for the world has a time-out; every failure ends in an Outcome naming its
+// cause (grasp_state.hpp, docs/faults.md).
+//
+// Frames and units: poses and the object in the world {W}; contacts, forces in {H}; SI; times
+// CLOCK_MONOTONIC ns.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/daemon_config.hpp"
+#include "config/plan_request.hpp"
+#include "config/planned_grasp.hpp"
+#include "control/loop_interface.hpp"
+#include "sequencer/grasp_state.hpp"
+#include "worker/grasp_worker.hpp"
+
+namespace graspd::sequencer {
+
+struct GraspGoal {
+  std::string id;
+  std::shared_ptr<const config::PlanRequest> request;
+  std::shared_ptr<const config::PlannedGrasp> plan;  // supplied with the goal: no planning
+  double mass = 0.1;                 // kg: the task's mass, or the object library's
+  bool skip_task = false;
+  std::optional<double> hold_time;   // s in HOLDING and each task state; default: config
+  std::optional<double> contact_uncertainty;  // δp_max floor of the force LP, m; default: config
+};
+
+struct ArmRequest {
+  enum class Kind { None, MoveTo, Stop, Hold } kind = Kind::None;
+  drivers::WristPose pose;
+  double speed = 0.0;          // m/s
+  double angular_speed = 0.0;  // rad/s
+};
+
+struct SequencerActions {
+  std::optional<control::LoopCommand> loop;
+  ArmRequest arm;
+  std::shared_ptr<const config::PlanRequest> plan_request;  // start planning (goal id below)
+  std::uint64_t plan_goal = 0;
+  bool set_force_task = false;
+  std::shared_ptr<const worker::ForceTask> force_task;      // null with set_force_task: stop
+  bool dump_flight_recorder = false;
+  std::optional<config::Json> record;                       // a finished grasp
+  std::vector<std::string> events;                          // one line per transition
+};
+
+struct SequencerInputs {
+  std::int64_t now_ns = 0;
+  const control::LoopSnapshot* loop = nullptr;    // the newest (null until the first)
+  const worker::PlanAnswer* plan = nullptr;       // arrived since the last step
+  const worker::ForceAnswer* forces = nullptr;
+};
+
+struct SequencerSettings {
+  config::TimeoutConfig timeouts;
+  config::SequenceConfig sequence;
+  config::LimitsConfig limits;
+  config::UncertaintyConfig uncertainty;
+  double arrive_position = 0.002;  // m: the arm is at its target within this
+  double arrive_angle = 0.02;      // rad
+  double contact_region_floor = 0.004;  // m: the smallest region radius around a planned contact
+};
+
+class GraspSequencer {
+ public:
+  GraspSequencer(SequencerSettings settings, const config::HandConfig& hand);
+
+  // Supervisor thread. "" when accepted; otherwise why not (a goal runs, a fault waits).
+  std::string submit(GraspGoal goal, std::int64_t now_ns);
+  void abort(std::int64_t now_ns);    // ABORT from any running state
+  void release(std::int64_t now_ns);  // HOLDING or TASK: release now (the task is cut short)
+  std::string reset(std::int64_t now_ns);  // FAULT → IDLE once the loop's fault can be cleared
+
+  SequencerActions step(const SequencerInputs& in);
+
+  GraspState state() const { return state_; }
+  Outcome outcome() const { return outcome_; }
+  const std::string& cause() const { return cause_; }
+  const std::string& goalId() const { return goal_.id; }
+  int taskState() const { return task_index_; }
+  const config::PlannedGrasp* plan() const { return plan_.get(); }
+  const worker::ForceAnswer* forces() const { return forces_.get(); }
+
+ private:
+  void enter(GraspState next, std::int64_t now_ns, SequencerActions& out);
+  void finish(Outcome outcome, const std::string& cause, std::int64_t now_ns, SequencerActions& out);
+  void fail(Outcome outcome, const std::string& cause, std::int64_t now_ns, SequencerActions& out);
+  void fault(const std::string& cause, std::int64_t now_ns, SequencerActions& out);
+  bool timedOut(double limit, std::int64_t now_ns) const;
+  void commandLoop(control::HandMode mode, const Eigen::VectorXd& target, double speed,
+                   SequencerActions& out, bool watch_contacts = false);
+  void commandArm(const Eigen::Isometry3d& pose, bool slow, SequencerActions& out);
+  bool armAt(const Eigen::Isometry3d& pose, const control::LoopSnapshot& s) const;
+  bool handAt(const Eigen::VectorXd& target, const control::LoopSnapshot& s) const;
+
+  void onPlanning(const SequencerInputs& in, SequencerActions& out);
+  void onReaching(const SequencerInputs& in, SequencerActions& out);
+  void onClosing(const SequencerInputs& in, SequencerActions& out);
+  void onContact(const SequencerInputs& in, SequencerActions& out);
+  void onForce(const SequencerInputs& in, SequencerActions& out);
+  void onHolding(const SequencerInputs& in, SequencerActions& out);
+  void onTask(const SequencerInputs& in, SequencerActions& out);
+  void onRelease(const SequencerInputs& in, SequencerActions& out);
+  void onAbort(const SequencerInputs& in, SequencerActions& out);
+  void onFault(const SequencerInputs& in, SequencerActions& out);
+  void startPlan(std::shared_ptr<const config::PlannedGrasp> plan, std::int64_t now_ns, SequencerActions& out);
+  void startForceTask(const control::LoopSnapshot& s, std::int64_t now_ns, SequencerActions& out);
+  void nextTaskState(const control::LoopSnapshot& s, std::int64_t now_ns, SequencerActions& out);
+  config::Json recordJson(std::int64_t now_ns) const;
+
+  SequencerSettings settings_;
+  online::HandModel hand_;
+  std::vector<std::string> joint_names_;
+  GraspState state_ = GraspState::Idle;
+  Outcome outcome_ = Outcome::None;
+  std::string cause_;
+  GraspGoal goal_;
+  std::uint64_t goal_counter_ = 0;
+  std::shared_ptr<const config::PlannedGrasp> plan_;
+  std::shared_ptr<const worker::ForceAnswer> forces_;
+  std::shared_ptr<const worker::ForceTask> task_;
+  std::uint64_t force_task_counter_ = 0;
+  std::uint64_t first_force_task_ = 0;  // of this grasp: the loop ignores older setpoints
+  bool reset_pending_ = false;
+  bool pending_start_ = false;     // submitted: starts at the next step
+  bool abort_requested_ = false;
+  bool release_requested_ = false;
+  std::uint64_t reset_generation_ = 0;
+  Eigen::Isometry3d object_in_hand_ = Eigen::Isometry3d::Identity();
+  std::uint64_t loop_generation_ = 0;
+  std::int64_t entered_ns_ = 0;      // when the current state (or phase) began
+  std::int64_t goal_start_ns_ = 0;
+  int phase_ = 0;
+  int task_index_ = 0;
+  bool held_ = false;                 // the object is in the hand (after FORCE)
+  bool reached_grasp_ = false;        // the arm reached the grasp pose
+  Eigen::Isometry3d pregrasp_, grasp_, lifted_, task_pose_, turn_pose_, above_;
+  Eigen::VectorXd open_, preshape_, closing_target_;
+  std::string approach_;
+  Eigen::Isometry3d start_wrist_ = Eigen::Isometry3d::Identity();  // where the arm was at PLANNING  // which approach line the plan's grasp is reached along
+  Eigen::Vector3d lifted_centre_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> deviations_;  // measured − planned contact, {H}
+  double contact_uncertainty_ = 0.0;
+  std::int64_t settled_since_ = 0;
+  std::vector<std::pair<std::string, double>> state_times_;  // state, seconds since the goal began
+  config::Json record_contacts_ = config::Json::array();
+  config::Json record_forces_ = config::Json::array();
+};
+
+}  // namespace graspd::sequencer

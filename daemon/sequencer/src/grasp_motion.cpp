@@ -1,0 +1,76 @@
+// The arm and finger targets of a grasp; see grasp_motion.hpp.
+#include "sequencer/grasp_motion.hpp"
+
+#include <algorithm>
+
+namespace graspd::sequencer {
+
+drivers::WristPose toWristPose(const Eigen::Isometry3d& pose) {
+  drivers::WristPose w;
+  const Eigen::Quaterniond q(pose.linear());
+  w.position = {pose.translation().x(), pose.translation().y(), pose.translation().z()};
+  w.orientation = {q.w(), q.x(), q.y(), q.z()};
+  return w;
+}
+
+Eigen::Isometry3d fromWristPose(const drivers::WristPose& w) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond(w.orientation[0], w.orientation[1], w.orientation[2], w.orientation[3])
+                      .normalized()
+                      .toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(w.position[0], w.position[1], w.position[2]);
+  return pose;
+}
+
+Eigen::Isometry3d preGraspPose(const Eigen::Isometry3d& wrist, const Eigen::Vector3d& object_centre,
+                               double approach_distance) {
+  Eigen::Vector3d away = wrist.translation() - object_centre;
+  if (away.norm() < 1e-9) away = Eigen::Vector3d::UnitZ();
+  Eigen::Isometry3d out = wrist;
+  out.translation() += approach_distance * away.normalized();
+  return out;
+}
+
+Eigen::Isometry3d liftedPose(const Eigen::Isometry3d& wrist, double lift_height) {
+  Eigen::Isometry3d out = wrist;
+  out.translation().z() += lift_height;
+  return out;
+}
+
+Eigen::Matrix3d taskRotation(const Eigen::Matrix3d& object_in_world, const Eigen::Vector3d& gravity_first,
+                             const Eigen::Vector3d& gravity_state) {
+  const Eigen::Matrix3d r_k =
+      Eigen::Quaterniond::FromTwoVectors(gravity_state, gravity_first).toRotationMatrix();
+  return object_in_world * r_k * object_in_world.transpose();
+}
+
+Eigen::Isometry3d rotatedAbout(const Eigen::Isometry3d& wrist, const Eigen::Vector3d& centre,
+                               const Eigen::Matrix3d& rotation) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = rotation * wrist.linear();
+  out.translation() = centre + rotation * (wrist.translation() - centre);
+  return out;
+}
+
+Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::VectorXd& open,
+                              const Eigen::VectorXd& planned, double overshoot) {
+  // Overshoot in proportion to each joint's travel, so that a synchronised close reaches every
+  // planned angle at the same moment.
+  const double farthest = (planned - open).cwiseAbs().maxCoeff();
+  Eigen::VectorXd target = planned;
+  if (farthest <= 0.0) return target;
+  for (int f = 0; f < hand.fingerCount(); ++f)
+    for (int k = 0; k < hand.fingers[f].actuated_count; ++k) {
+      const int j = hand.jointOffset(f) + k;
+      const double travel = planned[j] - open[j];
+      target[j] = std::clamp(planned[j] + overshoot * travel / farthest, hand.lower[f][k], hand.upper[f][k]);
+    }
+  return target;
+}
+
+PoseError poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const Eigen::AngleAxisd turn(a.linear().transpose() * b.linear());
+  return {(a.translation() - b.translation()).norm(), std::abs(turn.angle())};
+}
+
+}  // namespace graspd::sequencer

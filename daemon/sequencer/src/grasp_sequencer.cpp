@@ -1,0 +1,201 @@
+// The grasp procedure as a state machine: transitions, time-outs and outcomes; see
+// grasp_sequencer.hpp. The per-state handlers are in sequencer_states.cpp.
+#include "sequencer/grasp_sequencer.hpp"
+
+#include <cstdio>
+
+#include "sequencer/grasp_motion.hpp"
+
+namespace graspd::sequencer {
+
+GraspSequencer::GraspSequencer(SequencerSettings settings, const config::HandConfig& hand)
+    : settings_(std::move(settings)), hand_(hand.model) {
+  for (const config::JointConfig& j : hand.joints) joint_names_.push_back(j.name);
+  open_ = settings_.sequence.open_posture;
+  if (open_.size() != hand_.jointCount()) open_ = Eigen::VectorXd::Zero(hand_.jointCount());
+}
+
+std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
+  if (state_ == GraspState::Fault) return "graspd is in FAULT (" + cause_ + "): send a reset first";
+  if (state_ != GraspState::Idle)
+    return "goal \"" + goal_.id + "\" is running (state " + std::string(toString(state_)) + ")";
+  if (!goal.request) return "the goal has no request";
+  goal_ = std::move(goal);
+  ++goal_counter_;
+  outcome_ = Outcome::None;
+  cause_.clear();
+  plan_.reset();
+  forces_.reset();
+  task_.reset();
+  held_ = reached_grasp_ = false;
+  preshape_.resize(0);
+  approach_.clear();
+  task_index_ = 0;
+  deviations_.clear();
+  state_times_.clear();
+  record_contacts_ = config::Json::array();
+  record_forces_ = config::Json::array();
+  goal_start_ns_ = now_ns;
+  pending_start_ = true;
+  return "";
+}
+
+void GraspSequencer::abort(std::int64_t now_ns) {
+  (void)now_ns;
+  if (state_ == GraspState::Idle || state_ == GraspState::Fault || state_ == GraspState::Abort) return;
+  abort_requested_ = true;
+}
+
+void GraspSequencer::release(std::int64_t now_ns) {
+  (void)now_ns;
+  if (state_ == GraspState::Holding || state_ == GraspState::Task) release_requested_ = true;
+}
+
+std::string GraspSequencer::reset(std::int64_t now_ns) {
+  (void)now_ns;
+  if (state_ != GraspState::Fault) return "nothing to reset: graspd is in " + std::string(toString(state_));
+  reset_pending_ = true;
+  return "";
+}
+
+void GraspSequencer::enter(GraspState next, std::int64_t now_ns, SequencerActions& out) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%s → %s", toString(state_).data(), toString(next).data());
+  out.events.emplace_back(line);
+  state_ = next;
+  entered_ns_ = now_ns;
+  phase_ = 0;
+  state_times_.emplace_back(std::string(toString(next)), static_cast<double>(now_ns - goal_start_ns_) * 1e-9);
+}
+
+void GraspSequencer::finish(Outcome outcome, const std::string& cause, std::int64_t now_ns, SequencerActions& out) {
+  outcome_ = outcome;
+  cause_ = cause;
+  enter(GraspState::Idle, now_ns, out);
+  out.record = recordJson(now_ns);
+  if (out.set_force_task == false && task_) {
+    out.set_force_task = true;
+    out.force_task = nullptr;
+  }
+  task_.reset();
+}
+
+void GraspSequencer::fail(Outcome outcome, const std::string& cause, std::int64_t now_ns, SequencerActions& out) {
+  out.events.push_back(std::string(toString(outcome)) + ": " + cause);
+  if (state_ == GraspState::Planning || state_ == GraspState::Idle) {
+    finish(outcome, cause, now_ns, out);
+    return;
+  }
+  outcome_ = outcome;
+  cause_ = cause;
+  enter(GraspState::Abort, now_ns, out);
+}
+
+void GraspSequencer::fault(const std::string& cause, std::int64_t now_ns, SequencerActions& out) {
+  // A goal submitted but not started ends here too: it is reported with the fault.
+  const bool running = state_ != GraspState::Idle || pending_start_;
+  pending_start_ = false;
+  out.events.push_back("fault: " + cause);
+  outcome_ = Outcome::Fault;
+  cause_ = cause;
+  enter(GraspState::Fault, now_ns, out);
+  out.arm.kind = ArmRequest::Kind::Stop;
+  out.dump_flight_recorder = true;
+  if (cause.rfind("torque_limit", 0) == 0) {
+    // Too much torque: relieve it by opening slowly (docs/faults.md).
+    commandLoop(control::HandMode::MoveTo, open_, settings_.limits.opening_speed, out);
+  }
+  if (task_) {
+    out.set_force_task = true;
+    out.force_task = nullptr;
+  }
+  if (running) out.record = recordJson(now_ns);
+}
+
+bool GraspSequencer::timedOut(double limit, std::int64_t now_ns) const {
+  return static_cast<double>(now_ns - entered_ns_) * 1e-9 > limit;
+}
+
+void GraspSequencer::commandLoop(control::HandMode mode, const Eigen::VectorXd& target, double speed,
+                                 SequencerActions& out, bool watch_contacts) {
+  control::LoopCommand c;
+  c.generation = ++loop_generation_;
+  c.mode = mode;
+  for (int j = 0; j < target.size() && j < control::kMaxJoints; ++j) c.target[static_cast<std::size_t>(j)] = target[j];
+  c.speed = speed;
+  c.watch_contacts = watch_contacts;
+  c.min_force_task = first_force_task_;
+  c.sequencer_state = static_cast<std::uint8_t>(state_);
+  out.loop = c;
+}
+
+void GraspSequencer::commandArm(const Eigen::Isometry3d& pose, bool slow, SequencerActions& out) {
+  out.arm.kind = ArmRequest::Kind::MoveTo;
+  out.arm.pose = toWristPose(pose);
+  out.arm.speed = slow ? settings_.limits.approach_speed : settings_.limits.transfer_speed;
+  out.arm.angular_speed = settings_.limits.approach_angular_speed;
+}
+
+bool GraspSequencer::armAt(const Eigen::Isometry3d& pose, const control::LoopSnapshot& s) const {
+  const PoseError e = poseError(fromWristPose(s.arm.pose), pose);
+  return e.position <= settings_.arrive_position && e.angle <= settings_.arrive_angle &&
+         s.arm.mode != drivers::ArmMode::Moving;
+}
+
+bool GraspSequencer::handAt(const Eigen::VectorXd& target, const control::LoopSnapshot& s) const {
+  for (int j = 0; j < target.size(); ++j)
+    if (std::abs(s.motor_command[static_cast<std::size_t>(j)] - target[j]) > 1e-3) return false;
+  return true;
+}
+
+SequencerActions GraspSequencer::step(const SequencerInputs& in) {
+  SequencerActions out;
+  if (in.loop == nullptr) return out;
+  const control::LoopSnapshot& s = *in.loop;
+  if (state_ != GraspState::Fault && s.fault != control::LoopFault::None) {
+    std::string cause(control::toString(s.fault));
+    if (s.fault_finger >= 0 && s.fault_finger < hand_.fingerCount() &&
+        (s.fault == control::LoopFault::ContactLost || s.fault == control::LoopFault::Slip))
+      cause += " (" + hand_.finger_names[static_cast<std::size_t>(s.fault_finger)] + ")";
+    fault(cause, in.now_ns, out);
+    return out;
+  }
+  if (pending_start_) {
+    pending_start_ = false;
+    start_wrist_ = fromWristPose(s.arm.pose);
+    if (goal_.plan) {
+      state_ = GraspState::Planning;
+      startPlan(goal_.plan, in.now_ns, out);
+    } else {
+      enter(GraspState::Planning, in.now_ns, out);
+      out.plan_request = goal_.request;
+      out.plan_goal = goal_counter_;
+    }
+    return out;
+  }
+  if (abort_requested_) {
+    abort_requested_ = false;
+    fail(Outcome::Aborted, "abort command", in.now_ns, out);
+    return out;
+  }
+  if (release_requested_) {
+    release_requested_ = false;
+    if (state_ == GraspState::Holding || state_ == GraspState::Task) enter(GraspState::Release, in.now_ns, out);
+  }
+  switch (state_) {
+    case GraspState::Idle: break;
+    case GraspState::Planning: onPlanning(in, out); break;
+    case GraspState::Reaching: onReaching(in, out); break;
+    case GraspState::Closing: onClosing(in, out); break;
+    case GraspState::Contact: onContact(in, out); break;
+    case GraspState::Force: onForce(in, out); break;
+    case GraspState::Holding: onHolding(in, out); break;
+    case GraspState::Task: onTask(in, out); break;
+    case GraspState::Release: onRelease(in, out); break;
+    case GraspState::Abort: onAbort(in, out); break;
+    case GraspState::Fault: onFault(in, out); break;
+  }
+  return out;
+}
+
+}  // namespace graspd::sequencer

@@ -1,0 +1,394 @@
+// The grasp sequencer's per-state handlers; see grasp_sequencer.hpp.
+#include <cmath>
+#include <cstdio>
+
+#include "sequencer/approach_planner.hpp"
+#include "sequencer/grasp_motion.hpp"
+#include "sequencer/grasp_sequencer.hpp"
+
+namespace graspd::sequencer {
+
+namespace {
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+std::string millimetres(double m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f mm", m * 1e3);
+  return text;
+}
+
+Eigen::Vector3d toVector(const control::Point3& p) { return {p[0], p[1], p[2]}; }
+
+}  // namespace
+
+void GraspSequencer::onPlanning(const SequencerInputs& in, SequencerActions& out) {
+  if (in.plan != nullptr && in.plan->goal_id == goal_counter_) {
+    if (!in.plan->error.empty()) return fail(Outcome::PlanRejected, "the planner failed: " + in.plan->error, in.now_ns, out);
+    if (!in.plan->plan.result.feasible)
+      return fail(Outcome::PlanInfeasible, in.plan->plan.result.failure, in.now_ns, out);
+    return startPlan(std::make_shared<config::PlannedGrasp>(in.plan->plan), in.now_ns, out);
+  }
+  if (timedOut(settings_.timeouts.planning, in.now_ns))
+    fail(Outcome::Timeout, "PLANNING took longer than its time-out", in.now_ns, out);
+}
+
+void GraspSequencer::startPlan(std::shared_ptr<const config::PlannedGrasp> plan, std::int64_t now_ns,
+                               SequencerActions& out) {
+  plan_ = std::move(plan);
+  grasp_ = plan_->wrist_in_world;
+  const double reach = (grasp_.translation() - settings_.limits.workspace_center).norm();
+  if (reach > settings_.limits.workspace_radius)
+    return fail(Outcome::PlanRejected, "the planned wrist pose is " + millimetres(reach) +
+                " from the workspace centre, beyond its radius of " + millimetres(settings_.limits.workspace_radius),
+                now_ns, out);
+  const Eigen::Vector3d centre = goal_.request->object.pose.translation();
+  const Eigen::VectorXd planned = plan_->result.final().posture.head(hand_.jointCount());
+  ApproachSettings approach;
+  approach.distance = settings_.sequence.approach_distance;
+  approach.opening = settings_.sequence.preshape_opening;
+  approach.clearance = settings_.sequence.approach_clearance;
+  const Approach a = planApproach(hand_, *goal_.request->object.model, goal_.request->object.pose, grasp_, planned,
+                                  open_, approach);
+  if (!a.found) return fail(Outcome::PlanRejected, a.description, now_ns, out);
+  approach_ = a.description;
+  out.events.push_back("approach " + approach_);
+  pregrasp_ = a.pregrasp;
+  above_ = a.above;
+  preshape_ = a.preshape;
+  lifted_ = liftedPose(grasp_, settings_.sequence.lift_height);
+  lifted_centre_ = centre + Eigen::Vector3d(0.0, 0.0, settings_.sequence.lift_height);
+  closing_target_ = closingTarget(hand_, preshape_, planned, settings_.sequence.overshoot);
+  // Rise to the safe height and turn there, travel above the pre-grasp pose, come down to it.
+  turn_pose_ = pregrasp_;
+  turn_pose_.translation() = start_wrist_.translation();
+  turn_pose_.translation().z() = std::max(start_wrist_.translation().z(), a.safe_height);
+  enter(GraspState::Reaching, now_ns, out);
+  commandLoop(control::HandMode::MoveTo, preshape_, settings_.limits.motor_speed, out);
+  commandArm(turn_pose_, false, out);
+}
+
+void GraspSequencer::onReaching(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  if (phase_ == 0 && armAt(turn_pose_, s) && handAt(preshape_, s)) {
+    phase_ = 1;
+    commandArm(above_, false, out);
+  } else if (phase_ == 1 && armAt(above_, s)) {
+    phase_ = 2;
+    commandArm(pregrasp_, false, out);
+  } else if (phase_ == 2 && armAt(pregrasp_, s)) {
+    phase_ = 3;
+    commandArm(grasp_, true, out);
+  } else if (phase_ == 3 && armAt(grasp_, s)) {
+    reached_grasp_ = true;
+    enter(GraspState::Closing, in.now_ns, out);
+    commandLoop(control::HandMode::Close, closing_target_, settings_.limits.closing_speed, out);
+    out.loop->synchronized = true;
+    return;
+  }
+  if (timedOut(settings_.timeouts.reaching, in.now_ns)) {
+    const Eigen::Isometry3d& target = phase_ == 0 ? turn_pose_ : phase_ == 1 ? above_ : phase_ == 2 ? pregrasp_ : grasp_;
+    const PoseError e = poseError(fromWristPose(s.arm.pose), target);
+    char where[160];
+    std::snprintf(where, sizeof where, " in time: it is %.1f mm and %.1f° away (arm %s)", e.position * 1e3,
+                  e.angle * 180.0 / 3.14159265358979323846, drivers::toString(s.arm.mode));
+    if (phase_ == 0 && !handAt(preshape_, s)) std::snprintf(where, sizeof where, " in time: the hand did not pre-shape");
+    const char* name = phase_ == 0 ? "turning" : phase_ == 1 ? "above-the-object" : phase_ == 2 ? "pre-grasp" : "grasp";
+    fail(Outcome::Timeout, std::string("REACHING: the arm did not reach the ") + name + " pose" + where, in.now_ns, out);
+  }
+}
+
+void GraspSequencer::onClosing(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  bool all = true;
+  for (int f = 0; f < hand_.fingerCount(); ++f) {
+    const control::FingerState& finger = s.fingers[static_cast<std::size_t>(f)];
+    if (finger.reached_target)
+      return fail(Outcome::FingerMissed, "finger " + hand_.finger_names[static_cast<std::size_t>(f)] +
+                  " reached its planned angle without tactile contact", in.now_ns, out);
+    all = all && finger.stopped;
+  }
+  if (all) {
+    enter(GraspState::Contact, in.now_ns, out);
+    return;
+  }
+  if (timedOut(settings_.timeouts.closing, in.now_ns)) {
+    std::string open;
+    for (int f = 0; f < hand_.fingerCount(); ++f)
+      if (!s.fingers[static_cast<std::size_t>(f)].stopped) open += " " + hand_.finger_names[static_cast<std::size_t>(f)];
+    fail(Outcome::Timeout, "CLOSING: no contact in time for" + open, in.now_ns, out);
+  }
+}
+
+void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  bool valid = true;
+  for (int f = 0; f < hand_.fingerCount(); ++f) valid = valid && s.fingers[static_cast<std::size_t>(f)].point_valid;
+  // Let the tactile frames catch up with the stopped fingers before the contacts are taken.
+  if (!valid || seconds(in.now_ns - entered_ns_) < 0.1) {
+    if (timedOut(settings_.timeouts.contact, in.now_ns))
+      fail(Outcome::Timeout, "CONTACT: no valid tactile centre of force on every finger", in.now_ns, out);
+    return;
+  }
+  const Eigen::Isometry3d wrist = fromWristPose(s.arm.pose);
+  object_in_hand_ = wrist.inverse() * goal_.request->object.pose;
+  const double region = std::max(goal_.request->settings.problem.deviation_radius, settings_.contact_region_floor);
+  double worst = 0.0;
+  int worst_finger = 0;
+  deviations_.clear();
+  record_contacts_ = config::Json::array();
+  for (int f = 0; f < hand_.fingerCount(); ++f) {
+    const Eigen::Vector3d planned = wrist.inverse() * Eigen::Vector3d(plan_->contacts.col(f));
+    const Eigen::Vector3d measured = toVector(s.fingers[static_cast<std::size_t>(f)].point);
+    deviations_.push_back(measured - planned);
+    const double d = deviations_.back().norm();
+    if (d > worst) {
+      worst = d;
+      worst_finger = f;
+    }
+    config::Json q = config::Json::array(), planned_q = config::Json::array();
+    for (int k = 0; k < hand_.fingers[static_cast<std::size_t>(f)].actuated_count; ++k) {
+      q.push_back(s.joint_position[static_cast<std::size_t>(hand_.jointOffset(f) + k)]);
+      planned_q.push_back(plan_->result.final().posture[hand_.jointOffset(f) + k]);
+    }
+    const control::FingerState& finger = s.fingers[static_cast<std::size_t>(f)];
+    record_contacts_.push_back(config::Json{{"finger", hand_.finger_names[static_cast<std::size_t>(f)]},
+                                            {"joint_angles_rad", q},
+                                            {"planned_joint_angles_rad", planned_q},
+                                            {"tactile_centroid_m", config::Json::array({finger.centroid_x, finger.centroid_y})},
+                                            {"tactile_load", finger.load},
+                                            {"measured_in_hand", config::vectorJson(measured)},
+                                            {"planned_in_hand", config::vectorJson(planned)},
+                                            {"deviation_m", d}});
+  }
+  if (worst > region)
+    return fail(Outcome::ContactOutsideRegion, "finger " + hand_.finger_names[static_cast<std::size_t>(worst_finger)] +
+                ": the measured contact is " + millimetres(worst) + " from the planned one, outside its region of " +
+                millimetres(region), in.now_ns, out);
+  contact_uncertainty_ = std::max(worst, goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty));
+  startForceTask(s, in.now_ns, out);
+  enter(GraspState::Force, in.now_ns, out);
+}
+
+void GraspSequencer::startForceTask(const control::LoopSnapshot& s, std::int64_t now_ns, SequencerActions& out) {
+  (void)now_ns;
+  auto task = std::make_shared<worker::ForceTask>();
+  task->id = ++force_task_counter_;
+  if (first_force_task_ == 0 || !held_) first_force_task_ = task->id;
+  task->shape = goal_.request->object.model;
+  task->object_in_hand = object_in_hand_;
+  task->mass = goal_.mass;
+  task->friction = goal_.request->settings.problem.wrench.friction;
+  task->cone_edges = goal_.request->settings.problem.wrench.cone_edges;
+  task->contact_uncertainty = contact_uncertainty_;
+  task->center_of_mass_uncertainty = goal_.request->task ? goal_.request->task->center_of_mass_uncertainty
+                                                         : settings_.uncertainty.center_of_mass_uncertainty;
+  task->max_fingertip_force = settings_.limits.fingertip_force;
+  if (state_ == GraspState::Task)
+    task->extra_gravity_hand.push_back(task_pose_.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -9.81));
+  (void)s;
+  task_ = task;
+  out.set_force_task = true;
+  out.force_task = task;
+  if (!held_) commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out);
+}
+
+void GraspSequencer::onForce(const SequencerInputs& in, SequencerActions& out) {
+  if (in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
+    forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
+    if (!in.forces->applied) return fail(Outcome::ForceInfeasible, in.forces->reason, in.now_ns, out);
+    held_ = true;
+    enter(GraspState::Holding, in.now_ns, out);
+    commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, true);
+    commandArm(lifted_, true, out);
+    return;
+  }
+  if (timedOut(settings_.timeouts.force, in.now_ns))
+    fail(Outcome::Timeout, "FORCE: no force solution in time", in.now_ns, out);
+}
+
+void GraspSequencer::onHolding(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  if (in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
+    forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
+    if (!in.forces->applied) return fail(Outcome::ForceInfeasible, "re-solving while holding: " + in.forces->reason, in.now_ns, out);
+  }
+  const double hold = goal_.hold_time.value_or(settings_.sequence.hold_time);
+  if (phase_ == 0 && armAt(lifted_, s)) {
+    phase_ = 1;
+    settled_since_ = in.now_ns;
+  } else if (phase_ == 1 && seconds(in.now_ns - settled_since_) >= settings_.sequence.settle_time + hold) {
+    const bool task = goal_.request->task && !goal_.skip_task && goal_.request->task->gravity.size() > 1;
+    if (!task) return enter(GraspState::Release, in.now_ns, out);
+    enter(GraspState::Task, in.now_ns, out);
+    task_index_ = 0;
+    nextTaskState(s, in.now_ns, out);
+    return;
+  }
+  if (phase_ == 0 && timedOut(settings_.timeouts.holding, in.now_ns))
+    fail(Outcome::Timeout, "HOLDING: the arm did not lift the object in time", in.now_ns, out);
+}
+
+void GraspSequencer::nextTaskState(const control::LoopSnapshot& s, std::int64_t now_ns, SequencerActions& out) {
+  ++task_index_;
+  const auto& gravity = goal_.request->task->gravity;
+  if (task_index_ >= static_cast<int>(gravity.size())) {
+    enter(GraspState::Release, now_ns, out);
+    return;
+  }
+  const Eigen::Matrix3d object_in_world = goal_.request->object.pose.linear();
+  const Eigen::Matrix3d turn = taskRotation(object_in_world, gravity.front(), gravity[static_cast<std::size_t>(task_index_)]);
+  task_pose_ = rotatedAbout(lifted_, lifted_centre_, turn);
+  out.events.push_back("task state " + std::to_string(task_index_) + " of " + std::to_string(gravity.size() - 1));
+  phase_ = 0;
+  entered_ns_ = now_ns;
+  startForceTask(s, now_ns, out);
+}
+
+void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  if (in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
+    forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
+    if (!in.forces->applied)
+      return fail(Outcome::ForceInfeasible, "task state " + std::to_string(task_index_) + ": " + in.forces->reason, in.now_ns, out);
+    if (phase_ == 0) {
+      record_forces_.push_back(config::Json{{"task_state", task_index_}, {"sum_normal_force", in.forces->sum_normal_force},
+                                            {"reduced_friction", in.forces->reduced_friction}});
+      phase_ = 1;
+      commandArm(task_pose_, true, out);
+    }
+  }
+  if (phase_ == 1 && armAt(task_pose_, s)) {
+    phase_ = 2;
+    settled_since_ = in.now_ns;
+  } else if (phase_ == 2 &&
+             seconds(in.now_ns - settled_since_) >= settings_.sequence.settle_time + goal_.hold_time.value_or(settings_.sequence.hold_time)) {
+    nextTaskState(s, in.now_ns, out);
+    return;
+  }
+  if (timedOut(settings_.timeouts.task_state, in.now_ns))
+    fail(Outcome::Timeout, "TASK: state " + std::to_string(task_index_) + " not reached in time", in.now_ns, out);
+}
+
+void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  if (phase_ == 0) {
+    phase_ = 1;
+    commandArm(grasp_, true, out);
+  } else if (phase_ == 1 && armAt(grasp_, s)) {
+    phase_ = 2;
+    out.set_force_task = true;
+    out.force_task = nullptr;
+    task_.reset();
+    commandLoop(control::HandMode::MoveTo, preshape_, settings_.limits.opening_speed, out);
+  } else if (phase_ == 2 && handAt(preshape_, s)) {
+    phase_ = 3;
+    commandArm(pregrasp_, true, out);
+  } else if (phase_ == 3 && armAt(pregrasp_, s)) {
+    phase_ = 4;
+    commandArm(above_, false, out);
+  } else if (phase_ == 4 && armAt(above_, s)) {
+    return finish(outcome_ == Outcome::None ? Outcome::Succeeded : outcome_, cause_, in.now_ns, out);
+  }
+  if (timedOut(settings_.timeouts.release, in.now_ns)) fault("RELEASE did not complete in time", in.now_ns, out);
+}
+
+void GraspSequencer::onAbort(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  if (phase_ == 0) {
+    phase_ = 1;
+    // Put a held object back down first; otherwise stop the arm where it is.
+    if (held_) commandArm(grasp_, true, out);
+    else out.arm.kind = ArmRequest::Kind::Hold;
+  } else if (phase_ == 1 && (!held_ || armAt(grasp_, s))) {
+    phase_ = 2;
+    if (task_) {
+      out.set_force_task = true;
+      out.force_task = nullptr;
+      task_.reset();
+    }
+    commandLoop(control::HandMode::MoveTo, preshape_.size() ? preshape_ : open_, settings_.limits.opening_speed, out);
+  } else if (phase_ == 2 && handAt(preshape_.size() ? preshape_ : open_, s)) {
+    phase_ = 3;
+    if (reached_grasp_) commandArm(pregrasp_, true, out);
+  } else if (phase_ == 3 && (!reached_grasp_ || armAt(pregrasp_, s))) {
+    phase_ = 4;
+    if (reached_grasp_) commandArm(above_, false, out);
+  } else if (phase_ == 4 && (!reached_grasp_ || armAt(above_, s))) {
+    return finish(outcome_, cause_, in.now_ns, out);
+  }
+  if (timedOut(settings_.timeouts.release, in.now_ns)) fault("ABORT did not complete in time", in.now_ns, out);
+}
+
+void GraspSequencer::onFault(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  if (reset_pending_) {
+    reset_pending_ = false;
+    control::LoopCommand c;
+    c.generation = ++loop_generation_;
+    c.mode = control::HandMode::Hold;
+    c.clear_fault = true;
+    c.sequencer_state = static_cast<std::uint8_t>(state_);
+    out.loop = c;
+    reset_generation_ = c.generation;
+    entered_ns_ = in.now_ns;
+    return;
+  }
+  if (reset_generation_ != 0 && s.command_generation == reset_generation_) {
+    // The loop took the reset; a cause that persists latches again at once.
+    if (s.fault == control::LoopFault::None && seconds(in.now_ns - entered_ns_) > 0.05) {
+      reset_generation_ = 0;
+      held_ = false;
+      finish(Outcome::Fault, cause_, in.now_ns, out);
+      out.record.reset();  // the fault's record was written when it happened
+    } else if (s.fault != control::LoopFault::None) {
+      out.events.push_back(std::string("reset refused: ") + std::string(control::toString(s.fault)) + " persists");
+      cause_ = std::string(control::toString(s.fault));
+      reset_generation_ = 0;
+    }
+  }
+}
+
+config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
+  config::Json r;
+  r["goal"] = goal_.id;
+  r["outcome"] = std::string(toString(outcome_));
+  r["cause"] = cause_;
+  r["duration_s"] = seconds(now_ns - goal_start_ns_);
+  config::Json states = config::Json::array();
+  for (const auto& [name, t] : state_times_) states.push_back(config::Json{{"state", name}, {"at_s", t}});
+  r["states"] = states;
+  if (plan_) {
+    config::Json angles = config::Json::array();
+    const Eigen::VectorXd& v = plan_->result.final().posture;
+    for (int j = 0; j < hand_.jointCount(); ++j) angles.push_back(v[j]);
+    const Eigen::Quaterniond q(plan_->wrist_in_world.linear());
+    r["plan"] = config::Json{{"feasible", plan_->result.feasible},
+                             {"joint_angles_rad", angles},
+                             {"wrist_position", config::vectorJson(plan_->wrist_in_world.translation())},
+                             {"wrist_orientation", config::Json::array({q.w(), q.x(), q.y(), q.z()})},
+                             {"q_distance", plan_->result.final().q_distance},
+                             {"compatibility_index", plan_->result.final().compatibility},
+                             {"planner_seconds", plan_->seconds}};
+  }
+  r["approach"] = approach_;
+  r["contacts"] = record_contacts_;
+  r["contact_uncertainty_m"] = contact_uncertainty_;
+  if (forces_) {
+    config::Json forces = config::Json::array();
+    for (std::size_t f = 0; f < forces_->forces.size(); ++f)
+      forces.push_back(config::Json{{"force_in_hand", config::vectorJson(forces_->forces[f])},
+                                    {"normal_in_hand", config::vectorJson(forces_->normals[f])},
+                                    {"joint_torques", config::vectorJson(forces_->torques[f])}});
+    r["forces"] = config::Json{{"applied", forces_->applied},
+                               {"reason", forces_->reason},
+                               {"per_finger", forces},
+                               {"sum_normal_force", forces_->sum_normal_force},
+                               {"reduced_friction", forces_->reduced_friction},
+                               {"solve_seconds", forces_->solve_seconds}};
+  }
+  r["task_states"] = record_forces_;
+  return r;
+}
+
+}  // namespace graspd::sequencer

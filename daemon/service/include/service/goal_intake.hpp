@@ -1,0 +1,34 @@
+// GoalIntake: a goal as an adapter hands it to graspd (the plan-request document of
+// `graspctl plan`, docs/graspctl-plan.md, plus options) turned into the sequencer's GraspGoal —
+// validated by the planner's one request validation (config::parsePlanRequest) before anything
+// moves, and completed from the configuration: the object's mass from the request's task or,
+// without a task, from the config's object library (same shape and dimensions).
+// Supervisor thread; throws online::InvalidInput naming the field.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "config/daemon_config.hpp"
+#include "config/planned_grasp.hpp"
+#include "sequencer/grasp_sequencer.hpp"
+
+namespace graspd::service {
+
+struct GoalRequest {
+  std::string id;        // empty: graspd names it goal-N
+  std::string document;  // the plan request, YAML or JSON text
+  std::string source;    // names the document in messages (a file name, "dds")
+  std::string base_dir;  // resolves the request's relative paths (its hand file)
+  bool skip_task = false;
+  std::optional<double> hold_time;                   // s
+  std::shared_ptr<const config::PlannedGrasp> plan;  // supplied with the goal: no planning
+};
+
+sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonConfig& config);
+
+// A goal read from a file (the request file; its folder resolves its paths).
+GoalRequest goalFromFile(const std::string& path);
+
+}  // namespace graspd::service

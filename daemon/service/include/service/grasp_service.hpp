@@ -1,0 +1,161 @@
+// GraspService: the graspd process without its main(): the threads of design.md wired together.
+//
+//   control loop  ControlLoop on an rt::PeriodicLoop (SCHED_FIFO, pinned, locked memory, as the
+//                 config asks; with warnings where privileges are missing)
+//   worker        GraspWorker: the planner for new goals, the force LP while holding
+//   driver I/O    inside the driver plugins (DeviceSet)
+//   supervisor    run(): the GraspSequencer stepped every 5 ms on the newest loop snapshot, its
+//                 actions carried out (loop commands, arm commands, worker jobs, records), the
+//                 RT log drained, sd_notify READY/STATUS/WATCHDOG, stop and reload requests
+//
+// Its outside interface is internal — submitGoal / command in, GraspListener events and
+// status() out — so adapters (the --goal option today, DDS next) and tests drive it the same
+// way, without sockets of their own. Data crosses threads only through rt/ buffers and queues.
+// Lifecycle calls (construction, start, run's end) may block and throw with messages naming
+// the setting or driver.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "config/daemon_config.hpp"
+#include "control/control_loop.hpp"
+#include "rt/periodic_loop.hpp"
+#include "rt/rt_log_queue.hpp"
+#include "rt/spsc_queue.hpp"
+#include "rt/thread_setup.hpp"
+#include "sequencer/grasp_sequencer.hpp"
+#include "service/device_set.hpp"
+#include "service/goal_intake.hpp"
+#include "worker/grasp_worker.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace graspd::records {
+class RecordDirectory;
+}
+
+namespace graspd::service {
+
+class SystemdNotifier;
+
+enum class CommandKind : std::uint8_t { Abort, Release, Reset };
+
+struct ServiceEvent {
+  enum class Kind { Transition, GoalAccepted, GoalRejected, CommandRejected, Finished, Fault, Record, Warning };
+  Kind kind = Kind::Transition;
+  std::string goal_id;
+  sequencer::GraspState state = sequencer::GraspState::Idle;
+  sequencer::Outcome outcome = sequencer::Outcome::None;
+  std::string text;  // the transition, the reason, the record's path
+};
+
+// Supervisor thread; must not block (an adapter queues what it publishes).
+class GraspListener {
+ public:
+  virtual ~GraspListener() = default;
+  virtual void onEvent(const ServiceEvent& event) = 0;
+};
+
+struct ServiceStatus {
+  sequencer::GraspState state = sequencer::GraspState::Idle;
+  sequencer::Outcome outcome = sequencer::Outcome::None;
+  std::string goal_id, cause;
+  int task_state = 0;
+  control::LoopSnapshot loop{};
+  rt::TimingStats wake_latency, execution;  // ns
+  std::uint64_t overruns = 0, missed_deadlines = 0, cycles = 0;
+  std::string realtime;  // the real-time set-up's summary
+  bool ready = false;
+};
+
+struct ServiceOptions {
+  bool notify_systemd = true;
+  double startup_timeout = 10.0;  // s for every driver to deliver data after activation
+};
+
+class GraspService {
+ public:
+  // Builds everything and loads and configures the drivers; touches no hardware. Throws.
+  GraspService(config::DaemonConfig config, ServiceOptions options, std::shared_ptr<spdlog::logger> logger);
+  ~GraspService();
+  GraspService(const GraspService&) = delete;
+  GraspService& operator=(const GraspService&) = delete;
+
+  // Activates the drivers, starts the worker and the loop, and waits until every driver has
+  // delivered data and the loop has ticked; then READY=1. Throws with the cause otherwise
+  // (everything started is stopped again).
+  void start();
+  // The supervisor loop, on the calling thread, until requestStop(); then the safe shutdown:
+  // hand held, arm stopped, loop and worker stopped, drivers closed.
+  void run();
+  void requestStop() noexcept { stop_requested_.store(true); }
+  // SIGHUP: re-read the configuration; refused while a grasp runs (returns why).
+  std::string requestReload();
+
+  // Adapter side (ONE thread). False when the inbox is full.
+  [[nodiscard]] bool submitGoal(GoalRequest goal);
+  [[nodiscard]] bool command(CommandKind kind);
+  void setListener(GraspListener* listener) { listener_ = listener; }  // before start()
+
+  ServiceStatus status() const;
+  const rt::PeriodicLoop* loopClock() const { return clock_.get(); }
+  const std::string& recordDirectory() const;
+
+ private:
+  struct InboxItem {
+    std::shared_ptr<const GoalRequest> goal;
+    CommandKind command = CommandKind::Abort;
+  };
+  void loopThread();
+  void superviseOnce(std::int64_t now_ns);
+  void takeInbox(std::int64_t now_ns);
+  void apply(const sequencer::SequencerActions& actions);
+  void armRequest(const sequencer::ArmRequest& request);
+  void recoverDrivers();
+  void publish(const ServiceEvent& event);
+  void notifySystemd(std::int64_t now_ns);
+  void safeShutdown();
+  void stopThreads();
+
+  config::DaemonConfig config_;
+  ServiceOptions options_;
+  std::shared_ptr<spdlog::logger> logger_;
+  std::unique_ptr<DeviceSet> devices_;
+  rt::ToRtBuffer<control::LoopCommand> command_buffer_;
+  rt::ToRtBuffer<control::ForceSetpoint> force_buffer_;
+  rt::FromRtBuffer<control::LoopSnapshot> supervisor_snapshots_;
+  rt::FromRtBuffer<control::LoopSnapshot> worker_snapshots_;
+  rt::RtLogQueue rt_log_;
+  std::unique_ptr<control::FlightRecorder> recorder_;
+  std::unique_ptr<control::ControlLoop> loop_;
+  std::unique_ptr<rt::PeriodicLoop> clock_;
+  std::unique_ptr<worker::GraspWorker> worker_;
+  std::unique_ptr<sequencer::GraspSequencer> sequencer_;
+  std::unique_ptr<records::RecordDirectory> records_;
+  std::unique_ptr<SystemdNotifier> notifier_;
+  rt::SpscQueue<InboxItem, 16> inbox_;
+  GraspListener* listener_ = nullptr;
+
+  std::thread loop_thread_;
+  std::atomic<bool> loop_running_{false};
+  std::atomic<bool> loop_started_{false};
+  std::atomic<bool> stop_requested_{false};
+  rt::RealtimeReport realtime_;
+  std::string realtime_error_;
+
+  control::LoopSnapshot snapshot_{};
+  std::uint64_t goal_counter_ = 0;
+  sequencer::GraspState last_state_ = sequencer::GraspState::Idle;
+  std::uint64_t last_heartbeat_ = 0;
+  std::int64_t last_watchdog_ns_ = 0, last_snapshot_ns_ = 0;
+  mutable std::mutex status_mutex_;  // status_ between the supervisor and readers (not the loop)
+  ServiceStatus status_;
+};
+
+}  // namespace graspd::service

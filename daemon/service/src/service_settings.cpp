@@ -1,0 +1,67 @@
+// graspd's part settings from its configuration; see service_settings.hpp.
+#include "service_settings.hpp"
+
+namespace graspd::service {
+
+control::ControlLoopSettings loopSettings(const config::DaemonConfig& c) {
+  control::ControlLoopSettings s;
+  s.period = 1.0 / c.loop.rate_hz;
+  s.limits.motor_speed = c.limits.motor_speed;
+  s.limits.torque_margin = c.limits.torque_margin;
+  s.contact.detector.on_load = c.contact.on_load;
+  s.contact.detector.off_load = c.contact.off_load;
+  s.contact.detector.debounce_frames = c.contact.debounce_frames;
+  s.contact.noise_floor = static_cast<std::uint8_t>(c.contact.noise_floor);
+  s.contact.geometry.pitch_x = s.contact.geometry.pitch_y = c.contact.pitch;
+  s.torque_residual_threshold = c.contact.torque_residual_threshold;
+  s.overrun_budget = c.loop.overrun_budget;
+  s.overrun_drain = c.loop.overrun_drain;
+  s.slip_distance = c.contact.slip_distance;
+  s.lost_cycles = c.contact.lost_cycles;
+  s.lost_torque_fraction = c.contact.lost_torque_fraction;
+  return s;
+}
+
+rt::RealtimeSettings loopRealtime(const config::DaemonConfig& c) {
+  rt::RealtimeSettings s;
+  s.policy = c.loop.realtime == config::RealtimeRequirement::Require ? rt::RealtimePolicy::Require
+                                                                     : rt::RealtimePolicy::Warn;
+  s.priority = c.loop.priority;
+  s.cpu = c.loop.cpu;
+  s.lock_memory = c.loop.lock_memory;
+  s.thread_name = "graspd_loop";
+  return s;
+}
+
+worker::WorkerSettings workerSettings(const config::DaemonConfig& c) {
+  worker::WorkerSettings s;
+  s.poll_period = c.worker.poll_ms * 1e-3;
+  s.resolve_distance = c.contact.resolve_distance;
+  s.nice = c.worker.nice;
+  return s;
+}
+
+sequencer::SequencerSettings sequencerSettings(const config::DaemonConfig& c) {
+  sequencer::SequencerSettings s;
+  s.timeouts = c.timeouts;
+  s.sequence = c.sequence;
+  s.limits = c.limits;
+  s.uncertainty = c.uncertainty;
+  return s;
+}
+
+std::vector<double> jointStiffness(const config::HandConfig& hand) {
+  std::vector<double> out;
+  for (int f = 0; f < hand.model.fingerCount(); ++f)
+    for (int k = 0; k < hand.model.fingers[f].actuated_count; ++k) out.push_back(hand.joints[static_cast<std::size_t>(k)].stiffness);
+  return out;
+}
+
+std::vector<double> jointTorqueLimits(const config::HandConfig& hand) {
+  std::vector<double> out;
+  for (int f = 0; f < hand.model.fingerCount(); ++f)
+    for (int k = 0; k < hand.model.fingers[f].actuated_count; ++k) out.push_back(hand.joints[static_cast<std::size_t>(k)].torque_limit);
+  return out;
+}
+
+}  // namespace graspd::service

@@ -1,0 +1,23 @@
+// The settings of graspd's parts, taken from its configuration (daemon_config.hpp): one place
+// that says which config key drives which setting of the loop, the worker and the sequencer.
+#pragma once
+
+#include <vector>
+
+#include "config/daemon_config.hpp"
+#include "control/control_loop.hpp"
+#include "rt/thread_setup.hpp"
+#include "sequencer/grasp_sequencer.hpp"
+#include "worker/grasp_worker.hpp"
+
+namespace graspd::service {
+
+control::ControlLoopSettings loopSettings(const config::DaemonConfig& c);
+rt::RealtimeSettings loopRealtime(const config::DaemonConfig& c);
+worker::WorkerSettings workerSettings(const config::DaemonConfig& c);
+sequencer::SequencerSettings sequencerSettings(const config::DaemonConfig& c);
+// Per joint, JointLayout order: stiffness (N·m/rad) and torque limits (N·m) of the hand config.
+std::vector<double> jointStiffness(const config::HandConfig& hand);
+std::vector<double> jointTorqueLimits(const config::HandConfig& hand);
+
+}  // namespace graspd::service

@@ -1,0 +1,89 @@
+// GraspWorker: graspd's lower-priority worker thread (design.md "Threads of graspd"). It runs the
+// offline planner for a new goal, and while a grasp is held it keeps the robust contact forces
+// current: whenever the loop's newest contacts have moved more than `resolve_distance`, the
+// arm's orientation has turned more than `resolve_angle`, or the supervisor gives a new task
+// state, it re-solves the force LP (warm-started) and hands the forces to the control loop
+// through a ToRtBuffer. It never touches hardware.
+//
+// Thread contract: requestPlan / setForceTask / pollResult from ONE supervisor thread; all data
+// crosses through rt/ queues and buffers (no locks shared with the loop). Lifecycle calls
+// (start, stop) may block.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "config/plan_request.hpp"
+#include "config/planned_grasp.hpp"
+#include "control/loop_interface.hpp"
+#include "rt/spsc_queue.hpp"
+#include "rt/triple_buffer.hpp"
+#include "worker/held_grasp_forces.hpp"
+
+namespace graspd::worker {
+
+struct WorkerSettings {
+  double poll_period = 0.5e-3;     // s between looks at the newest contacts
+  double resolve_distance = 1e-3;  // m a contact may move before the forces are re-solved
+  double resolve_angle = 0.035;    // rad the arm may turn before they are re-solved (2°)
+  int nice = 5;                    // SCHED_OTHER niceness of the thread
+};
+
+struct PlanAnswer {
+  std::uint64_t goal_id = 0;
+  config::PlannedGrasp plan;
+  std::string error;  // the planner threw (a request it could not evaluate)
+};
+
+struct WorkerResult {
+  std::shared_ptr<const PlanAnswer> plan;    // set for a finished plan
+  std::shared_ptr<const ForceAnswer> forces; // set for a solved force problem
+};
+
+class GraspWorker {
+ public:
+  GraspWorker(const online::HandModel& hand, std::vector<double> torque_limits, WorkerSettings settings,
+              rt::ToRtBuffer<control::ForceSetpoint>& to_loop,
+              rt::FromRtBuffer<control::LoopSnapshot>& from_loop);
+  ~GraspWorker();
+  GraspWorker(const GraspWorker&) = delete;
+  GraspWorker& operator=(const GraspWorker&) = delete;
+
+  void start();
+  void stop();
+
+  // Supervisor thread. False when the queue is full (the caller retries next tick).
+  [[nodiscard]] bool requestPlan(std::uint64_t goal_id, std::shared_ptr<const config::PlanRequest> request);
+  // A task to keep solving (null: stop solving and leave the loop's forces as they are).
+  [[nodiscard]] bool setForceTask(std::shared_ptr<const ForceTask> task);
+  [[nodiscard]] bool pollResult(WorkerResult& out);
+
+ private:
+  struct Job {
+    std::uint64_t goal_id = 0;
+    std::shared_ptr<const config::PlanRequest> plan;
+    std::shared_ptr<const ForceTask> task;
+    bool is_task = false;
+  };
+  void run();
+  void solveIfNeeded();
+  bool needsSolve(const control::LoopSnapshot& s) const;
+  void deliver(const WorkerResult& result);
+
+  HeldGraspForces forces_;
+  WorkerSettings settings_;
+  rt::ToRtBuffer<control::ForceSetpoint>& to_loop_;
+  rt::FromRtBuffer<control::LoopSnapshot>& from_loop_;
+  rt::SpscQueue<Job, 8> jobs_;
+  rt::SpscQueue<WorkerResult, 64> results_;
+  std::shared_ptr<const ForceTask> task_;
+  control::LoopSnapshot snapshot_{};
+  control::LoopSnapshot solved_{};  // the snapshot of the last solve
+  std::uint64_t solved_task_ = 0;
+  std::uint64_t generation_ = 0;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+}  // namespace graspd::worker

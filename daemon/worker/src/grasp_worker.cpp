@@ -1,0 +1,110 @@
+// graspd's worker thread; see grasp_worker.hpp.
+#include "worker/grasp_worker.hpp"
+
+#include <pthread.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace graspd::worker {
+
+GraspWorker::GraspWorker(const online::HandModel& hand, std::vector<double> torque_limits,
+                         WorkerSettings settings, rt::ToRtBuffer<control::ForceSetpoint>& to_loop,
+                         rt::FromRtBuffer<control::LoopSnapshot>& from_loop)
+    : forces_(hand, std::move(torque_limits)), settings_(settings), to_loop_(to_loop), from_loop_(from_loop) {}
+
+GraspWorker::~GraspWorker() { stop(); }
+
+void GraspWorker::start() {
+  if (running_.exchange(true)) return;
+  thread_ = std::thread([this] {
+    pthread_setname_np(pthread_self(), "graspd_worker");
+    // SCHED_OTHER below the loop; a failure to renice only costs priority, so it is ignored.
+    (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), settings_.nice);
+    run();
+  });
+}
+
+void GraspWorker::stop() {
+  if (!running_.exchange(false)) return;
+  if (thread_.joinable()) thread_.join();
+}
+
+bool GraspWorker::requestPlan(std::uint64_t goal_id, std::shared_ptr<const config::PlanRequest> request) {
+  return jobs_.tryPush(Job{goal_id, std::move(request), nullptr, false});
+}
+
+bool GraspWorker::setForceTask(std::shared_ptr<const ForceTask> task) {
+  return jobs_.tryPush(Job{0, nullptr, std::move(task), true});
+}
+
+bool GraspWorker::pollResult(WorkerResult& out) { return results_.tryPop(out); }
+
+void GraspWorker::deliver(const WorkerResult& result) {
+  // The supervisor polls every few ms; a full queue means it stopped polling: drop the oldest
+  // kind of news (a force answer is superseded by the next one anyway).
+  while (running_.load() && !results_.tryPush(result)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+void GraspWorker::run() {
+  const auto period = std::chrono::duration<double>(settings_.poll_period);
+  while (running_.load(std::memory_order_relaxed)) {
+    Job job;
+    while (jobs_.tryPop(job)) {
+      if (job.is_task) {
+        task_ = job.task;
+        solved_task_ = 0;
+        continue;
+      }
+      auto answer = std::make_shared<PlanAnswer>();
+      answer->goal_id = job.goal_id;
+      try {
+        answer->plan = config::planRequest(*job.plan);
+      } catch (const std::exception& e) {
+        answer->error = e.what();
+      }
+      deliver(WorkerResult{answer, nullptr});
+    }
+    solveIfNeeded();
+    std::this_thread::sleep_for(period);
+  }
+}
+
+bool GraspWorker::needsSolve(const control::LoopSnapshot& s) const {
+  if (solved_task_ != task_->id) return true;
+  for (int f = 0; f < s.finger_count; ++f) {
+    const auto& a = s.fingers[static_cast<std::size_t>(f)].point;
+    const auto& b = solved_.fingers[static_cast<std::size_t>(f)].point;
+    if (s.fingers[static_cast<std::size_t>(f)].point_valid != solved_.fingers[static_cast<std::size_t>(f)].point_valid) return true;
+    if (std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) > settings_.resolve_distance) return true;
+  }
+  const auto& p = s.arm.pose.orientation;
+  const auto& q = solved_.arm.pose.orientation;
+  const double dot = std::abs(p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]);
+  return 2.0 * std::acos(std::min(1.0, dot)) > settings_.resolve_angle;
+}
+
+void GraspWorker::solveIfNeeded() {
+  if (!task_) return;
+  if (!from_loop_.readFromNonRt(snapshot_) && solved_task_ == task_->id) return;
+  if (snapshot_.cycle == 0 || !needsSolve(snapshot_)) return;
+  auto answer = std::make_shared<ForceAnswer>(forces_.solve(*task_, snapshot_));
+  solved_ = snapshot_;
+  solved_task_ = task_->id;
+  if (answer->applied) {
+    control::ForceSetpoint setpoint;
+    setpoint.generation = ++generation_;
+    setpoint.task_id = task_->id;
+    setpoint.finger_count = static_cast<int>(answer->forces.size());
+    for (std::size_t f = 0; f < answer->forces.size(); ++f)
+      setpoint.force[f] = {answer->forces[f].x(), answer->forces[f].y(), answer->forces[f].z()};
+    setpoint.contact_time_ns = snapshot_.time_ns;
+    to_loop_.writeFromNonRt(setpoint);
+    answer->setpoint_generation = setpoint.generation;
+  }
+  deliver(WorkerResult{nullptr, answer});
+}
+
+}  // namespace graspd::worker

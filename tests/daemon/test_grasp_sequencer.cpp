@@ -1,0 +1,280 @@
+// The grasp sequencer against a fake world (sequencer_rig.hpp): every transition of the grasp
+// procedure, every time-out, every failure outcome and fault, and a reset and a new goal after
+// each — with a fake clock, no threads and no sockets.
+#include <catch2/catch.hpp>
+
+#include "sequencer_rig.hpp"
+
+using graspd::control::LoopFault;
+using graspd::sequencer::GraspState;
+using graspd::sequencer::Outcome;
+using graspd::testing::SequencerRig;
+
+namespace {
+
+// After an outcome the sequencer must accept the next goal and carry it through.
+void requireNewGoalSucceeds(SequencerRig& rig) {
+  rig.arm_follows = rig.hand_follows = rig.fingers_touch = rig.points_valid = true;
+  rig.answer_plans = rig.answer_forces = rig.forces_feasible = rig.plan_feasible = true;
+  rig.missing_finger = -1;
+  rig.contact_offset.setZero();
+  rig.fail_force_from_task = 1 << 30;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  rig.step();
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }));
+  REQUIRE(rig.seq.outcome() == Outcome::Succeeded);
+}
+
+void failAndRecover(SequencerRig& rig, GraspState at, Outcome expected, double seconds = 120.0) {
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  rig.step();
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }, seconds));
+  CHECK(rig.seq.outcome() == expected);
+  CHECK(std::find(rig.visited.begin(), rig.visited.end(), at) != rig.visited.end());
+  REQUIRE_FALSE(rig.records.empty());
+  CHECK(rig.records.back()["outcome"] == std::string(graspd::sequencer::toString(expected)));
+  requireNewGoalSucceeds(rig);
+}
+
+}  // namespace
+
+TEST_CASE("A goal goes through every state of the grasp in order and succeeds", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  rig.step();
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }));
+  CHECK(rig.seq.outcome() == Outcome::Succeeded);
+  const std::vector<GraspState> expected{GraspState::Idle,    GraspState::Planning, GraspState::Reaching,
+                                         GraspState::Closing, GraspState::Contact,  GraspState::Force,
+                                         GraspState::Holding, GraspState::Task,     GraspState::Release,
+                                         GraspState::Idle};
+  CHECK(rig.visited == expected);
+  REQUIRE(rig.records.size() == 1);
+  CHECK(rig.records[0]["goal"] == "rig");
+  CHECK(rig.records[0]["contacts"].size() == 5);
+  // One force task at contact and one per task state after the first (the seed's four states).
+  CHECK(rig.force_tasks.size() == 4);
+}
+
+TEST_CASE("The arm turns high, comes down to the pre-grasp, grasps, lifts, turns through each task state, and backs out", "[sequencer]") {
+  SequencerRig rig;
+  const Eigen::Isometry3d start = graspd::sequencer::fromWristPose(rig.snap.arm.pose);
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }));
+  const Eigen::Isometry3d& grasp = rig.plan->wrist_in_world;
+  const auto& cfg = graspd::testing::rigSettings().sequence;
+  // turn, above, pre-grasp, grasp, lift, 3 task states, grasp, pre-grasp, above
+  REQUIRE(rig.arm_targets.size() == 11);
+  const auto& t = rig.arm_targets;
+  // The turn happens where the arm started (raised, never lowered), in the final orientation.
+  CHECK((t[0].translation().head<2>() - start.translation().head<2>()).norm() < 1e-12);
+  CHECK(t[0].translation().z() >= start.translation().z());
+  CHECK(t[0].linear().isApprox(grasp.linear(), 1e-12));
+  // Above the pre-grasp at the turn's height; the pre-grasp approach_distance from the grasp.
+  CHECK((t[1].translation().head<2>() - t[2].translation().head<2>()).norm() < 1e-12);
+  CHECK(t[1].translation().z() == Approx(t[0].translation().z()).margin(1e-12));
+  CHECK((t[2].translation() - grasp.translation()).norm() == Approx(cfg.approach_distance).margin(1e-12));
+  CHECK(t[3].isApprox(grasp, 1e-12));
+  CHECK((t[4].translation() - grasp.translation()).isApprox(Eigen::Vector3d(0, 0, cfg.lift_height), 1e-12));
+  // In task state k the object, carried rigidly by the hand, sees exactly the task's gravity g_k:
+  // object pose = wrist_k · (wrist_lift⁻¹ · object_lifted), gravity in {O} = Rᵀ (0, 0, −9.81).
+  Eigen::Isometry3d object_lifted = rig.request->object.pose;
+  object_lifted.translation().z() += cfg.lift_height;
+  const Eigen::Isometry3d object_in_hand = t[4].inverse() * object_lifted;
+  for (int k = 1; k <= 3; ++k) {
+    const Eigen::Isometry3d object_k = t[static_cast<std::size_t>(4 + k)] * object_in_hand;
+    const Eigen::Vector3d g_object = object_k.linear().transpose() * Eigen::Vector3d(0, 0, -9.81);
+    CHECK((g_object - rig.request->task->gravity[static_cast<std::size_t>(k)]).norm() < 1e-9);
+    CHECK((object_k.translation() - object_lifted.translation()).norm() < 1e-12);  // turned about its centre
+  }
+  CHECK(t[8].isApprox(grasp, 1e-12));
+  CHECK(t[9].isApprox(t[2], 1e-12));
+  CHECK(t[10].isApprox(t[1], 1e-12));
+}
+
+TEST_CASE("A plan supplied with the goal skips PLANNING", "[sequencer]") {
+  SequencerRig rig;
+  rig.answer_plans = false;
+  REQUIRE(rig.seq.submit(rig.goal(true), rig.now).empty());
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }));
+  CHECK(rig.seq.outcome() == Outcome::Succeeded);
+  CHECK(std::find(rig.visited.begin(), rig.visited.end(), GraspState::Planning) == rig.visited.end());
+}
+
+TEST_CASE("A second goal while one runs is refused with the running goal's state", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Closing));
+  const std::string refused = rig.seq.submit(rig.goal(), rig.now);
+  CHECK(refused.find("is running (state CLOSING)") != std::string::npos);
+}
+
+TEST_CASE("Each waiting state times out into a reported outcome, and a new goal succeeds after", "[sequencer]") {
+  SequencerRig rig;
+  SECTION("planning") {
+    rig.answer_plans = false;
+    failAndRecover(rig, GraspState::Planning, Outcome::Timeout);
+  }
+  SECTION("reaching") {
+    rig.arm_follows = false;
+    failAndRecover(rig, GraspState::Reaching, Outcome::Timeout);
+  }
+  SECTION("closing") {
+    rig.fingers_touch = false;
+    failAndRecover(rig, GraspState::Closing, Outcome::Timeout);
+  }
+  SECTION("contact") {
+    rig.points_valid = false;
+    failAndRecover(rig, GraspState::Contact, Outcome::Timeout);
+  }
+  SECTION("force") {
+    rig.answer_forces = false;
+    failAndRecover(rig, GraspState::Force, Outcome::Timeout);
+  }
+}
+
+TEST_CASE("An arm that stops following while holding or in a task state times out, and the goal backs out", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  SECTION("holding") { REQUIRE(rig.runUntilState(GraspState::Holding)); }
+  SECTION("task") { REQUIRE(rig.runUntilState(GraspState::Task)); }
+  rig.arm_follows = false;
+  // The arm no longer moves: the waiting state times out, ABORT cannot put the object down
+  // either, and its own time-out ends in FAULT with the arm stopped.
+  REQUIRE(rig.runUntilState(GraspState::Fault, 200.0));
+  CHECK(rig.arm_stops >= 1);
+  CHECK(rig.flight_dumps == 1);
+  CHECK(rig.seq.cause().find("ABORT did not complete") != std::string::npos);
+  rig.arm_follows = true;
+  REQUIRE(rig.seq.reset(rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Idle));
+  requireNewGoalSucceeds(rig);
+}
+
+TEST_CASE("A failing goal names its cause, backs out, and the next goal succeeds", "[sequencer]") {
+  SequencerRig rig;
+  SECTION("no feasible plan") {
+    rig.plan_feasible = false;
+    failAndRecover(rig, GraspState::Planning, Outcome::PlanInfeasible);
+    CHECK(rig.records.front()["cause"] == "rhc: fingertip 3 off the surface by 2 mm");
+  }
+  SECTION("a wrist pose outside the workspace") {
+    rig.plan->wrist_in_world.translation() = Eigen::Vector3d(2.0, 0.0, 0.3);
+    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+    REQUIRE(rig.runUntil([&] { return rig.seq.outcome() != Outcome::None; }));
+    CHECK(rig.seq.outcome() == Outcome::PlanRejected);
+    CHECK(rig.seq.cause().find("workspace") != std::string::npos);
+    CHECK(rig.arm_targets.empty());  // nothing moved
+    rig.plan = graspd::testing::rigPlan(*rig.request);
+    requireNewGoalSucceeds(rig);
+  }
+  SECTION("a finger that reaches its planned angle without contact") {
+    rig.missing_finger = 2;
+    failAndRecover(rig, GraspState::Closing, Outcome::FingerMissed);
+    CHECK(rig.records.front()["cause"].get<std::string>().find("finger middle") != std::string::npos);
+  }
+  SECTION("a contact outside its region") {
+    rig.contact_offset = Eigen::Vector3d(0.0, 0.0, 0.006);  // 6 mm, the region is 4 mm
+    failAndRecover(rig, GraspState::Contact, Outcome::ContactOutsideRegion);
+    CHECK(rig.records.front()["cause"].get<std::string>().find("6.0 mm") != std::string::npos);
+  }
+  SECTION("no feasible forces") {
+    rig.forces_feasible = false;
+    failAndRecover(rig, GraspState::Force, Outcome::ForceInfeasible);
+  }
+  SECTION("no feasible forces for a task state") {
+    rig.fail_force_from_task = 3;
+    failAndRecover(rig, GraspState::Task, Outcome::ForceInfeasible);
+  }
+}
+
+TEST_CASE("A contact inside its region sets the force problem's contact uncertainty to the measured deviation", "[sequencer]") {
+  SequencerRig rig;
+  rig.contact_offset = Eigen::Vector3d(0.003, 0.0, 0.0);  // 3 mm: above the 2 mm floor of the config
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Holding));
+  REQUIRE_FALSE(rig.force_tasks.empty());
+  CHECK(rig.force_tasks[0]->contact_uncertainty == Approx(0.003).margin(1e-12));
+  CHECK(rig.force_tasks[0]->mass == 0.1);
+  CHECK(rig.force_tasks[0]->friction == 0.3);
+}
+
+TEST_CASE("Every loop fault ends in FAULT naming it, with the arm stopped and a flight record", "[sequencer]") {
+  for (LoopFault fault : {LoopFault::HandLink, LoopFault::TactileLink, LoopFault::ArmLink, LoopFault::Overrun,
+                          LoopFault::TorqueLimit, LoopFault::ContactLost, LoopFault::Slip, LoopFault::BadSample}) {
+    CAPTURE(graspd::control::toString(fault));
+    SequencerRig rig;
+    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+    REQUIRE(rig.runUntilState(GraspState::Holding));
+    rig.snap.fault = fault;
+    rig.snap.fault_finger = 1;
+    rig.step();
+    REQUIRE(rig.seq.state() == GraspState::Fault);
+    CHECK(rig.seq.outcome() == Outcome::Fault);
+    CHECK(rig.seq.cause().rfind(std::string(graspd::control::toString(fault)), 0) == 0);
+    CHECK(rig.actions.back().arm.kind == graspd::sequencer::ArmRequest::Kind::Stop);
+    CHECK(rig.flight_dumps == 1);
+    CHECK(rig.records.size() == 1);
+    // Torque beyond its limit is relieved by opening slowly; the others hold.
+    const bool opens = rig.actions.back().loop && rig.actions.back().loop->mode == graspd::control::HandMode::MoveTo;
+    CHECK(opens == (fault == LoopFault::TorqueLimit));
+    if (fault == LoopFault::ContactLost || fault == LoopFault::Slip) CHECK(rig.seq.cause().find("(index)") != std::string::npos);
+    CHECK_FALSE(rig.seq.submit(rig.goal(), rig.now).empty());  // a goal waits for the reset
+    REQUIRE(rig.seq.reset(rig.now).empty());
+    REQUIRE(rig.runUntilState(GraspState::Idle, 1.0));
+    requireNewGoalSucceeds(rig);
+  }
+}
+
+TEST_CASE("A reset is refused while the fault persists, and taken once it clears", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Closing));
+  rig.snap.fault = LoopFault::TactileLink;
+  rig.persistent_fault = LoopFault::TactileLink;
+  rig.step();
+  REQUIRE(rig.seq.state() == GraspState::Fault);
+  CHECK_FALSE(rig.seq.reset(rig.now).empty() == false);
+  rig.runUntil([] { return false; }, 1.0);
+  CHECK(rig.seq.state() == GraspState::Fault);
+  rig.persistent_fault = LoopFault::None;
+  REQUIRE(rig.seq.reset(rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Idle, 1.0));
+  CHECK(rig.seq.reset(rig.now).find("nothing to reset") != std::string::npos);
+}
+
+TEST_CASE("An abort while closing opens the hand and retreats; while holding it puts the object down first", "[sequencer]") {
+  SequencerRig rig;
+  SECTION("closing") {
+    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+    REQUIRE(rig.runUntilState(GraspState::Closing));
+    rig.seq.abort(rig.now);
+    REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle; }));
+    CHECK(rig.seq.outcome() == Outcome::Aborted);
+    // Arm: turn, above, pre-grasp, grasp, then back to the pre-grasp and up.
+    REQUIRE(rig.arm_targets.size() == 6);
+    CHECK(rig.arm_targets[4].isApprox(rig.arm_targets[2], 1e-12));
+    CHECK(rig.arm_targets[5].isApprox(rig.arm_targets[1], 1e-12));
+  }
+  SECTION("holding") {
+    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+    REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Holding && rig.arm_targets.size() == 5; }));
+    rig.step();
+    rig.seq.abort(rig.now);
+    REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle; }));
+    CHECK(rig.seq.outcome() == Outcome::Aborted);
+    REQUIRE(rig.arm_targets.size() == 8);  // … lift, then down to the grasp pose, the pre-grasp, up
+    CHECK(rig.arm_targets[5].isApprox(rig.plan->wrist_in_world, 1e-12));
+  }
+  requireNewGoalSucceeds(rig);
+}
+
+TEST_CASE("A release command while holding skips the task and releases", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Holding));
+  rig.seq.release(rig.now);
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle; }));
+  CHECK(rig.seq.outcome() == Outcome::Succeeded);
+  CHECK(std::find(rig.visited.begin(), rig.visited.end(), GraspState::Task) == rig.visited.end());
+}
