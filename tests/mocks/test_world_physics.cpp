@@ -47,13 +47,20 @@ TEST_CASE("A finger pressed past contact settles where K(θ − q) balances grav
   const std::vector<double> q_touch = {0.0, 0.6, 0.5};
   // Where the fingertip is at q_touch, and which way it moves as the flexions grow.
   online::FingerKinematics chain(config.hand.model.fingers[finger]);
+  // The fingertip's contact sphere: its surface through the chain's tip point, its centre one
+  // contact radius inside along the pad's normal there — about the fingertip frame's +x (the
+  // synthetic pad of scripts/make_fingertip_cloud.py is centred on the tip, facing +x; the mock
+  // fits the normal to the cloud's nodes, so it is checked to 0.1 mm and then used as it is).
+  const Vector3 centre_in_tip = mocks::HandSimulation(config.hand, config.hand_settings).contactCentre(finger);
+  CHECK((centre_in_tip - Vector3(-config.hand_settings.contact_radius, 0.0, 0.0)).norm() < 1e-4);
+  const auto sphereCentre = [&] { return chain.point(4, centre_in_tip); };
   (void)chain.update(q_touch);
-  const Vector3 tip = chain.tipPosition();
+  const Vector3 tip = sphereCentre();
   std::vector<double> q_more = q_touch;
   q_more[1] += 1e-3;
   q_more[2] += 1e-3;
   (void)chain.update(q_more);
-  const Vector3 motion = (chain.tipPosition() - tip).normalized();
+  const Vector3 motion = (sphereCentre() - tip).normalized();
   // A fixed sphere just touched by the fingertip's contact sphere at q_touch.
   const double radius = 0.03;
   const double contact_radius = config.hand_settings.contact_radius;
@@ -77,7 +84,7 @@ TEST_CASE("A finger pressed past contact settles where K(θ − q) balances grav
   REQUIRE(world.contacts()[finger].touching);
   // Contact force from the penetration, computed here from the geometry alone.
   (void)chain.update(qf);
-  const Vector3 centre_offset = chain.tipPosition() - pose.translation();
+  const Vector3 centre_offset = sphereCentre() - pose.translation();
   const double penetration = radius + contact_radius - centre_offset.norm();
   REQUIRE(penetration > 0.0);
   const Vector3 force_on_finger = config.object.law.normal_stiffness * penetration * centre_offset.normalized();
@@ -90,10 +97,10 @@ TEST_CASE("A finger pressed past contact settles where K(θ − q) balances grav
     plus[static_cast<std::size_t>(j)] += 1e-6;
     minus[static_cast<std::size_t>(j)] -= 1e-6;
     (void)chain.update(plus);
-    const Vector3 p_plus = chain.tipPosition();
+    const Vector3 p_plus = sphereCentre();
     const double v_plus = chain.potentialEnergy(gravity);
     (void)chain.update(minus);
-    jacobian.col(j) = (p_plus - chain.tipPosition()) / 2e-6;
+    jacobian.col(j) = (p_plus - sphereCentre()) / 2e-6;
     gravity_torque(j) = (v_plus - chain.potentialEnergy(gravity)) / 2e-6;
   }
   const Eigen::Vector3d contact_torque = jacobian.transpose() * force_on_finger;

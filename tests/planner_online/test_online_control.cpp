@@ -129,7 +129,8 @@ TEST_CASE("flexible-joint law: a simulated finger settles where the law put it")
     CHECK((settled - Eigen::Map<const Eigen::Vector3d>(q + 3 * f)).norm() < 1e-6);
     // With the contact term's sign flipped the links settle visibly elsewhere.
     double wrong[3];
-    Vector3 flipped[5] = {};
+    Vector3 flipped[5];  // Eigen vectors are not zeroed by {}: zero them
+    for (Vector3& v : flipped) v.setZero();
     flipped[f] = -forces[f];
     double theta_flipped[15];
     REQUIRE(law.compute(q, flipped, gravity, theta_flipped) == CycleStatus::Ok);

@@ -17,8 +17,8 @@ GraspSequencer::GraspSequencer(SequencerSettings settings, const config::HandCon
 
 std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   if (state_ == GraspState::Fault) return "graspd is in FAULT (" + cause_ + "): send a reset first";
-  if (state_ != GraspState::Idle)
-    return "goal \"" + goal_.id + "\" is running (state " + std::string(toString(state_)) + ")";
+  if (state_ != GraspState::Idle || pending_start_)
+    return "goal \"" + goal_.id + "\" is running (state " + std::string(toString(pending_start_ ? GraspState::Planning : state_)) + ")";
   if (!goal.request) return "the goal has no request";
   goal_ = std::move(goal);
   ++goal_counter_;

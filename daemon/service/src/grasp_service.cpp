@@ -17,6 +17,7 @@ namespace {
 
 constexpr std::int64_t kSupervisorPeriodNs = 5'000'000;  // the sequencer's 200 Hz tick
 constexpr std::int64_t kLoopSilentNs = 200'000'000;      // no new snapshot this long: the loop is stuck
+constexpr std::int64_t kResetWaitNs = 3'000'000'000;     // a reset waits this long for the devices
 
 std::vector<std::string> stateNames() {
   std::vector<std::string> names;
@@ -99,6 +100,7 @@ void GraspService::start() {
     std::lock_guard<std::mutex> lock(status_mutex_);
     status_.ready = true;
     status_.realtime = realtime_.summary();
+    status_.loop = snapshot_;
   }
   if (options_.notify_systemd) notifier_->ready("IDLE");
   logger_->info("graspd ready: drivers active, control loop ticking");
@@ -150,8 +152,13 @@ void GraspService::takeInbox(std::int64_t now_ns) {
       if (item.command == CommandKind::Abort) sequencer_->abort(now_ns);
       if (item.command == CommandKind::Release) sequencer_->release(now_ns);
       if (item.command == CommandKind::Reset) {
-        refused = sequencer_->reset(now_ns);
-        if (refused.empty()) recoverDrivers();
+        if (sequencer_->state() != sequencer::GraspState::Fault) {
+          refused = sequencer_->reset(now_ns);  // says why there is nothing to reset
+        } else {
+          // Recover the faulted drivers first; the loop's latch is cleared once all deliver.
+          recoverDrivers();
+          reset_deadline_ns_ = now_ns + kResetWaitNs;
+        }
       }
       if (!refused.empty()) publish({ServiceEvent::Kind::CommandRejected, sequencer_->goalId(), sequencer_->state(), sequencer_->outcome(), refused});
       continue;
@@ -172,6 +179,24 @@ void GraspService::takeInbox(std::int64_t now_ns) {
       logger_->warn("goal {} rejected: {}", request.id, refused);
       publish({ServiceEvent::Kind::GoalRejected, request.id, sequencer_->state(), sequencer::Outcome::None, refused});
     }
+  }
+}
+
+void GraspService::finishReset(std::int64_t now_ns) {
+  if (reset_deadline_ns_ == 0) return;
+  const bool delivering = snapshot_.hand_status == drivers::CycleStatus::Ok &&
+                          snapshot_.arm_status == drivers::CycleStatus::Ok &&
+                          snapshot_.tactile_status == drivers::CycleStatus::Ok;
+  if (delivering) {
+    reset_deadline_ns_ = 0;
+    (void)sequencer_->reset(now_ns);
+  } else if (now_ns > reset_deadline_ns_) {
+    reset_deadline_ns_ = 0;
+    const std::string why = std::string("reset refused: the devices do not deliver (hand ") +
+                            drivers::toString(snapshot_.hand_status) + ", arm " + drivers::toString(snapshot_.arm_status) +
+                            ", tactile " + drivers::toString(snapshot_.tactile_status) + ")";
+    logger_->warn("{}", why);
+    publish({ServiceEvent::Kind::CommandRejected, sequencer_->goalId(), sequencer_->state(), sequencer_->outcome(), why});
   }
 }
 
@@ -267,6 +292,7 @@ void GraspService::superviseOnce(std::int64_t now_ns) {
   if (now_ns - last_snapshot_ns_ > kLoopSilentNs)
     logger_->error("the control loop published nothing for {} ms", (now_ns - last_snapshot_ns_) / 1'000'000);
   takeInbox(now_ns);
+  finishReset(now_ns);
   worker::WorkerResult result;
   std::vector<worker::WorkerResult> results;
   while (worker_->pollResult(result)) results.push_back(result);

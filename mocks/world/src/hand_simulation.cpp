@@ -91,7 +91,8 @@ void HandSimulation::step(double dt, const Eigen::Isometry3d& wrist, std::span<c
     Eigen::VectorXd gravity(n);
     finger.gravityTorques(gravity_hand, gravity);
     Eigen::Matrix3Xd jacobian(3, n);
-    finger.tipJacobian(jacobian);
+    // The object pushes on the contact sphere's centre, a point fixed in the fingertip frame.
+    finger.pointJacobian(lastRow(f), finger.point(lastRow(f), probe_centres_[f]), jacobian);
     const Vector3 force_hand = f < tip_forces_world.size() ? Vector3(wrist.linear().transpose() * tip_forces_world[f]) : Vector3::Zero();
     const Eigen::VectorXd contact_torque = jacobian.transpose() * force_hand;
     for (int j = 0; j < n; ++j) {

@@ -118,6 +118,7 @@ class GraspService {
   void apply(const sequencer::SequencerActions& actions);
   void armRequest(const sequencer::ArmRequest& request);
   void recoverDrivers();
+  void finishReset(std::int64_t now_ns);
   void publish(const ServiceEvent& event);
   void notifySystemd(std::int64_t now_ns);
   void safeShutdown();
@@ -151,6 +152,7 @@ class GraspService {
 
   control::LoopSnapshot snapshot_{};
   std::uint64_t goal_counter_ = 0;
+  std::int64_t reset_deadline_ns_ = 0;  // a reset waits for the recovered devices until then
   sequencer::GraspState last_state_ = sequencer::GraspState::Idle;
   std::uint64_t last_heartbeat_ = 0;
   std::int64_t last_watchdog_ns_ = 0, last_snapshot_ns_ = 0;

@@ -51,6 +51,8 @@ class HandSimulation {
   // The fingertip spheres in {W} at the current state (velocity by the last step's difference).
   ContactProbe probe(int finger, const Eigen::Isometry3d& wrist) const;
   const online::FingerKinematics& finger(int f) const { return fingers_[static_cast<std::size_t>(f)]; }
+  // The centre of finger f's contact sphere in its fingertip frame (the last DH frame), m.
+  const Vector3& contactCentre(int f) const { return probe_centres_[static_cast<std::size_t>(f)]; }
 
   const std::vector<double>& jointPosition() const { return q_; }
   const std::vector<double>& motorPosition() const { return theta_; }

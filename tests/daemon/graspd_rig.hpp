@@ -1,0 +1,120 @@
+// GraspdRig: graspd (GraspService, with the real driver plugins) against an in-process
+// MockWorld on private endpoints, its supervisor on a thread, its events collected — the
+// integration tests' world. Records go to a scratch directory; systemd is not told anything.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <spdlog/sinks/null_sink.h>
+#include <spdlog/spdlog.h>
+
+#include "config/daemon_config.hpp"
+#include "mocks/mock_world.hpp"
+#include "scratch_directory.hpp"
+#include "service/grasp_service.hpp"
+#include "support/config_paths.hpp"
+#include "support/mock_world_config.hpp"
+
+namespace graspd::testing {
+
+class EventLog : public service::GraspListener {
+ public:
+  void onEvent(const service::ServiceEvent& e) override {
+    std::lock_guard lock(mutex_);
+    events_.push_back({e, std::chrono::steady_clock::now()});
+    changed_.notify_all();
+  }
+  struct Entry {
+    service::ServiceEvent event;
+    std::chrono::steady_clock::time_point at;
+  };
+  // Waits for an event matching pred after index `from`; returns its index or -1.
+  template <class Pred>
+  int waitFor(Pred pred, double seconds, std::size_t from = 0) {
+    std::unique_lock lock(mutex_);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (true) {
+      for (std::size_t i = from; i < events_.size(); ++i)
+        if (pred(events_[i].event)) return static_cast<int>(i);
+      if (changed_.wait_until(lock, deadline) == std::cv_status::timeout) return -1;
+    }
+  }
+  std::vector<Entry> snapshot() const {
+    std::lock_guard lock(mutex_);
+    return events_;
+  }
+  std::size_t size() const {
+    std::lock_guard lock(mutex_);
+    return events_.size();
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<Entry> events_;
+};
+
+inline void setParameter(config::DriverChoice& driver, const std::string& key, const std::string& value) {
+  for (auto& [k, v] : driver.parameters)
+    if (k == key) v = value;
+}
+
+inline constexpr int kHandStaleMs = 150, kArmStaleMs = 250, kTactileStaleMs = 250;
+
+struct GraspdRig {
+  ScratchDirectory records{"graspd"};
+  mocks::MockWorld world{privateWorldConfig()};
+  EventLog events;
+  std::unique_ptr<service::GraspService> daemon;
+  std::thread supervisor;
+
+  GraspdRig() {
+    world.start();
+    config::DaemonConfig c = config::loadDaemonConfig(configPath("graspd.yaml"));
+    setParameter(c.hand_driver, "endpoint", world.handEndpoint());
+    setParameter(c.arm_driver, "endpoint", world.armEndpoint());
+    setParameter(c.tactile_driver, "endpoint", world.tactileEndpoint());
+    // CI runs tests side by side on two cores and mock_world is not real time: stale judgements
+    // generous enough that a busy machine is not a device fault (the bounds below use them).
+    setParameter(c.hand_driver, "stale_after_ms", std::to_string(kHandStaleMs));
+    setParameter(c.arm_driver, "stale_after_ms", std::to_string(kArmStaleMs));
+    setParameter(c.tactile_driver, "stale_after_ms", std::to_string(kTactileStaleMs));
+    c.record_directory = records.path();
+    auto logger = std::make_shared<spdlog::logger>("graspd-test", std::make_shared<spdlog::sinks::null_sink_mt>());
+    service::ServiceOptions options;
+    options.notify_systemd = false;
+    daemon = std::make_unique<service::GraspService>(std::move(c), options, logger);
+    daemon->setListener(&events);
+    daemon->start();
+    supervisor = std::thread([this] { daemon->run(); });
+  }
+  ~GraspdRig() { stop(); }
+  void stop() {
+    if (!supervisor.joinable()) return;
+    daemon->requestStop();
+    supervisor.join();
+    world.stop();
+  }
+  // Waits until status() satisfies pred.
+  template <class Pred>
+  bool waitStatus(Pred pred, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (pred(daemon->status())) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return pred(daemon->status());
+  }
+  std::vector<std::string> filesStartingWith(const std::string& prefix) const {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::directory_iterator(records.path()))
+      if (e.path().filename().string().rfind(prefix, 0) == 0) out.push_back(e.path().string());
+    return out;
+  }
+};
+
+}  // namespace graspd::testing

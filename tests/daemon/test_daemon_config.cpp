@@ -1,0 +1,155 @@
+// graspd's configuration file: the default loads with its documented values; every error names
+// the file, the line and the key path and says what is expected; unknown keys are errors; and
+// `graspd --check-config` answers the same way, touching no hardware.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "config/daemon_config.hpp"
+#include "scratch_directory.hpp"
+#include "support/config_paths.hpp"
+
+using graspd::config::ConfigError;
+using graspd::config::loadDaemonConfig;
+using graspd::testing::configPath;
+
+namespace {
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The default config with `from` replaced by `to`, written next to it (so its relative paths
+// still resolve); returns the path. The line of the replacement is where `from` was.
+std::string variant(const graspd::testing::ScratchDirectory& dir, const std::string& from, const std::string& to) {
+  std::string text = readText(configPath("graspd.yaml"));
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  text = std::regex_replace(text, std::regex("hand: hands/"), "hand: " + configPath("hands/"));
+  const std::string path = dir.file("graspd.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+int lineOf(const std::string& path, const std::string& needle) {
+  std::ifstream in(path);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(needle) != std::string::npos) return n;
+  return -1;
+}
+
+ConfigError errorOf(const std::string& path) {
+  try {
+    (void)loadDaemonConfig(path);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  FAIL("the configuration was accepted");
+  return ConfigError("", 0, "", "");
+}
+
+}  // namespace
+
+TEST_CASE("The default configuration loads with its documented values in SI units", "[config][daemon]") {
+  const auto c = loadDaemonConfig(configPath("graspd.yaml"));
+  CHECK(c.loop.rate_hz == 1000.0);
+  CHECK(c.loop.priority == 80);
+  CHECK(c.hand_driver.plugin == "dlr_hit2");
+  CHECK(c.arm_driver.plugin == "pa10");
+  CHECK(c.tactile_driver.plugin == "tekscan");
+  CHECK(c.hand.model.jointCount() == 15);
+  // Degrees at the edge only: 5° of the open posture's flexions, 25°/s of closing.
+  CHECK(c.sequence.open_posture[1] == Approx(5.0 * M_PI / 180.0));
+  CHECK(c.limits.closing_speed == Approx(25.0 * M_PI / 180.0));
+  REQUIRE(c.objects.size() == 1);
+  CHECK(c.objects[0].name == "seed_cylinder");
+  CHECK(c.objects[0].mass == 0.1);
+  CHECK(c.dds.domain == 0);
+  CHECK(c.record_directory.find("build/records") != std::string::npos);
+}
+
+TEST_CASE("Each configuration error names the file, the line and the key path", "[config][daemon]") {
+  graspd::testing::ScratchDirectory dir("config");
+  SECTION("an unknown key") {
+    const auto path = variant(dir, "  lock_memory: true", "  lock_memory: true\n  lock_memroy: false");
+    const ConfigError e = errorOf(path);
+    CHECK(e.file() == path);
+    CHECK(e.line() == lineOf(path, "lock_memroy"));
+    CHECK(e.key() == "loop.lock_memroy");
+    CHECK(std::string(e.what()).find("unknown key; expected one of: rate_hz, priority") != std::string::npos);
+  }
+  SECTION("a priority the kernel's watchdogs need") {
+    const auto path = variant(dir, "  priority: 80", "  priority: 99");
+    const ConfigError e = errorOf(path);
+    CHECK(e.key() == "loop.priority");
+    CHECK(e.line() == lineOf(path, "priority: 99"));
+    CHECK(std::string(e.what()) == path + ":" + std::to_string(e.line()) + ": loop.priority: expected a number in [1, 98], got 99");
+  }
+  SECTION("a driver left out") {
+    const auto path = variant(dir, "  tactile:\n    plugin: tekscan", "  touch:\n    plugin: tekscan");
+    const ConfigError e = errorOf(path);
+    CHECK(e.key() == "drivers.touch");
+  }
+  SECTION("a hysteresis band the wrong way round") {
+    const auto path = variant(dir, "  off_load: 15", "  off_load: 45");
+    const ConfigError e = errorOf(path);
+    CHECK(e.key() == "contact.off_load");
+    CHECK(std::string(e.what()).find("less than contact.on_load") != std::string::npos);
+  }
+  SECTION("an open posture outside the joint limits") {
+    const auto path = variant(dir, "open_posture_deg: [0, 5, 5]", "open_posture_deg: [0, 2, 5]");
+    const ConfigError e = errorOf(path);
+    CHECK(e.key() == "sequence.open_posture_deg[1]");
+    CHECK(std::string(e.what()).find("outside the joint limits of flexion_1") != std::string::npos);
+  }
+  SECTION("a non-number") {
+    const auto path = variant(dir, "  rate_hz: 1000", "  rate_hz: fast");
+    const ConfigError e = errorOf(path);
+    CHECK(e.key() == "loop.rate_hz");
+    CHECK(e.line() == lineOf(path, "rate_hz: fast"));
+  }
+  SECTION("an object of the library with a bad size") {
+    const auto path = variant(dir, "dimensions: {radius: 0.0225, height: 0.13}, mass: 0.1", "dimensions: {radius: -0.0225, height: 0.13}, mass: 0.1");
+    const ConfigError e = errorOf(path);
+    CHECK(e.key().rfind("objects.seed_cylinder.", 0) == 0);
+  }
+  SECTION("YAML that does not parse") {
+    const auto path = variant(dir, "  rate_hz: 1000", "  rate_hz: [1000");
+    const ConfigError e = errorOf(path);
+    CHECK(std::string(e.what()).find("not valid YAML") != std::string::npos);
+  }
+}
+
+TEST_CASE("graspd --check-config validates without touching hardware and names what is wrong", "[config][daemon][process]") {
+  graspd::testing::ScratchDirectory dir("check");
+  auto run = [](const std::string& args, std::string& output) {
+    const std::string command = std::string(GRASPD_EXECUTABLE) + " " + args + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    char buffer[512];
+    output.clear();
+    while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+    return WEXITSTATUS(pclose(pipe));
+  };
+  std::string out;
+  // The default names endpoints where nothing listens: checking it connects to none of them.
+  CHECK(run("--check-config " + configPath("graspd.yaml"), out) == 0);
+  CHECK(out.find(": ok (hand ") != std::string::npos);
+  const auto bad = variant(dir, "plugin: pa10", "plugin: pa11");
+  CHECK(run("--check-config " + bad, out) == 1);
+  CHECK(out.find("drivers.arm (pa11): driver plugin 'pa11'") != std::string::npos);
+  const auto unknown_parameter = variant(dir, "stale_after_ms: 100}", "stale_after_ms: 100, speed: 3}");
+  CHECK(run("--check-config " + unknown_parameter, out) == 1);
+  CHECK(out.find("drivers.arm (pa10): parameter") != std::string::npos);
+  CHECK(out.find("speed") != std::string::npos);
+  CHECK(run("--config", out) == 2);
+  CHECK(out.find("--config needs a value") != std::string::npos);
+}

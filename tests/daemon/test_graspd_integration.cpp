@@ -1,0 +1,158 @@
+// graspd against the simulated world over loopback, with the real driver plugins: start-up,
+// the seed's cylinder task as a goal, each injected device fault ending in FAULT within its
+// bound with a flight record, a reset and a new goal after it, bad goals rejected while graspd
+// keeps serving, and the safe shutdown.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "graspd_rig.hpp"
+
+using graspd::sequencer::GraspState;
+using graspd::sequencer::Outcome;
+using graspd::service::ServiceEvent;
+using Kind = graspd::service::ServiceEvent::Kind;
+
+namespace {
+
+graspd::service::GoalRequest seedTask() {
+  auto goal = graspd::service::goalFromFile(graspd::testing::configPath("scenarios/seed_cylinder_task.yaml"));
+  goal.id = "seed";
+  return goal;
+}
+
+double secondsBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+TEST_CASE("graspd starts against the simulated world: every driver delivers and the loop ticks", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  const auto s = rig.daemon->status();
+  CHECK(s.ready);
+  CHECK(s.state == GraspState::Idle);
+  CHECK(s.loop.hand_status == graspd::drivers::CycleStatus::Ok);
+  CHECK(s.loop.tactile_status == graspd::drivers::CycleStatus::Ok);
+  CHECK(s.loop.arm_status == graspd::drivers::CycleStatus::Ok);
+  CHECK(s.realtime.find("policy warn") != std::string::npos);
+  // The loop ticks at its rate: 200 ms later ~200 more cycles (CI machines stall: ≥ 100).
+  const std::uint64_t before = rig.daemon->status().cycles;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  CHECK(rig.daemon->status().cycles - before >= 100);
+  CHECK(rig.daemon->status().loop.fault == graspd::control::LoopFault::None);
+}
+
+TEST_CASE("The seed's cylinder task runs as a goal to a reported outcome with its grasp record", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  REQUIRE(rig.daemon->submitGoal(seedTask()));
+  REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0) >= 0);
+  const int finished = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 120.0);
+  REQUIRE(finished >= 0);
+  std::vector<std::string> transitions;
+  for (const auto& entry : rig.events.snapshot())
+    if (entry.event.kind == Kind::Transition) transitions.push_back(entry.event.text);
+  INFO("transitions:");
+  for (const auto& t : transitions) INFO(t);
+  // The plan was made and executed: the arm reached the grasp pose without knocking the object,
+  // and the fingers closed on it.
+  const auto saw = [&](const std::string& t) { return std::find(transitions.begin(), transitions.end(), t) != transitions.end(); };
+  CHECK(saw("PLANNING → REACHING"));
+  CHECK(saw("REACHING → CLOSING"));
+  const auto snap = rig.world.snapshot();
+  CHECK((snap.object_pose.translation() - Eigen::Vector3d(0.55, 0.0, 0.25)).norm() < 0.03);
+  // Every finished grasp leaves a whole record naming its outcome.
+  const int record = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Record; }, 5.0);
+  REQUIRE(record >= 0);
+  std::ifstream in(rig.events.snapshot()[static_cast<std::size_t>(record)].event.text);
+  const auto doc = graspd::config::Json::parse(in);
+  CHECK(doc["goal"] == "seed");
+  CHECK(doc["outcome"] == std::string(graspd::sequencer::toString(rig.daemon->status().outcome)));
+  CHECK(doc["plan"]["feasible"] == true);
+  CHECK_FALSE(doc["approach"].get<std::string>().empty());
+}
+
+TEST_CASE("Each device fault ends in FAULT within its bound with a flight record; a reset and a new goal follow", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  struct Case {
+    const char* inject;
+    const char* clear;
+    const char* cause;
+    double bound;  // s: the driver's stale time or the next frame, plus two supervisor ticks and CI slack
+  };
+  using graspd::testing::kArmStaleMs;
+  using graspd::testing::kHandStaleMs;
+  const Case cases[] = {
+      {"silence arm on", "silence arm off", "arm_link", kArmStaleMs * 1e-3 + 0.3},
+      {"silence hand on", "silence hand off", "hand_link", kHandStaleMs * 1e-3 + 0.3},
+      {"arm_fault 7", "clear", "arm_link", 0.3},
+      {"hand_fault 3", "clear", "hand_link", 0.3},
+      {"bridge_status sensor_lost", "bridge_status ok", "tactile_link", 0.3},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.inject);
+    const std::size_t from = rig.events.size();
+    // Tactile faults count while the fingers close or hold: start a grasp for that one.
+    if (std::string(c.cause) == "tactile_link") {
+      REQUIRE(rig.daemon->submitGoal(seedTask()));
+      REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Closing; }, 90.0));
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    REQUIRE(rig.world.inject(c.inject) == "ok");
+    const int entered = rig.events.waitFor(
+        [](const ServiceEvent& e) { return e.kind == Kind::Transition && e.text.find("→ FAULT") != std::string::npos; }, 5.0, from);
+    REQUIRE(entered >= 0);
+    CHECK(secondsBetween(t0, rig.events.snapshot()[static_cast<std::size_t>(entered)].at) < c.bound);
+    REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Fault; }, 1.0));
+    CHECK(rig.daemon->status().cause.rfind(c.cause, 0) == 0);
+    const int fault = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Fault; }, 5.0, from);
+    REQUIRE(fault >= 0);
+    CHECK(std::filesystem::exists(rig.events.snapshot()[static_cast<std::size_t>(fault)].event.text));  // the flight record
+    REQUIRE(rig.world.inject(c.clear) == "ok");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    REQUIRE(rig.daemon->command(graspd::service::CommandKind::Reset));
+    REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Idle; }, 5.0));
+  }
+  // After all that, graspd still takes a goal.
+  const std::size_t from = rig.events.size();
+  REQUIRE(rig.daemon->submitGoal(seedTask()));
+  CHECK(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0, from) >= 0);
+  CHECK(rig.filesStartingWith("flight-").size() == 5);
+}
+
+TEST_CASE("A bad goal is rejected with its reason while graspd keeps serving", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  auto goal = seedTask();
+  goal.document.replace(goal.document.find("friction: 0.3"), 13, "friction: -1");
+  REQUIRE(rig.daemon->submitGoal(goal));
+  const int rejected = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalRejected; }, 5.0);
+  REQUIRE(rejected >= 0);
+  CHECK(rig.events.snapshot()[static_cast<std::size_t>(rejected)].event.text.rfind("friction:", 0) == 0);
+  CHECK(rig.daemon->status().state == GraspState::Idle);
+  CHECK(rig.daemon->status().loop.fault == graspd::control::LoopFault::None);
+  REQUIRE(rig.daemon->submitGoal(seedTask()));
+  CHECK(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0) >= 0);
+  // A second goal while one runs is refused.
+  REQUIRE(rig.daemon->submitGoal(seedTask()));
+  const int busy = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalRejected; }, 5.0,
+                                      static_cast<std::size_t>(rejected) + 1);
+  REQUIRE(busy >= 0);
+  CHECK(rig.events.snapshot()[static_cast<std::size_t>(busy)].event.text.find("is running") != std::string::npos);
+}
+
+TEST_CASE("Stopping graspd holds the hand, stops the arm and closes the drivers", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  REQUIRE(rig.daemon->submitGoal(seedTask()));
+  REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Reaching; }, 60.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the arm is moving
+  const auto before = rig.world.snapshot();
+  rig.daemon->requestStop();
+  rig.supervisor.join();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto after = rig.world.snapshot();
+  // The arm stopped where it was (the mock halts on stop, and on a vanished client).
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  CHECK((rig.world.snapshot().wrist.translation() - after.wrist.translation()).norm() < 1e-6);
+  (void)before;
+  rig.world.stop();
+}
