@@ -22,3 +22,7 @@ add_executable(bench_drivers bench_drivers.cpp)
 target_link_libraries(bench_drivers PRIVATE graspd::wire graspd::driver_loader mock_world_lib benchmark::benchmark)
 target_compile_definitions(bench_drivers PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_drivers graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)
+
+add_executable(bench_graspd bench_graspd.cpp)
+target_link_libraries(bench_graspd PRIVATE graspd::worker graspd::sequencer graspd::control graspd::fake_drivers benchmark::benchmark)
+target_compile_definitions(bench_graspd PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -64,7 +64,6 @@ sequence:
   settle_time: 0.3
   hold_time: 0.5
   overshoot_deg: 12
-  object_drop_distance: 0.02
 record_directory: ../build/records   # under systemd: /var/lib/graspd (the unit passes --record-directory)
 flight_records_kept: 20
 objects:

@@ -12,3 +12,9 @@ target_link_libraries(mock_world_lib PUBLIC graspd::config graspd::planner grasp
 add_executable(mock_world mock_world_main.cpp)
 target_link_libraries(mock_world PRIVATE mock_world_lib)
 install(TARGETS mock_world RUNTIME DESTINATION bin)
+
+# In-process fake drivers (no sockets) for the control loop's tests and benchmarks.
+add_library(graspd_fake_drivers INTERFACE)
+add_library(graspd::fake_drivers ALIAS graspd_fake_drivers)
+target_include_directories(graspd_fake_drivers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/fakes/include)
+target_link_libraries(graspd_fake_drivers INTERFACE graspd::driver_interface)

@@ -15,3 +15,11 @@ add_test(NAME "build: a real-time-only target cannot include a planner header"
 set_tests_properties("build: a real-time-only target builds with real-time headers"
                      "build: a real-time-only target cannot include a planner header"
                      PROPERTIES RESOURCE_LOCK build_tree)
+
+# Installation: `cmake --install` into a scratch prefix puts binaries, plugins, headers, config
+# and the systemd unit in their FHS places; the installed graspd checks the installed config;
+# systemd-analyze verifies the installed unit.
+add_test(NAME "build: cmake --install puts graspd, plugins, config and the unit in their FHS places"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/install-check)
+set_tests_properties("build: cmake --install puts graspd, plugins, config and the unit in their FHS places"
+                     PROPERTIES RESOURCE_LOCK build_tree)

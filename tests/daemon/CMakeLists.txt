@@ -3,7 +3,7 @@
 graspd_test(test_grasp_sequencer test_grasp_sequencer.cpp)
 target_link_libraries(test_grasp_sequencer PRIVATE graspd::sequencer)
 graspd_test(test_control_loop test_control_loop.cpp ../support/allocation_guard.cpp)
-target_link_libraries(test_control_loop PRIVATE graspd::control)
+target_link_libraries(test_control_loop PRIVATE graspd::control graspd::fake_drivers)
 graspd_test(test_daemon_config test_daemon_config.cpp)
 target_link_libraries(test_daemon_config PRIVATE graspd::config)
 target_compile_definitions(test_daemon_config PRIVATE GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>")

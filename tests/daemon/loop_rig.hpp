@@ -4,7 +4,7 @@
 
 #include "config/hand_config.hpp"
 #include "control/control_loop.hpp"
-#include "fake_drivers.hpp"
+#include "mocks/fake_drivers.hpp"
 #include "support/config_paths.hpp"
 
 namespace graspd::testing {
@@ -15,9 +15,9 @@ inline constexpr double kFlexion = 0.5;    // rad (limits 5°–85° and 5°–6
 struct LoopRig {
   config::HandConfig hand = config::loadHandConfig(configPath("hands/dlr_hit2.yaml"));
   int joints = hand.model.jointCount();
-  FakeHand fake_hand{joints};
-  FakeTactile fake_tactile{hand.model.fingerCount()};
-  FakeArm fake_arm;
+  mocks::FakeHand fake_hand{joints};
+  mocks::FakeTactile fake_tactile{hand.model.fingerCount()};
+  mocks::FakeArm fake_arm;
   rt::ToRtBuffer<control::LoopCommand> commands;
   rt::ToRtBuffer<control::ForceSetpoint> forces;
   rt::FromRtBuffer<control::LoopSnapshot> to_supervisor, to_worker;

@@ -245,7 +245,7 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   c.open_posture = Eigen::VectorXd::Zero(joints);
   if (!doc.contains("sequence")) return c;
   const std::string p = "sequence";
-  const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "approach_clearance", "lift_height", "settle_time", "hold_time", "overshoot_deg", "object_drop_distance"});
+  const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "approach_clearance", "lift_height", "settle_time", "hold_time", "overshoot_deg"});
   if (s.contains("open_posture_deg")) {
     const Json& o = s["open_posture_deg"];
     const std::string op = "sequence.open_posture_deg";
@@ -269,7 +269,6 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   c.settle_time = r.number(s, p, "settle_time", c.settle_time, 0.0, 60.0);
   c.hold_time = r.number(s, p, "hold_time", c.hold_time, 0.0, 3600.0);
   c.overshoot = r.number(s, p, "overshoot_deg", c.overshoot / kDeg, 0.0, 45.0, kDeg);
-  c.object_drop_distance = r.number(s, p, "object_drop_distance", c.object_drop_distance, 0.001, 1.0);
   return c;
 }
 

@@ -11,10 +11,12 @@ namespace graspd::service {
 namespace {
 
 loader::DriverHandle makeDriver(const config::DriverChoice& choice, const char* kind,
-                                const std::vector<std::string>& dirs) {
+                                const std::vector<std::string>& dirs, std::vector<std::string>& paths) {
   const std::string field = std::string("drivers.") + kind;
   try {
-    loader::DriverHandle driver = loader::DriverPlugin::load(choice.plugin, dirs).create(kind);
+    const loader::DriverPlugin plugin = loader::DriverPlugin::load(choice.plugin, dirs);
+    paths.push_back(plugin.path());
+    loader::DriverHandle driver = plugin.create(kind);
     drivers::DriverParameters parameters;
     for (const auto& [key, value] : choice.parameters) parameters.set(key, value);
     const drivers::LifecycleResult r = driver->configure(parameters);
@@ -40,9 +42,9 @@ std::vector<std::string> pluginSearchPath(const config::DaemonConfig& config) {
 }
 
 DeviceSet::DeviceSet(const config::DaemonConfig& config, const std::vector<std::string>& dirs)
-    : hand_(makeDriver(config.hand_driver, "hand", dirs)),
-      arm_(makeDriver(config.arm_driver, "arm", dirs)),
-      tactile_(makeDriver(config.tactile_driver, "tactile", dirs)) {
+    : hand_(makeDriver(config.hand_driver, "hand", dirs, plugin_paths_)),
+      arm_(makeDriver(config.arm_driver, "arm", dirs, plugin_paths_)),
+      tactile_(makeDriver(config.tactile_driver, "tactile", dirs, plugin_paths_)) {
   hand_driver_ = dynamic_cast<drivers::HandDriver*>(hand_.get());
   arm_driver_ = dynamic_cast<drivers::ArmDriver*>(arm_.get());
   tactile_driver_ = dynamic_cast<drivers::TactileDriver*>(tactile_.get());

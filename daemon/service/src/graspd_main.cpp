@@ -79,6 +79,7 @@ int checkConfig(const std::string& path) {
   std::cout << path << ": ok (hand " << c.hand_path << ", " << c.hand.model.jointCount() << " joints; drivers "
             << c.hand_driver.plugin << ", " << c.arm_driver.plugin << ", " << c.tactile_driver.plugin << "; loop "
             << c.loop.rate_hz << " Hz)\n";
+  for (const std::string& path : devices.pluginPaths()) std::cout << "  plugin " << path << "\n";
   return 0;
 }
 

@@ -113,7 +113,6 @@ struct SequenceConfig {
   double settle_time = 0.5;       // s: held still after each arm motion before it is judged
   double hold_time = 1.0;         // s in HOLDING and in each task state (a goal may set more)
   double overshoot = 0.15;        // rad: fingers close this far past the planned angles
-  double object_drop_distance = 0.02;  // m the object may sag in the hand before it counts
 };
 
 struct ObjectEntry {  // an entry of the object library, in the plan request's terms

@@ -35,8 +35,11 @@ class DeviceSet {
   drivers::ArmDriver& arm() { return *arm_driver_; }
   drivers::TactileDriver& tactile() { return *tactile_driver_; }
   std::vector<std::pair<std::string, drivers::DriverDiagnostics>> diagnostics() const;
+  // The plugin files loaded: hand, arm, tactile.
+  const std::vector<std::string>& pluginPaths() const { return plugin_paths_; }
 
  private:
+  std::vector<std::string> plugin_paths_;  // before the handles: filled while they are made
   loader::DriverHandle hand_, arm_, tactile_;
   drivers::HandDriver* hand_driver_ = nullptr;
   drivers::ArmDriver* arm_driver_ = nullptr;

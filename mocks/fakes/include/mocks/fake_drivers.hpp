@@ -1,5 +1,6 @@
-// In-process fake drivers for the control loop's tests: each returns the sample a test set and
-// records what the loop wrote, with the status the test chose. No threads, no sockets.
+// In-process fake drivers for the control loop's tests and benchmarks: each returns the sample
+// its owner set and records what the loop wrote, with the status the owner chose. No threads,
+// no sockets; per-cycle calls are as real-time safe as the real drivers' (copies only).
 #pragma once
 
 #include <vector>
@@ -8,7 +9,7 @@
 #include "drivers/hand_driver.hpp"
 #include "drivers/tactile_driver.hpp"
 
-namespace graspd::testing {
+namespace graspd::mocks {
 
 template <class Base>
 class FakeLifecycle : public Base {
@@ -79,4 +80,4 @@ class FakeArm : public FakeLifecycle<drivers::ArmDriver> {
   drivers::CycleStatus status = drivers::CycleStatus::Ok;
 };
 
-}  // namespace graspd::testing
+}  // namespace graspd::mocks

@@ -1,0 +1,170 @@
+// graspd's control loop holding a grasp, on a real-time thread at 1 kHz, and the worker's
+// contact-to-forces latency. The held grasp is the seed's cylinder task as the planner plans it:
+// fake drivers (mocks/fakes) report the planned joint angles, the wrist pose and a tactile press
+// centred on every pad, so the loop runs the flexible-joint law on the worker's robust forces
+// with every check of HOLDING on. Nothing else shares the loop's thread; the machine does.
+//
+//   BM_HoldAt1kHz          a hold of GRASPD_BENCH_HOLD_S seconds (60 by default): wake-up latency
+//                          p50/p99/p99.9/max, execution p50/max, overruns and missed deadlines
+//   BM_ContactToForces     a contact moved by 2 mm on the fingertip: the time from the loop's
+//                          snapshot of it to the loop applying the worker's new forces
+// Run: build-bench/bench/bench_graspd --benchmark_repetitions=1 (docs/benchmarks.md).
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <memory>
+#include <thread>
+
+#include "config/plan_request.hpp"
+#include "config/planned_grasp.hpp"
+#include "control/control_loop.hpp"
+#include "mocks/fake_drivers.hpp"
+#include "rt/periodic_loop.hpp"
+#include "rt/thread_setup.hpp"
+#include "sequencer/grasp_motion.hpp"
+#include "worker/grasp_worker.hpp"
+
+namespace {
+
+using namespace graspd;
+
+struct HeldGrasp {
+  config::PlanRequest request = config::readPlanRequest(std::string(GRASPD_SOURCE_DIR) + "/config/scenarios/seed_cylinder_task.yaml");
+  config::PlannedGrasp plan = config::planRequest(request);
+};
+
+const HeldGrasp& heldGrasp() {
+  static const HeldGrasp grasp;
+  return grasp;
+}
+
+// The loop, its fakes, its buffers and the worker, holding the planned grasp.
+struct HoldRig {
+  const HeldGrasp& grasp = heldGrasp();
+  const config::HandConfig& hand = grasp.request.hand;
+  int joints = hand.model.jointCount();
+  mocks::FakeHand fake_hand{joints};
+  mocks::FakeTactile fake_tactile{hand.model.fingerCount()};
+  mocks::FakeArm fake_arm;
+  rt::ToRtBuffer<control::LoopCommand> commands;
+  rt::ToRtBuffer<control::ForceSetpoint> forces;
+  rt::FromRtBuffer<control::LoopSnapshot> to_supervisor, to_worker;
+  control::FlightRecorder recorder{4000};
+  std::vector<double> stiffness, torque_limits;
+  std::unique_ptr<control::ControlLoop> loop;
+  std::unique_ptr<worker::GraspWorker> worker;
+  std::shared_ptr<worker::ForceTask> task = std::make_shared<worker::ForceTask>();
+
+  HoldRig() {
+    for (int f = 0; f < hand.model.fingerCount(); ++f)
+      for (const auto& j : hand.joints) {
+        stiffness.push_back(j.stiffness);
+        torque_limits.push_back(j.torque_limit);
+      }
+    const Eigen::VectorXd& q = grasp.plan.result.final().posture;
+    for (int j = 0; j < joints; ++j) fake_hand.sample.joint_position[j] = fake_hand.sample.motor_position[j] = q[j];
+    for (int f = 0; f < hand.model.fingerCount(); ++f) fake_tactile.press(f, 80);
+    fake_arm.sample.pose = sequencer::toWristPose(grasp.plan.wrist_in_world);
+    control::ControlLoopSettings settings;
+    settings.limits.torque_margin = 0.9;
+    loop = std::make_unique<control::ControlLoop>(hand.model, stiffness, torque_limits, *hand.fingertip_cloud, settings,
+                                                  control::LoopDrivers{&fake_hand, &fake_tactile, &fake_arm},
+                                                  control::LoopChannels{&commands, &forces, &to_supervisor, &to_worker, &recorder, nullptr});
+    worker = std::make_unique<worker::GraspWorker>(hand.model, torque_limits, worker::WorkerSettings{}, forces, to_worker);
+    task->id = 1;
+    task->shape = grasp.request.object.model;
+    task->object_in_hand = grasp.plan.wrist_in_world.inverse() * grasp.request.object.pose;
+    task->contact_uncertainty = 0.002;
+    task->center_of_mass_uncertainty = 0.01;
+  }
+  void hold() {
+    control::LoopCommand c;
+    c.generation = 1;
+    c.mode = control::HandMode::Force;
+    c.watch_contacts = true;
+    c.min_force_task = 1;
+    commands.writeFromNonRt(c);
+    worker->start();
+    (void)worker->setForceTask(task);
+  }
+};
+
+double envSeconds(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? std::atof(v) : fallback;
+}
+
+void BM_HoldAt1kHz(benchmark::State& state) {
+  HoldRig rig;
+  rig.hold();
+  const double seconds = envSeconds("GRASPD_BENCH_HOLD_S", 60.0);
+  for (auto _ : state) {
+    rt::PeriodicLoop clock(1'000'000);
+    std::atomic<bool> running{true};
+    rt::RealtimeReport report;
+    std::thread loop_thread([&] {
+      rt::RealtimeSettings s;
+      s.thread_name = "bench_loop";
+      report = rt::setUpRealtimeThread(s);
+      clock.run(running, [&](const rt::CycleTiming& t) { rig.loop->cycle(t.wake_ns, t.missed_before, t.wake_ns - t.deadline_ns); });
+    });
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    running.store(false);
+    loop_thread.join();
+    const rt::TimingStats wake = clock.wakeLatency().stats(), exec = clock.execution().stats();
+    state.counters["cycles"] = static_cast<double>(clock.cycles());
+    state.counters["wake_p50_us"] = static_cast<double>(wake.p50_ns) * 1e-3;
+    state.counters["wake_p99_us"] = static_cast<double>(wake.p99_ns) * 1e-3;
+    state.counters["wake_p999_us"] = static_cast<double>(wake.p999_ns) * 1e-3;
+    state.counters["wake_max_us"] = static_cast<double>(wake.max_ns) * 1e-3;
+    state.counters["exec_p50_us"] = static_cast<double>(exec.p50_ns) * 1e-3;
+    state.counters["exec_max_us"] = static_cast<double>(exec.max_ns) * 1e-3;
+    state.counters["overruns"] = static_cast<double>(clock.overruns());
+    state.counters["missed"] = static_cast<double>(clock.missedDeadlines());
+    state.counters["holding"] = rig.loop->snapshot().force_generation > 0 && rig.loop->snapshot().fault == control::LoopFault::None;
+    state.SetLabel(report.summary());
+  }
+  rig.worker->stop();
+}
+BENCHMARK(BM_HoldAt1kHz)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_ContactToForces(benchmark::State& state) {
+  HoldRig rig;
+  rig.hold();
+  rt::PeriodicLoop clock(1'000'000);
+  std::atomic<bool> running{true};
+  std::thread loop_thread([&] {
+    rt::RealtimeSettings s;
+    s.thread_name = "bench_loop";
+    (void)rt::setUpRealtimeThread(s);
+    clock.run(running, [&](const rt::CycleTiming& t) { rig.loop->cycle(t.wake_ns, t.missed_before, t.wake_ns - t.deadline_ns); });
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the first solve is in
+  control::LoopSnapshot snap;
+  std::vector<double> latencies;
+  int moved = 0;
+  for (auto _ : state) {
+    // Move the index's contact 2 mm across its pad (the row pressed harder on one side), wait
+    // for the loop to apply forces solved for it.
+    auto& pad = rig.fake_tactile.sample.fingertips[1];
+    for (int i = 0; i < 16; ++i) pad[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>((moved % 2 == 0) == (i % 4 < 2) ? 120 : 40);
+    ++moved;
+    const std::uint64_t before = rig.loop->snapshot().force_generation;
+    while (rig.loop->snapshot().force_generation == before) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    latencies.push_back(static_cast<double>(rig.loop->snapshot().contact_to_force_ns) * 1e-6);
+    state.SetIterationTime(latencies.back() * 1e-3);
+  }
+  running.store(false);
+  loop_thread.join();
+  rig.worker->stop();
+  std::sort(latencies.begin(), latencies.end());
+  state.counters["median_ms"] = latencies[latencies.size() / 2];
+  state.counters["max_ms"] = latencies.back();
+}
+BENCHMARK(BM_ContactToForces)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(50);
+
+}  // namespace
+
+BENCHMARK_MAIN();
