@@ -68,6 +68,9 @@ struct HoldRig {
     fake_arm.sample.pose = sequencer::toWristPose(grasp.plan.wrist_in_world);
     control::ControlLoopSettings settings;
     settings.limits.torque_margin = 0.9;
+    // The benchmark measures timing: a stall of the machine must not end the hold early (the
+    // missed deadlines are counted and reported instead).
+    settings.overrun_budget = 1e12;
     loop = std::make_unique<control::ControlLoop>(hand.model, stiffness, torque_limits, *hand.fingertip_cloud, settings,
                                                   control::LoopDrivers{&fake_hand, &fake_tactile, &fake_arm},
                                                   control::LoopChannels{&commands, &forces, &to_supervisor, &to_worker, &recorder, nullptr});
@@ -123,6 +126,8 @@ void BM_HoldAt1kHz(benchmark::State& state) {
     state.counters["overruns"] = static_cast<double>(clock.overruns());
     state.counters["missed"] = static_cast<double>(clock.missedDeadlines());
     state.counters["holding"] = rig.loop->snapshot().force_generation > 0 && rig.loop->snapshot().fault == control::LoopFault::None;
+    state.counters["fault"] = static_cast<double>(rig.loop->snapshot().fault);
+    state.counters["force_solves"] = static_cast<double>(rig.loop->snapshot().force_generation);
     state.SetLabel(report.summary());
   }
   rig.worker->stop();

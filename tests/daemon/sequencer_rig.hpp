@@ -18,13 +18,7 @@
 namespace graspd::testing {
 
 inline sequencer::SequencerSettings rigSettings() {
-  const config::DaemonConfig c = config::loadDaemonConfig(configPath("graspd.yaml"));
-  sequencer::SequencerSettings s;
-  s.timeouts = c.timeouts;
-  s.sequence = c.sequence;
-  s.limits = c.limits;
-  s.uncertainty = c.uncertainty;
-  return s;
+  return sequencer::sequencerSettings(config::loadDaemonConfig(configPath("graspd.yaml")));
 }
 
 // A feasible plan for the seed's task request: the wrist 12 cm from the cylinder's centre, the

@@ -1,11 +1,13 @@
 // The mock world's physics against hand calculations: a released object falls at g; a finger
 // pressed past contact settles where K(θ − q) balances gravity and the contact force (checked
 // with a finite-difference Jacobian and gravity from the potential energy); a pinch with too
-// little normal force slips at the acceleration Coulomb friction leaves, one with enough holds.
+// little normal force slips at the acceleration Coulomb friction leaves, one with enough holds;
+// a push within static friction leaves a box at rest; the wrist turns at its speed limit.
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
+#include "mocks/arm_simulation.hpp"
 #include "mocks/rigid_object.hpp"
 #include "mocks/world_simulation.hpp"
 #include "planner/object_shape.hpp"
@@ -180,4 +182,45 @@ TEST_CASE("A push beyond the table friction slides a box, and when it ends frict
   CHECK(world.object().pose().translation().x() - x0 == Approx(expected).epsilon(0.1));
   CHECK(world.object().velocity().norm() < 1e-2);
   CHECK(std::fabs(world.object().pose().translation().y()) < 1e-3);
+}
+
+TEST_CASE("A push within the table's static friction leaves a resting box where it is", "[mocks][physics]") {
+  mocks::WorldConfig config = testing::privateWorldConfig();
+  config.wrist.translation() = Vector3(-1.0, 0.0, 1.0);
+  config.object_model.model = planner::makeBox(Vector3(0.02, 0.02, 0.02));
+  config.object_model.pose = Eigen::Isometry3d::Identity();
+  config.object_model.pose.translation() = Vector3(0.55, 0.0, *config.object.table_height + 0.02);
+  mocks::WorldSimulation world(config);
+  for (int i = 0; i < 2000; ++i) world.step();
+  const Vector3 p0 = world.object().pose().translation();
+  // μ·m·g = 0.3 · 0.1 · 9.81 = 0.294 N: a 0.2 N push for 0.5 s does not move it (the regularised
+  // law alone would creep 0.2 N / (20 N·s/m per support point) for the whole push).
+  world.push({Vector3(0.2, 0, 0), Vector3::Zero(), 0.5});
+  for (int i = 0; i < 5000; ++i) world.step();
+  CHECK((world.object().pose().translation() - p0).norm() < 1e-4);
+}
+
+TEST_CASE("The wrist turns 157 degrees at its angular speed limit and stays a rotation", "[mocks][arm]") {
+  mocks::ArmSimulation arm(Eigen::Isometry3d::Identity());
+  wire::arm::Command c;
+  c.type = wire::arm::kTypePoseCommand;
+  const Eigen::Quaterniond target = Eigen::Quaterniond(-0.2029507, -0.2011245, 0.8406434, 0.4600855).normalized();
+  c.pose.pose = {{0.0, 0.0, 0.0}, {target.w(), target.x(), target.y(), target.z()}};
+  c.pose.max_speed = 0.1;
+  c.pose.max_angular_speed = 0.5;
+  arm.apply(c);
+  const double angle = Eigen::Quaterniond::Identity().angularDistance(target);
+  const double dt = 1e-4;
+  int steps = 0;
+  double worst_orthogonality = 0.0;
+  while (arm.mode() == wire::arm::ArmMode::Moving && steps < 200000) {
+    arm.step(dt);
+    ++steps;
+    const Eigen::Matrix3d r = arm.pose().linear();
+    worst_orthogonality = std::max(worst_orthogonality, (r.transpose() * r - Eigen::Matrix3d::Identity()).norm());
+  }
+  // angle / speed, to a step: the slerp advances exactly `speed · dt` of angle each step.
+  CHECK(steps * dt == Approx(angle / 0.5).margin(2 * dt));
+  CHECK(Eigen::Quaterniond(arm.pose().linear()).angularDistance(target) < 1e-9);
+  CHECK(worst_orthogonality < 1e-12);
 }

@@ -8,6 +8,15 @@
 
 namespace graspd::sequencer {
 
+SequencerSettings sequencerSettings(const config::DaemonConfig& c) {
+  SequencerSettings s;
+  s.timeouts = c.timeouts;
+  s.sequence = c.sequence;
+  s.limits = c.limits;
+  s.uncertainty = c.uncertainty;
+  return s;
+}
+
 GraspSequencer::GraspSequencer(SequencerSettings settings, const config::HandConfig& hand)
     : settings_(std::move(settings)), hand_(hand.model) {
   for (const config::JointConfig& j : hand.joints) joint_names_.push_back(j.name);

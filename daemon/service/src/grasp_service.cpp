@@ -43,7 +43,7 @@ GraspService::GraspService(config::DaemonConfig config, ServiceOptions options, 
   clock_ = std::make_unique<rt::PeriodicLoop>(static_cast<std::int64_t>(1e9 / config_.loop.rate_hz));
   worker_ = std::make_unique<worker::GraspWorker>(config_.hand.model, jointTorqueLimits(config_.hand),
                                                   workerSettings(config_), force_buffer_, worker_snapshots_);
-  sequencer_ = std::make_unique<sequencer::GraspSequencer>(sequencerSettings(config_), config_.hand);
+  sequencer_ = std::make_unique<sequencer::GraspSequencer>(sequencer::sequencerSettings(config_), config_.hand);
   records_ = std::make_unique<records::RecordDirectory>(config_.record_directory, config_.flight_records_kept);
   notifier_ = std::make_unique<SystemdNotifier>();
 }
@@ -128,7 +128,7 @@ std::string GraspService::requestReload() {
     return "reload refused: a grasp is running (state " + std::string(sequencer::toString(sequencer_->state())) + ")";
   try {
     const config::DaemonConfig fresh = config::loadDaemonConfig(config_.path);
-    sequencer_ = std::make_unique<sequencer::GraspSequencer>(sequencerSettings(fresh), config_.hand);
+    sequencer_ = std::make_unique<sequencer::GraspSequencer>(sequencer::sequencerSettings(fresh), config_.hand);
     config_.limits = fresh.limits;
     config_.timeouts = fresh.timeouts;
     config_.sequence = fresh.sequence;

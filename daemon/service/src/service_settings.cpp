@@ -41,15 +41,6 @@ worker::WorkerSettings workerSettings(const config::DaemonConfig& c) {
   return s;
 }
 
-sequencer::SequencerSettings sequencerSettings(const config::DaemonConfig& c) {
-  sequencer::SequencerSettings s;
-  s.timeouts = c.timeouts;
-  s.sequence = c.sequence;
-  s.limits = c.limits;
-  s.uncertainty = c.uncertainty;
-  return s;
-}
-
 std::vector<double> jointStiffness(const config::HandConfig& hand) {
   std::vector<double> out;
   for (int f = 0; f < hand.model.fingerCount(); ++f)

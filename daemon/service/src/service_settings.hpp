@@ -15,7 +15,6 @@ namespace graspd::service {
 control::ControlLoopSettings loopSettings(const config::DaemonConfig& c);
 rt::RealtimeSettings loopRealtime(const config::DaemonConfig& c);
 worker::WorkerSettings workerSettings(const config::DaemonConfig& c);
-sequencer::SequencerSettings sequencerSettings(const config::DaemonConfig& c);
 // Per joint, JointLayout order: stiffness (N·m/rad) and torque limits (N·m) of the hand config.
 std::vector<double> jointStiffness(const config::HandConfig& hand);
 std::vector<double> jointTorqueLimits(const config::HandConfig& hand);

@@ -74,6 +74,9 @@ struct SequencerSettings {
   double contact_region_floor = 0.004;  // m: the smallest region radius around a planned contact
 };
 
+// The sequencer's settings from graspd's configuration (time-outs, sequence, limits, defaults).
+SequencerSettings sequencerSettings(const config::DaemonConfig& config);
+
 class GraspSequencer {
  public:
   GraspSequencer(SequencerSettings settings, const config::HandConfig& hand);
