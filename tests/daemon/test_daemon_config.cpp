@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "config/daemon_config.hpp"
@@ -32,7 +31,8 @@ std::string variant(const graspd::testing::ScratchDirectory& dir, const std::str
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);
-  text = std::regex_replace(text, std::regex("hand: hands/"), "hand: " + configPath("hands/"));
+  const std::string hand = "hand: hands/";  // the variant lives elsewhere: name the hand absolutely
+  if (const auto h = text.find(hand); h != std::string::npos) text.replace(h, hand.size(), "hand: " + configPath("hands/"));
   const std::string path = dir.file("graspd.yaml");
   std::ofstream(path) << text;
   return path;
