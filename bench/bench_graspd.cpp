@@ -146,7 +146,6 @@ void BM_ContactToForces(benchmark::State& state) {
     clock.run(running, [&](const rt::CycleTiming& t) { rig.loop->cycle(t.wake_ns, t.missed_before, t.wake_ns - t.deadline_ns); });
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the first solve is in
-  control::LoopSnapshot snap;
   std::vector<double> latencies;
   int moved = 0;
   for (auto _ : state) {

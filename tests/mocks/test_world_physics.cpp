@@ -55,14 +55,14 @@ TEST_CASE("A finger pressed past contact settles where K(θ − q) balances grav
   // fits the normal to the cloud's nodes, so it is checked to 0.1 mm and then used as it is).
   const Vector3 centre_in_tip = mocks::HandSimulation(config.hand, config.hand_settings).contactCentre(finger);
   CHECK((centre_in_tip - Vector3(-config.hand_settings.contact_radius, 0.0, 0.0)).norm() < 1e-4);
-  const auto sphereCentre = [&] { return chain.point(4, centre_in_tip); };
+  const auto sphere_centre = [&] { return chain.point(4, centre_in_tip); };
   (void)chain.update(q_touch);
-  const Vector3 tip = sphereCentre();
+  const Vector3 tip = sphere_centre();
   std::vector<double> q_more = q_touch;
   q_more[1] += 1e-3;
   q_more[2] += 1e-3;
   (void)chain.update(q_more);
-  const Vector3 motion = (sphereCentre() - tip).normalized();
+  const Vector3 motion = (sphere_centre() - tip).normalized();
   // A fixed sphere just touched by the fingertip's contact sphere at q_touch.
   const double radius = 0.03;
   const double contact_radius = config.hand_settings.contact_radius;
@@ -86,7 +86,7 @@ TEST_CASE("A finger pressed past contact settles where K(θ − q) balances grav
   REQUIRE(world.contacts()[finger].touching);
   // Contact force from the penetration, computed here from the geometry alone.
   (void)chain.update(qf);
-  const Vector3 centre_offset = sphereCentre() - pose.translation();
+  const Vector3 centre_offset = sphere_centre() - pose.translation();
   const double penetration = radius + contact_radius - centre_offset.norm();
   REQUIRE(penetration > 0.0);
   const Vector3 force_on_finger = config.object.law.normal_stiffness * penetration * centre_offset.normalized();
@@ -99,10 +99,10 @@ TEST_CASE("A finger pressed past contact settles where K(θ − q) balances grav
     plus[static_cast<std::size_t>(j)] += 1e-6;
     minus[static_cast<std::size_t>(j)] -= 1e-6;
     (void)chain.update(plus);
-    const Vector3 p_plus = sphereCentre();
+    const Vector3 p_plus = sphere_centre();
     const double v_plus = chain.potentialEnergy(gravity);
     (void)chain.update(minus);
-    jacobian.col(j) = (p_plus - sphereCentre()) / 2e-6;
+    jacobian.col(j) = (p_plus - sphere_centre()) / 2e-6;
     gravity_torque(j) = (v_plus - chain.potentialEnergy(gravity)) / 2e-6;
   }
   const Eigen::Vector3d contact_torque = jacobian.transpose() * force_on_finger;
