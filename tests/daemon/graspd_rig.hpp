@@ -84,6 +84,8 @@ struct GraspdRig {
     setParameter(c.arm_driver, "stale_after_ms", std::to_string(kArmStaleMs));
     setParameter(c.tactile_driver, "stale_after_ms", std::to_string(kTactileStaleMs));
     c.record_directory = records.path();
+    // Sanitized builds plan ten times slower, beside other tests: planning may take minutes.
+    c.timeouts.planning = 600.0;
     auto logger = std::make_shared<spdlog::logger>("graspd-test", std::make_shared<spdlog::sinks::null_sink_mt>());
     service::ServiceOptions options;
     options.notify_systemd = false;

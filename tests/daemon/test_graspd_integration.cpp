@@ -47,7 +47,7 @@ TEST_CASE("The seed's cylinder task runs as a goal to a reported outcome with it
   graspd::testing::GraspdRig rig;
   REQUIRE(rig.daemon->submitGoal(seedTask()));
   REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0) >= 0);
-  const int finished = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 120.0);
+  const int finished = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 600.0);
   REQUIRE(finished >= 0);
   std::vector<std::string> transitions;
   for (const auto& entry : rig.events.snapshot())
@@ -95,7 +95,7 @@ TEST_CASE("Each device fault ends in FAULT within its bound with a flight record
     // Tactile faults count while the fingers close or hold: start a grasp for that one.
     if (std::string(c.cause) == "tactile_link") {
       REQUIRE(rig.daemon->submitGoal(seedTask()));
-      REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Closing; }, 90.0));
+      REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Closing; }, 600.0));
     }
     const auto t0 = std::chrono::steady_clock::now();
     REQUIRE(rig.world.inject(c.inject) == "ok");
@@ -143,7 +143,7 @@ TEST_CASE("A bad goal is rejected with its reason while graspd keeps serving", "
 TEST_CASE("Stopping graspd holds the hand, stops the arm and closes the drivers", "[integration]") {
   graspd::testing::GraspdRig rig;
   REQUIRE(rig.daemon->submitGoal(seedTask()));
-  REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Reaching; }, 60.0));
+  REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Reaching; }, 600.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the arm is moving
   const auto before = rig.world.snapshot();
   rig.daemon->requestStop();

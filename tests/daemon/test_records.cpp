@@ -40,7 +40,14 @@ TEST_CASE("A writer killed mid-write leaves only whole records, and start-up cle
     RecordDirectory records(dir.path(), 5);
     for (int n = 0;; ++n) records.writeGraspRecord(graspd::config::Json{{"n", n}, {"payload", big}}, "g" + std::to_string(n));
   }
-  usleep(300000);
+  // Kill it once it has written at least one record (sanitized builds write slowly), mid-stream.
+  for (int waited = 0; waited < 400; ++waited) {
+    bool any = false;
+    for (const auto& e : fs::directory_iterator(dir.path())) any = any || e.path().extension() == ".json";
+    if (any) break;
+    usleep(50000);
+  }
+  usleep(100000);
   kill(child, SIGKILL);
   waitpid(child, nullptr, 0);
   int records = 0;
