@@ -84,7 +84,7 @@ struct SequencerRig {
     return g;
   }
 
-  void closeFingers(const control::LoopCommand& c) {
+  void closeFingers() {
     const Eigen::Isometry3d wrist = sequencer::fromWristPose(snap.arm.pose);
     for (int f = 0; f < snap.finger_count; ++f) {
       control::FingerState& s = snap.fingers[static_cast<std::size_t>(f)];
@@ -97,7 +97,6 @@ struct SequencerRig {
       const Eigen::Vector3d p = wrist.inverse() * Eigen::Vector3d(plan->contacts.col(f)) + contact_offset;
       s.point = {p.x(), p.y(), p.z()};
     }
-    (void)c;
   }
 
   void applyLoop(const control::LoopCommand& c) {
@@ -106,7 +105,7 @@ struct SequencerRig {
     if (c.clear_fault && persistent_fault == control::LoopFault::None) snap.fault = control::LoopFault::None;
     if ((c.mode == control::HandMode::MoveTo) && hand_follows)
       for (int j = 0; j < snap.joint_count; ++j) snap.motor_command[static_cast<std::size_t>(j)] = c.target[static_cast<std::size_t>(j)];
-    if (c.mode == control::HandMode::Close) closeFingers(c);
+    if (c.mode == control::HandMode::Close) closeFingers();
     if (c.mode == control::HandMode::MoveTo)
       for (auto& f : snap.fingers) f.stopped = f.reached_target = false;
   }

@@ -234,7 +234,7 @@ TEST_CASE("A reset is refused while the fault persists, and taken once it clears
   rig.persistent_fault = LoopFault::TactileLink;
   rig.step();
   REQUIRE(rig.seq.state() == GraspState::Fault);
-  CHECK_FALSE(rig.seq.reset(rig.now).empty() == false);
+  CHECK(rig.seq.reset(rig.now).empty());  // taken; the loop's persisting fault refuses it below
   rig.runUntil([] { return false; }, 1.0);
   CHECK(rig.seq.state() == GraspState::Fault);
   rig.persistent_fault = LoopFault::None;

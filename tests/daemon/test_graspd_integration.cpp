@@ -145,7 +145,6 @@ TEST_CASE("Stopping graspd holds the hand, stops the arm and closes the drivers"
   REQUIRE(rig.daemon->submitGoal(seedTask()));
   REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Reaching; }, 600.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the arm is moving
-  const auto before = rig.world.snapshot();
   rig.daemon->requestStop();
   rig.supervisor.join();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -153,6 +152,5 @@ TEST_CASE("Stopping graspd holds the hand, stops the arm and closes the drivers"
   // The arm stopped where it was (the mock halts on stop, and on a vanished client).
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   CHECK((rig.world.snapshot().wrist.translation() - after.wrist.translation()).norm() < 1e-6);
-  (void)before;
   rig.world.stop();
 }

@@ -163,13 +163,22 @@ TEST_CASE("A pinch with too little normal force slips, with enough it holds", "[
   }
 }
 
-TEST_CASE("A push beyond the table friction slides a box, and when it ends friction stops it", "[mocks][physics]") {
+namespace {
+
+// A 4 cm cube on the table, the hand far away.
+mocks::WorldConfig boxOnTable() {
   mocks::WorldConfig config = testing::privateWorldConfig();
   config.wrist.translation() = Vector3(-1.0, 0.0, 1.0);
   config.object_model.model = planner::makeBox(Vector3(0.02, 0.02, 0.02));
   config.object_model.pose = Eigen::Isometry3d::Identity();
   config.object_model.pose.translation() = Vector3(0.55, 0.0, *config.object.table_height + 0.02);
-  mocks::WorldSimulation world(config);
+  return config;
+}
+
+}  // namespace
+
+TEST_CASE("A push beyond the table friction slides a box, and when it ends friction stops it", "[mocks][physics]") {
+  mocks::WorldSimulation world(boxOnTable());
   for (int i = 0; i < 2000; ++i) world.step();  // settle on the table
   const double x0 = world.object().pose().translation().x();
   const double m = 0.1, g = 9.81, mu = 0.3, force = 1.0, t_push = 0.1;
@@ -185,12 +194,7 @@ TEST_CASE("A push beyond the table friction slides a box, and when it ends frict
 }
 
 TEST_CASE("A push within the table's static friction leaves a resting box where it is", "[mocks][physics]") {
-  mocks::WorldConfig config = testing::privateWorldConfig();
-  config.wrist.translation() = Vector3(-1.0, 0.0, 1.0);
-  config.object_model.model = planner::makeBox(Vector3(0.02, 0.02, 0.02));
-  config.object_model.pose = Eigen::Isometry3d::Identity();
-  config.object_model.pose.translation() = Vector3(0.55, 0.0, *config.object.table_height + 0.02);
-  mocks::WorldSimulation world(config);
+  mocks::WorldSimulation world(boxOnTable());
   for (int i = 0; i < 2000; ++i) world.step();
   const Vector3 p0 = world.object().pose().translation();
   // μ·m·g = 0.3 · 0.1 · 9.81 = 0.294 N: a 0.2 N push for 0.5 s does not move it (the regularised

@@ -99,7 +99,7 @@ void ControlLoop::cycle(std::int64_t now_ns, std::uint64_t missed_before,
   ++cycle_;
   snapshot_.missed_deadlines += missed_before;
   takeCommand();
-  readDevices(now_ns);
+  readDevices();
   checkFaults(missed_before);
   computeCommands(now_ns);
   publish(now_ns, wake_latency_ns);
@@ -129,8 +129,7 @@ void ControlLoop::takeCommand() noexcept {
   lost_streak_.fill(0);
 }
 
-void ControlLoop::readDevices(std::int64_t now_ns) noexcept {
-  (void)now_ns;
+void ControlLoop::readDevices() noexcept {
   snapshot_.hand_status = drivers_.hand->read(hand_);
   const std::uint32_t tactile_before = tactile_.sequence;
   const std::int64_t tactile_time_before = tactile_.receive_time_ns;

@@ -2,6 +2,7 @@
 #include "records/record_directory.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <ctime>

@@ -22,15 +22,6 @@ Eigen::Isometry3d fromWristPose(const drivers::WristPose& w) {
   return pose;
 }
 
-Eigen::Isometry3d preGraspPose(const Eigen::Isometry3d& wrist, const Eigen::Vector3d& object_centre,
-                               double approach_distance) {
-  Eigen::Vector3d away = wrist.translation() - object_centre;
-  if (away.norm() < 1e-9) away = Eigen::Vector3d::UnitZ();
-  Eigen::Isometry3d out = wrist;
-  out.translation() += approach_distance * away.normalized();
-  return out;
-}
-
 Eigen::Isometry3d liftedPose(const Eigen::Isometry3d& wrist, double lift_height) {
   Eigen::Isometry3d out = wrist;
   out.translation().z() += lift_height;

@@ -166,12 +166,11 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
                 ": the measured contact is " + millimetres(worst) + " from the planned one, outside its region of " +
                 millimetres(region), in.now_ns, out);
   contact_uncertainty_ = std::max(worst, goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty));
-  startForceTask(s, in.now_ns, out);
+  startForceTask(out);
   enter(GraspState::Force, in.now_ns, out);
 }
 
-void GraspSequencer::startForceTask(const control::LoopSnapshot& s, std::int64_t now_ns, SequencerActions& out) {
-  (void)now_ns;
+void GraspSequencer::startForceTask(SequencerActions& out) {
   auto task = std::make_shared<worker::ForceTask>();
   task->id = ++force_task_counter_;
   if (first_force_task_ == 0 || !held_) first_force_task_ = task->id;
@@ -186,7 +185,6 @@ void GraspSequencer::startForceTask(const control::LoopSnapshot& s, std::int64_t
   task->max_fingertip_force = settings_.limits.fingertip_force;
   if (state_ == GraspState::Task)
     task->extra_gravity_hand.push_back(task_pose_.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -9.81));
-  (void)s;
   task_ = task;
   out.set_force_task = true;
   out.force_task = task;
@@ -222,14 +220,14 @@ void GraspSequencer::onHolding(const SequencerInputs& in, SequencerActions& out)
     if (!task) return enter(GraspState::Release, in.now_ns, out);
     enter(GraspState::Task, in.now_ns, out);
     task_index_ = 0;
-    nextTaskState(s, in.now_ns, out);
+    nextTaskState(in.now_ns, out);
     return;
   }
   if (phase_ == 0 && timedOut(settings_.timeouts.holding, in.now_ns))
     fail(Outcome::Timeout, "HOLDING: the arm did not lift the object in time", in.now_ns, out);
 }
 
-void GraspSequencer::nextTaskState(const control::LoopSnapshot& s, std::int64_t now_ns, SequencerActions& out) {
+void GraspSequencer::nextTaskState(std::int64_t now_ns, SequencerActions& out) {
   ++task_index_;
   const auto& gravity = goal_.request->task->gravity;
   if (task_index_ >= static_cast<int>(gravity.size())) {
@@ -242,7 +240,7 @@ void GraspSequencer::nextTaskState(const control::LoopSnapshot& s, std::int64_t 
   out.events.push_back("task state " + std::to_string(task_index_) + " of " + std::to_string(gravity.size() - 1));
   phase_ = 0;
   entered_ns_ = now_ns;
-  startForceTask(s, now_ns, out);
+  startForceTask(out);
 }
 
 void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
@@ -263,7 +261,7 @@ void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
     settled_since_ = in.now_ns;
   } else if (phase_ == 2 &&
              seconds(in.now_ns - settled_since_) >= settings_.sequence.settle_time + goal_.hold_time.value_or(settings_.sequence.hold_time)) {
-    nextTaskState(s, in.now_ns, out);
+    nextTaskState(in.now_ns, out);
     return;
   }
   if (timedOut(settings_.timeouts.task_state, in.now_ns))

@@ -88,7 +88,7 @@ class ControlLoop {
 
  private:
   void takeCommand() noexcept;
-  void readDevices(std::int64_t now_ns) noexcept;
+  void readDevices() noexcept;
   void checkFaults(std::uint64_t missed_before) noexcept;
   void checkHeldContacts() noexcept;
   void latch(LoopFault fault, int finger = -1) noexcept;

@@ -1,6 +1,4 @@
 // The arm and finger targets of a grasp, worked out from the plan (seed §6.1 steps 1–7):
-//   pre-grasp   the planned wrist pose backed off `approach_distance` along the line from the
-//               object's centre to the wrist, so the open fingers come in from outside;
 //   lift        the grasp pose raised `lift_height` along world z;
 //   task state  the lifted pose turned about the object's centre by the rotation R_k that takes
 //               the object from the first state to state k: R_k maps gravity of state k in {O}
@@ -26,8 +24,6 @@ namespace graspd::sequencer {
 drivers::WristPose toWristPose(const Eigen::Isometry3d& pose);
 Eigen::Isometry3d fromWristPose(const drivers::WristPose& pose);
 
-Eigen::Isometry3d preGraspPose(const Eigen::Isometry3d& wrist, const Eigen::Vector3d& object_centre,
-                               double approach_distance);
 Eigen::Isometry3d liftedPose(const Eigen::Isometry3d& wrist, double lift_height);
 
 // World rotation about the object centre for task state k: R_WO · R_k · R_WOᵀ.

@@ -120,8 +120,8 @@ class GraspSequencer {
   void onAbort(const SequencerInputs& in, SequencerActions& out);
   void onFault(const SequencerInputs& in, SequencerActions& out);
   void startPlan(std::shared_ptr<const config::PlannedGrasp> plan, std::int64_t now_ns, SequencerActions& out);
-  void startForceTask(const control::LoopSnapshot& s, std::int64_t now_ns, SequencerActions& out);
-  void nextTaskState(const control::LoopSnapshot& s, std::int64_t now_ns, SequencerActions& out);
+  void startForceTask(SequencerActions& out);
+  void nextTaskState(std::int64_t now_ns, SequencerActions& out);
   config::Json recordJson(std::int64_t now_ns) const;
 
   SequencerSettings settings_;
