@@ -20,8 +20,16 @@ if(GRASPD_WERROR)
   add_compile_options(-Werror)
 endif()
 if(GRASPD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # UBSan's alignment, null, pointer-overflow and object-size checks instrument every Eigen
+  # element access: they made a sanitized build 2.6 times slower to compile (55 s against 21 s
+  # for one Eigen-heavy test file) and the tests slower to run, and AddressSanitizer already
+  # traps null and out-of-object accesses. Every other UBSan check stays (integer overflow,
+  # shifts, array bounds, float casts, enum and bool values, vptr, missing returns).
+  # -g1: line tables are all a sanitizer's stack trace needs, at 60 % of full debug info's cost.
+  set(graspd_sanitizers -fsanitize=address,undefined
+      -fno-sanitize=alignment,null,pointer-overflow,object-size)
+  add_compile_options(${graspd_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
+  add_link_options(${graspd_sanitizers})
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -7,8 +7,9 @@ hand: hands/dlr_hit2.yaml
 drivers:
   hand:
     plugin: dlr_hit2
-    # 30 ms, not the real hand's 10: mock_world is an ordinary process sharing the machine.
-    parameters: {endpoint: "unix:/tmp/graspd-mock-hand.sock", stale_after_ms: 30, fingers: 5}
+    # 60 ms, not the real hand's 10: mock_world is an ordinary process sharing a virtual machine
+    # (stalls of 10 to 20 ms of both processes were seen on a 2-core VM).
+    parameters: {endpoint: "unix:/tmp/graspd-mock-hand.sock", stale_after_ms: 60, fingers: 5}
   arm:
     plugin: pa10
     parameters: {endpoint: "127.0.0.1:47010", stale_after_ms: 100}
@@ -46,22 +47,25 @@ contact:
   noise_floor: 8
   pitch: 0.0038
   torque_residual_threshold: 0
+  stop_kept_deflection: 0   # a stopped finger's spring goes slack: it rests where it touched
   resolve_distance: 0.001
   slip_distance: 0.008
   lost_cycles: 50
   lost_torque_fraction: 0.3
 uncertainty:
-  contact_uncertainty: 0.002   # m, the floor of δp_max in the force LP
+  contact_uncertainty: 0.001   # m, δp_max of the force LP: the tactile contact's own uncertainty
   center_of_mass_uncertainty: 0.01
   joint_error_deg: 1.5
 timeouts_s: {planning: 30, reaching: 20, closing: 8, contact: 1, force: 2, holding: 10, task_state: 15, release: 20}
 sequence:
   open_posture_deg: [0, 5, 5]   # per finger: abduction, flexion 1, flexion 2 (all fingers alike)
   approach_distance: 0.08      # m: the pre-grasp pose, back along a collision-free approach line
-  preshape_opening_deg: 30     # each flexion opens this far from the plan for the approach
-  approach_clearance: 0.003
+  preshape_opening_deg: 30     # per finger, the flexions open up to this far from the plan for the approach,
+  preshape_standoff: 0.02      # m ... or the tip backs off its contact up to this far along the normal
+  approach_clearance: 0.002
   lift_height: 0.03
   settle_time: 0.3
+  force_ramp_time: 0.5
   hold_time: 0.5
   overshoot_deg: 12
 record_directory: ../build/records   # under systemd: /var/lib/graspd (the unit passes --record-directory)

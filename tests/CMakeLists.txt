@@ -16,11 +16,18 @@ add_library(random_plan_requests STATIC support/random_plan_requests.cpp)
 target_include_directories(random_plan_requests PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(random_plan_requests PUBLIC graspd::config)
 
-# graspd_test(name file…): one Catch2 executable, its test cases prefixed with its name.
+# graspd_test(name file… [COST seconds]): one Catch2 executable, its test cases prefixed with its
+# name. COST, roughly the longest case's seconds in the sanitized build: CTest starts the costly
+# ones first, so that on two cores they run beside the many short ones rather than after them.
 function(graspd_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE test_support)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  if(arg_COST)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES COST ${arg_COST})
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  endif()
 endfunction()
 
 add_subdirectory(rt)
@@ -41,4 +48,4 @@ add_test(NAME "sanitizers: ThreadSanitizer stress of the lock-free buffers"
 add_test(NAME "sanitizers: libFuzzer on every decoder, 20 s each"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh fuzz ${CMAKE_BINARY_DIR}/sanitizer-fuzz 20)
 set_tests_properties("sanitizers: ThreadSanitizer stress of the lock-free buffers"
-                     "sanitizers: libFuzzer on every decoder, 20 s each" PROPERTIES TIMEOUT 900)
+                     "sanitizers: libFuzzer on every decoder, 20 s each" PROPERTIES TIMEOUT 900 COST 300)

@@ -2,6 +2,8 @@
 # threads, sockets or clocks, so tests drive it with fakes.
 add_library(graspd_sequencer STATIC
   src/approach_planner.cpp
+  src/closing_preshape.cpp
+  src/object_position_fit.cpp
   src/grasp_motion.cpp
   src/grasp_sequencer.cpp
   src/grasp_state.cpp

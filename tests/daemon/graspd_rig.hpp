@@ -86,6 +86,8 @@ struct GraspdRig {
     c.record_directory = records.path();
     // Sanitized builds plan ten times slower, beside other tests: planning may take minutes.
     c.timeouts.planning = 600.0;
+    // …and the simulated world runs behind real time there: the arm's motions take longer.
+    c.timeouts.reaching = c.timeouts.holding = c.timeouts.release = c.timeouts.task_state = 120.0;
     auto logger = std::make_shared<spdlog::logger>("graspd-test", std::make_shared<spdlog::sinks::null_sink_mt>());
     service::ServiceOptions options;
     options.notify_systemd = false;

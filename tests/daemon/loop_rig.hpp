@@ -45,6 +45,8 @@ struct LoopRig {
     control::ControlLoopSettings s;
     s.limits.motor_speed = 1.0;
     s.limits.torque_margin = 0.9;
+    s.force_ramp_time = 0.0;  // forces at once; the ramp has its own test
+    s.stop_kept_deflection = 1.0;  // the command frozen; the slack stop has its own test
     return s;
   }
   void cycle(std::uint64_t missed = 0) {
@@ -66,6 +68,19 @@ struct LoopRig {
     return c;
   }
   void send(const control::LoopCommand& c) { commands.writeFromNonRt(c); }
+  // Every finger touching (tactile frames past the debounce), and a first force setpoint of
+  // `fz` N along each fingertip's z, grasp task 1.
+  control::ForceSetpoint touchAllWithSetpoint(double fz) {
+    cycle();
+    for (int f = 0; f < 5; ++f) fake_tactile.press(f, 60);
+    cycles(5);
+    control::ForceSetpoint set;
+    set.generation = 1;
+    set.task_id = 1;
+    set.finger_count = 5;
+    set.force.fill({0.0, 0.0, fz});
+    return set;
+  }
   const control::LoopSnapshot& snap() const { return loop->snapshot(); }
   double command(int j) const { return snap().motor_command[static_cast<std::size_t>(j)]; }
 };

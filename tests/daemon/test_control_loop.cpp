@@ -36,6 +36,58 @@ TEST_CASE("Closing fingers move at their speed and each one freezes on its own t
   CHECK_FALSE(rig.snap().fingers[1].reached_target);
 }
 
+TEST_CASE("A finger stopped on contact keeps the chosen share of its spring's deflection", "[control]") {
+  // θ_frozen = q + r·(θ_cmd − q): the link q stays at kFlexion in the fake hand; the command
+  // leads it by 0.04 rad after 0.1 s of closing at 0.4 rad/s, and by 3 cycles more when the
+  // third tactile frame in a row stops the finger. The motor then goes there at its speed.
+  for (const double r : {0.0, 0.25}) {
+    CAPTURE(r);
+    graspd::control::ControlLoopSettings settings = LoopRig::defaults();
+    settings.stop_kept_deflection = r;
+    LoopRig rig(settings);
+    rig.cycle();
+    rig.send(HandMode::Close, 0.75, 0.4);
+    rig.cycles(100);
+    REQUIRE(rig.command(4) - kFlexion == Approx(0.04).margin(1e-9));
+    rig.fake_tactile.press(1, 60);
+    rig.cycles(3);
+    REQUIRE(rig.snap().fingers[1].stopped);
+    rig.cycles(100);
+    CHECK(rig.command(4) == Approx(kFlexion + r * (0.04 + 3 * 0.4e-3)).margin(1e-9));
+    CHECK(rig.command(1) > kFlexion + 0.07);  // the thumb's keeps closing
+  }
+}
+
+TEST_CASE("The first forces of a grasp grow from zero in proportion over the ramp time", "[control]") {
+  graspd::control::ControlLoopSettings settings = LoopRig::defaults();
+  settings.force_ramp_time = 1.0;  // 1000 cycles
+  LoopRig rig(settings);
+  auto set = rig.touchAllWithSetpoint(0.05);  // small: the ramp's steps stay below the motor speed limit
+  rig.forces.writeFromNonRt(set);
+  auto c = rig.send(HandMode::Force);
+  c.min_force_task = 1;
+  rig.send(c);
+  // The links do not move in the fake hand, so at ramp cycle k the motor leads the link by the
+  // law's K⁻¹(g − Jᵀ f·k/1000) = a + b·k: linear in k once the motor has caught up with a.
+  const auto deflection = [&](int j) { return rig.command(j) - rig.fake_hand.sample.joint_position[static_cast<std::size_t>(j)]; };
+  rig.cycles(400);
+  const double d400 = deflection(5);
+  rig.cycles(200);
+  const double d600 = deflection(5);
+  rig.cycles(600);  // past the ramp: full
+  const double d_full = deflection(5);
+  REQUIRE(std::abs(d_full - d400) > 1e-5);
+  CHECK((d600 - d400) / (d_full - d400) == Approx(200.0 / 600.0).margin(1e-9));
+  rig.cycles(10);
+  CHECK(deflection(5) == Approx(d_full).margin(1e-12));
+  // A new setpoint while forces are applied is not ramped again: twice the force, b·1000 more.
+  set.generation = 2;
+  set.force.fill({0.0, 0.0, 0.1});
+  rig.forces.writeFromNonRt(set);
+  rig.cycles(20);
+  CHECK(deflection(5) - d_full == Approx((d_full - d400) / 0.6).epsilon(1e-9));
+}
+
 TEST_CASE("Every command is held to the motor speed, the joint limits and the torque window", "[control]") {
   LoopRig rig;
   rig.cycle();
@@ -166,14 +218,7 @@ TEST_CASE("Holding, torque beyond its limit, a lost contact and a slipping conta
   graspd::control::ControlLoopSettings settings = LoopRig::defaults();
   settings.slip_distance = 0.004;
   LoopRig rig(settings);
-  rig.cycle();
-  for (int f = 0; f < 5; ++f) rig.fake_tactile.press(f, 60);
-  rig.cycles(5);
-  graspd::control::ForceSetpoint set;
-  set.generation = 1;
-  set.task_id = 1;
-  set.finger_count = 5;
-  set.force.fill({0.0, 0.0, 0.5});
+  auto set = rig.touchAllWithSetpoint(0.5);
   auto c = rig.send(HandMode::Force);
   c.min_force_task = 1;
   c.watch_contacts = true;

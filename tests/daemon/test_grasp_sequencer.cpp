@@ -188,13 +188,13 @@ TEST_CASE("A failing goal names its cause, backs out, and the next goal succeeds
   }
 }
 
-TEST_CASE("A contact inside its region sets the force problem's contact uncertainty to the measured deviation", "[sequencer]") {
+TEST_CASE("The force problem takes the tactile contact uncertainty, whatever the deviation from the plan", "[sequencer]") {
   SequencerRig rig;
-  rig.contact_offset = Eigen::Vector3d(0.003, 0.0, 0.0);  // 3 mm: above the 2 mm floor of the config
+  rig.contact_offset = Eigen::Vector3d(0.003, 0.0, 0.0);  // 3 mm off the plan, inside its 4 mm region
   REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
   REQUIRE(rig.runUntilState(GraspState::Holding));
   REQUIRE_FALSE(rig.force_tasks.empty());
-  CHECK(rig.force_tasks[0]->contact_uncertainty == Approx(0.003).margin(1e-12));
+  CHECK(rig.force_tasks[0]->contact_uncertainty == 0.001);  // config/graspd.yaml's uncertainty.contact_uncertainty
   CHECK(rig.force_tasks[0]->mass == 0.1);
   CHECK(rig.force_tasks[0]->friction == 0.3);
 }
@@ -277,4 +277,41 @@ TEST_CASE("A release command while holding skips the task and releases", "[seque
   REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle; }));
   CHECK(rig.seq.outcome() == Outcome::Succeeded);
   CHECK(std::find(rig.visited.begin(), rig.visited.end(), GraspState::Task) == rig.visited.end());
+}
+
+TEST_CASE("A failed re-solve while holding keeps the verified forces until the force time-out", "[sequencer]") {
+  SequencerRig rig;
+  auto goal = rig.goal();
+  goal.skip_task = true;
+  goal.hold_time = 10.0;  // s: HOLDING outlasts the force time-out of 2 s
+  REQUIRE(rig.seq.submit(goal, rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Holding));
+  graspd::worker::ForceAnswer bad;
+  bad.task_id = rig.force_tasks.back()->id;
+  bad.reason = "infeasible: friction face 2 of contact 4";
+  rig.pending_force = bad;
+  const std::int64_t failed_at = rig.now;
+  rig.step();
+  REQUIRE(rig.seq.state() == GraspState::Holding);
+  bool told = false;
+  for (const auto& e : rig.actions.back().events) told = told || e.find("a re-solve failed, the last verified forces hold") != std::string::npos;
+  CHECK(told);
+  SECTION("a feasible re-solve in time clears it") {
+    REQUIRE_FALSE(rig.runUntil([&] { return rig.seq.state() != GraspState::Holding; }, 1.5));
+    graspd::worker::ForceAnswer good = bad;
+    good.applied = true;
+    good.reason.clear();
+    rig.pending_force = good;
+    rig.step();
+    CHECK_FALSE(rig.runUntil([&] { return rig.seq.state() != GraspState::Holding; }, 3.0));
+  }
+  SECTION("none within the time-out fails the grasp and names the last reason") {
+    REQUIRE(rig.runUntil([&] { return rig.seq.state() != GraspState::Holding; }, 3.0));
+    CHECK(rig.seq.state() == GraspState::Abort);
+    CHECK(rig.seq.outcome() == Outcome::ForceInfeasible);
+    CHECK(rig.seq.cause() == "HOLDING: no feasible forces for the measured contacts for 2.0 s: infeasible: friction face 2 of contact 4");
+    const double after = static_cast<double>(rig.now - failed_at) * 1e-9;
+    CHECK(after > 2.0);
+    CHECK(after < 2.0 + 0.011);  // two 5 ms steps
+  }
 }

@@ -43,36 +43,62 @@ TEST_CASE("graspd starts against the simulated world: every driver delivers and 
   CHECK(rig.daemon->status().loop.fault == graspd::control::LoopFault::None);
 }
 
-TEST_CASE("The seed's cylinder task runs as a goal to a reported outcome with its grasp record", "[integration]") {
+TEST_CASE("graspd grasps the seed's cylinder in the simulated world: lifts it and holds it and puts it back", "[integration]") {
   graspd::testing::GraspdRig rig;
-  REQUIRE(rig.daemon->submitGoal(seedTask()));
+  auto goal = seedTask();
+  goal.skip_task = true;  // lift, hold and put back; the task's rotations are not asked for
+  const double start_z = rig.world.snapshot().object_pose.translation().z();
+  REQUIRE(rig.daemon->submitGoal(goal));
   REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0) >= 0);
-  const int finished = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 600.0);
-  REQUIRE(finished >= 0);
-  std::vector<std::string> transitions;
+  // Watch the object while graspd works: how high it got while the hand held it.
+  double highest = start_z;
+  const auto finished_event = [&] {
+    return rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 0.0);
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  while (finished_event() < 0 && std::chrono::steady_clock::now() < deadline) {
+    highest = std::max(highest, rig.world.snapshot().object_pose.translation().z());
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::string transitions;
   for (const auto& entry : rig.events.snapshot())
-    if (entry.event.kind == Kind::Transition) transitions.push_back(entry.event.text);
-  INFO("transitions:");
-  for (const auto& t : transitions) INFO(t);
-  // The plan was made and executed: the arm reached the grasp pose without knocking the object,
-  // and the fingers closed on it.
-  const auto saw = [&](const std::string& t) { return std::find(transitions.begin(), transitions.end(), t) != transitions.end(); };
-  CHECK(saw("PLANNING → REACHING"));
-  CHECK(saw("REACHING → CLOSING"));
-  const auto snap = rig.world.snapshot();
-  CHECK((snap.object_pose.translation() - Eigen::Vector3d(0.55, 0.0, 0.25)).norm() < 0.03);
-  // Every finished grasp leaves a whole record naming its outcome.
+    if (entry.event.kind == Kind::Transition || entry.event.kind == Kind::Finished) transitions += entry.event.text + "\n";
+  INFO("graspd said:\n" << transitions);
+  REQUIRE(finished_event() >= 0);
+  CHECK(rig.daemon->status().outcome == Outcome::Succeeded);
+  for (const char* t : {"PLANNING → REACHING", "REACHING → CLOSING", "CLOSING → CONTACT", "CONTACT → FORCE",
+                        "FORCE → HOLDING", "HOLDING → RELEASE", "RELEASE → IDLE"})
+    CHECK(transitions.find(t) != std::string::npos);
+  // The object went up with the hand: the configured lift is 3 cm (sequence.lift_height).
+  CHECK(highest - start_z > 0.02);
+  // Every finished grasp leaves a whole record naming its outcome, with the forces that held:
+  // each finger's inside its friction cone (μ = 0.3) on the measured contact, pressing.
   const int record = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Record; }, 5.0);
   REQUIRE(record >= 0);
   std::ifstream in(rig.events.snapshot()[static_cast<std::size_t>(record)].event.text);
   const auto doc = graspd::config::Json::parse(in);
   CHECK(doc["goal"] == "seed");
-  CHECK(doc["outcome"] == std::string(graspd::sequencer::toString(rig.daemon->status().outcome)));
+  CHECK(doc["outcome"] == "succeeded");
   CHECK(doc["plan"]["feasible"] == true);
   CHECK_FALSE(doc["approach"].get<std::string>().empty());
+  REQUIRE(doc["force_solutions"].size() >= 1);
+  const auto& held = doc["force_solutions"][0];
+  REQUIRE(held["fingers"].size() == 5);
+  for (const auto& f : held["fingers"]) {
+    CAPTURE(f.dump());
+    Eigen::Vector3d force, normal;
+    for (int k = 0; k < 3; ++k) {
+      force[k] = f["force_on_object_n"][k].get<double>();
+      normal[k] = f["inward_normal"][k].get<double>();
+    }
+    const double fn = force.dot(normal.normalized());
+    CHECK(fn > 0.0);
+    CHECK((force - fn * normal.normalized()).norm() <= 0.3 * fn);
+    CHECK(force.norm() <= 10.0 + 1e-9);  // limits.fingertip_force
+  }
 }
 
-TEST_CASE("Each device fault ends in FAULT within its bound with a flight record; a reset and a new goal follow", "[integration]") {
+TEST_CASE("Each device fault ends in FAULT within its bound with a flight record and a reset and a new goal follow", "[integration]") {
   graspd::testing::GraspdRig rig;
   struct Case {
     const char* inject;

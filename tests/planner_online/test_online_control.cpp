@@ -360,6 +360,32 @@ TEST_CASE("contact stop freezes each finger where it touched and says when and w
   REQUIRE_FALSE(stop.allStopped());
 }
 
+TEST_CASE("contact stop given the link angles keeps a share of the spring's deflection, and that share is checked") {
+  // θ_frozen = q + r·(θ − q) for the finger that stops; the others keep their commands.
+  ContactStopDetector stop(ContactStopDetector::Config{fiveByThree(), 0.0, 0.25});
+  double command[15], link[15];
+  for (int j = 0; j < 15; ++j) {
+    command[j] = 0.5;
+    link[j] = 0.3 + 0.01 * j;
+  }
+  bool contact[5] = {false, true, false, false, false};
+  REQUIRE(stop.update(0, 0.0, contact, {}, command, link) == CycleStatus::Ok);
+  for (int j = 3; j < 6; ++j) CHECK(command[j] == Approx(link[j] + 0.25 * (0.5 - link[j])).margin(1e-15));
+  CHECK(command[0] == 0.5);
+  // Frozen there: a later command and moved links change nothing for that finger.
+  for (int j = 0; j < 15; ++j) {
+    command[j] = 0.9;
+    link[j] = 0.0;
+  }
+  REQUIRE(stop.update(1, 0.001, contact, {}, command, link) == CycleStatus::Ok);
+  CHECK(command[4] == Approx(0.34 + 0.25 * (0.5 - 0.34)).margin(1e-15));
+  const double short_link[3] = {0.0, 0.0, 0.0};
+  CHECK(stop.update(2, 0.002, contact, {}, command, short_link) == CycleStatus::WrongSize);
+  for (const double bad : {-0.1, 1.5})
+    CHECK_THROWS_WITH(ContactStopDetector(ContactStopDetector::Config{fiveByThree(), 0.0, bad}),
+                      Catch::Contains("kept_deflection"));
+}
+
 TEST_CASE("the control-loop calls allocate nothing") {
   FlexibleJointLaw law = dlrLaw(false);
   const FingertipMap map(

@@ -196,7 +196,7 @@ ContactConfig readContact(const Reader& r, const Json& doc) {
   const std::string p = "contact";
   const Json& t = r.object(doc["contact"], p,
                            {"on_load", "off_load", "debounce_frames", "noise_floor", "pitch",
-                            "torque_residual_threshold", "resolve_distance", "slip_distance",
+                            "torque_residual_threshold", "stop_kept_deflection", "resolve_distance", "slip_distance",
                             "lost_cycles", "lost_torque_fraction"});
   c.on_load = r.number(t, p, "on_load", c.on_load, 1.0, 1e6);
   c.off_load = r.number(t, p, "off_load", c.off_load, 0.0, 1e6);
@@ -205,6 +205,7 @@ ContactConfig readContact(const Reader& r, const Json& doc) {
   c.noise_floor = r.integer(t, p, "noise_floor", c.noise_floor, 0, 254);
   c.pitch = r.number(t, p, "pitch", c.pitch, 1e-4, 0.05);
   c.torque_residual_threshold = r.number(t, p, "torque_residual_threshold", c.torque_residual_threshold, 0.0, 100.0);
+  c.stop_kept_deflection = r.number(t, p, "stop_kept_deflection", c.stop_kept_deflection, 0.0, 1.0);
   c.resolve_distance = r.number(t, p, "resolve_distance", c.resolve_distance, 1e-5, 0.05);
   c.slip_distance = r.number(t, p, "slip_distance", c.slip_distance, 1e-4, 0.1);
   c.lost_cycles = r.integer(t, p, "lost_cycles", c.lost_cycles, 1, 100000);
@@ -245,7 +246,7 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   c.open_posture = Eigen::VectorXd::Zero(joints);
   if (!doc.contains("sequence")) return c;
   const std::string p = "sequence";
-  const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "approach_clearance", "lift_height", "settle_time", "hold_time", "overshoot_deg"});
+  const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "preshape_standoff", "approach_clearance", "lift_height", "settle_time", "force_ramp_time", "hold_time", "overshoot_deg"});
   if (s.contains("open_posture_deg")) {
     const Json& o = s["open_posture_deg"];
     const std::string op = "sequence.open_posture_deg";
@@ -264,9 +265,11 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   }
   c.approach_distance = r.number(s, p, "approach_distance", c.approach_distance, 0.0, 0.5);
   c.preshape_opening = r.number(s, p, "preshape_opening_deg", c.preshape_opening / kDeg, 0.0, 90.0, kDeg);
+  c.preshape_standoff = r.number(s, p, "preshape_standoff", c.preshape_standoff, 0.0, 0.1);
   c.approach_clearance = r.number(s, p, "approach_clearance", c.approach_clearance, 0.0, 0.1);
   c.lift_height = r.number(s, p, "lift_height", c.lift_height, 0.0, 0.5);
   c.settle_time = r.number(s, p, "settle_time", c.settle_time, 0.0, 60.0);
+  c.force_ramp_time = r.number(s, p, "force_ramp_time", c.force_ramp_time, 0.0, 10.0);
   c.hold_time = r.number(s, p, "hold_time", c.hold_time, 0.0, 3600.0);
   c.overshoot = r.number(s, p, "overshoot_deg", c.overshoot / kDeg, 0.0, 45.0, kDeg);
   return c;

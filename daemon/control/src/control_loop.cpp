@@ -76,7 +76,7 @@ ControlLoop::ControlLoop(const online::HandModel& hand, const std::vector<double
       drivers_(drivers),
       channels_(channels),
       law_(chains(hand), perFinger(hand, stiffness)),
-      contact_stop_({layout_, settings.torque_residual_threshold}),
+      contact_stop_({layout_, settings.torque_residual_threshold, settings.stop_kept_deflection}),
       contacts_(hand, cloud, settings.contact),
       limiter_(completeLimits(settings.limits, hand, stiffness, torque_limits)) {
   using online::InvalidInput;
@@ -109,7 +109,9 @@ void ControlLoop::takeCommand() noexcept {
   bool fresh = false;
   const LoopCommand& newest = channels_.command->readInPlaceFromRt(&fresh);
   if (!fresh || newest.generation == command_.generation) return;
+  const bool force_begins = newest.mode == HandMode::Force && command_.mode != HandMode::Force;
   command_ = newest;
+  if (force_begins) force_ramp_cycles_ = 0;
   if (command_.clear_fault) {
     snapshot_.fault = LoopFault::None;
     snapshot_.fault_finger = -1;
@@ -250,7 +252,8 @@ void ControlLoop::closeFingers(std::int64_t now_ns) noexcept {
   for (int f = 0; f < layout_.fingerCount(); ++f) touching[static_cast<std::size_t>(f)] = contacts_.contact(f);
   (void)contact_stop_.update(cycle_, static_cast<double>(now_ns) * 1e-9,
                              std::span<const bool>(touching.data(), static_cast<std::size_t>(layout_.fingerCount())),
-                             {}, std::span<double>(desired_.data(), static_cast<std::size_t>(n)));
+                             {}, std::span<double>(desired_.data(), static_cast<std::size_t>(n)),
+                             std::span<const double>(hand_.joint_position.data(), static_cast<std::size_t>(n)));
   for (int f = 0; f < layout_.fingerCount(); ++f) {
     FingerState& s = snapshot_.fingers[static_cast<std::size_t>(f)];
     s.stopped = contact_stop_.stopped(f);
@@ -274,9 +277,14 @@ bool ControlLoop::applyForceLaw(std::int64_t now_ns) noexcept {
       forces_.finger_count != layout_.fingerCount())
     return false;
   const int n = layout_.jointCount();
+  // All fingers' forces grow in proportion from the moment Force mode begins: the internal
+  // forces balance at every scale, so the winding-up does not push the object off its place.
+  const double ramp_cycles = settings_.force_ramp_time / settings_.period;
+  const double scale = ramp_cycles <= 1.0 ? 1.0 : std::min(1.0, (force_ramp_cycles_ + 1.0) / ramp_cycles);
+  ++force_ramp_cycles_;
   for (int f = 0; f < layout_.fingerCount(); ++f) {
     const Point3& p = forces_.force[static_cast<std::size_t>(f)];
-    law_forces_[static_cast<std::size_t>(f)] = online::Vector3(p[0], p[1], p[2]);
+    law_forces_[static_cast<std::size_t>(f)] = scale * online::Vector3(p[0], p[1], p[2]);
   }
   const auto& o = snapshot_.arm.pose.orientation;
   const online::Vector3 gravity = online::gravityInHand(Eigen::Quaterniond(o[0], o[1], o[2], o[3]).normalized());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner_online/finger_kinematics.hpp"
+#include "sequencer/closing_preshape.hpp"
 
 namespace graspd::sequencer {
 
@@ -61,14 +62,9 @@ Approach planApproach(const online::HandModel& hand, const planner::ObjectShape&
                       const Eigen::Isometry3d& object_in_world, const Eigen::Isometry3d& grasp,
                       const Eigen::VectorXd& planned, const Eigen::VectorXd& open, const ApproachSettings& s) {
   Approach a;
-  a.preshape = planned;
-  for (int f = 0; f < hand.fingerCount(); ++f)
-    for (int k = 1; k < hand.fingers[static_cast<std::size_t>(f)].actuated_count; ++k) {
-      const int j = hand.jointOffset(f) + k;
-      const double toward_open = open[j] < planned[j] ? -1.0 : 1.0;
-      const double opened = planned[j] + toward_open * s.opening;
-      a.preshape[j] = toward_open < 0 ? std::max(opened, open[j]) : std::min(opened, open[j]);
-    }
+  ClosingPreshape preshape = closingPreshape(hand, shape, grasp.inverse() * object_in_world, planned, open, s.preshape);
+  a.preshape = preshape.posture;
+  a.fingers = std::move(preshape.fingers);
   const std::vector<Sphere> spheres = handSpheres(hand, a.preshape, s.fingertip_radius);
   const Eigen::Matrix3d r = object_in_world.linear();
   const Eigen::Vector3d radial = (grasp.translation() - object_in_world.translation()).normalized();

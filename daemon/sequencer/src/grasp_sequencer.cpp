@@ -40,10 +40,14 @@ std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   preshape_.resize(0);
   approach_.clear();
   task_index_ = 0;
+  unverified_since_ = 0;
+  failed_resolves_ = 0;
+  last_resolve_failure_.clear();
   deviations_.clear();
   state_times_.clear();
   record_contacts_ = config::Json::array();
   record_forces_ = config::Json::array();
+  record_object_fit_ = config::Json();
   goal_start_ns_ = now_ns;
   pending_start_ = true;
   return "";

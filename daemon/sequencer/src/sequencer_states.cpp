@@ -5,6 +5,7 @@
 #include "sequencer/approach_planner.hpp"
 #include "sequencer/grasp_motion.hpp"
 #include "sequencer/grasp_sequencer.hpp"
+#include "sequencer/object_position_fit.hpp"
 
 namespace graspd::sequencer {
 
@@ -46,12 +47,20 @@ void GraspSequencer::startPlan(std::shared_ptr<const config::PlannedGrasp> plan,
   const Eigen::VectorXd planned = plan_->result.final().posture.head(hand_.jointCount());
   ApproachSettings approach;
   approach.distance = settings_.sequence.approach_distance;
-  approach.opening = settings_.sequence.preshape_opening;
+  approach.preshape.opening = settings_.sequence.preshape_opening;
+  approach.preshape.standoff = settings_.sequence.preshape_standoff;
+  approach.preshape.overshoot = settings_.sequence.overshoot;
   approach.clearance = settings_.sequence.approach_clearance;
   const Approach a = planApproach(hand_, *goal_.request->object.model, goal_.request->object.pose, grasp_, planned,
                                   open_, approach);
-  if (!a.found) return fail(Outcome::PlanRejected, a.description, now_ns, out);
-  approach_ = a.description;
+  std::string preshape = "pre-shape";
+  for (std::size_t f = 0; f < a.fingers.size(); ++f) {
+    char gap[32];
+    std::snprintf(gap, sizeof gap, " (%.1f mm off)", a.fingers[f].gap * 1e3);
+    preshape += (f ? ", " : " ") + hand_.finger_names[f] + " " + a.fingers[f].kind + gap;
+  }
+  if (!a.found) return fail(Outcome::PlanRejected, a.description + "; " + preshape, now_ns, out);
+  approach_ = a.description + "; " + preshape;
   out.events.push_back("approach " + approach_);
   pregrasp_ = a.pregrasp;
   above_ = a.above;
@@ -136,10 +145,12 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
   double worst = 0.0;
   int worst_finger = 0;
   deviations_.clear();
+  std::vector<Eigen::Vector3d> measured_points;
   record_contacts_ = config::Json::array();
   for (int f = 0; f < hand_.fingerCount(); ++f) {
     const Eigen::Vector3d planned = wrist.inverse() * Eigen::Vector3d(plan_->contacts.col(f));
     const Eigen::Vector3d measured = toVector(s.fingers[static_cast<std::size_t>(f)].point);
+    measured_points.push_back(measured);
     deviations_.push_back(measured - planned);
     const double d = deviations_.back().norm();
     if (d > worst) {
@@ -165,9 +176,29 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
     return fail(Outcome::ContactOutsideRegion, "finger " + hand_.finger_names[static_cast<std::size_t>(worst_finger)] +
                 ": the measured contact is " + millimetres(worst) + " from the planned one, outside its region of " +
                 millimetres(region), in.now_ns, out);
-  contact_uncertainty_ = std::max(worst, goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty));
+  // δp_max is how far a *measured* contact may be from the true one (tactile resolution and the
+  // fingertip mapping), the LP being posed on the measured contacts; how far they are from the
+  // plan says nothing about that (it is checked against the regions above).
+  contact_uncertainty_ = goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty);
+  locateObject(measured_points, out);
   startForceTask(out);
   enter(GraspState::Force, in.now_ns, out);
+}
+
+void GraspSequencer::locateObject(const std::vector<Eigen::Vector3d>& contacts, SequencerActions& out) {
+  const PositionFit fit = fitObjectPosition(*goal_.request->object.model, object_in_hand_, contacts);
+  record_object_fit_ = config::Json{{"converged", fit.converged}, {"shift_m", fit.shift},
+                                    {"contact_rms_before_m", fit.rms_before}, {"contact_rms_after_m", fit.rms_after}};
+  char text[160];
+  if (fit.converged) {
+    object_in_hand_ = fit.object_in_hand;
+    std::snprintf(text, sizeof text, "object located from the contacts: %.1f mm from its given pose (contacts off its surface: %.1f → %.1f mm RMS)",
+                  fit.shift * 1e3, fit.rms_before * 1e3, fit.rms_after * 1e3);
+  } else {
+    std::snprintf(text, sizeof text, "object not located from the contacts (a shift of %.1f mm leaving them %.1f mm RMS off its surface is not believed): its given pose stays",
+                  fit.shift * 1e3, fit.rms_after * 1e3);
+  }
+  out.events.push_back(text);
 }
 
 void GraspSequencer::startForceTask(SequencerActions& out) {
@@ -192,25 +223,78 @@ void GraspSequencer::startForceTask(SequencerActions& out) {
 }
 
 void GraspSequencer::onForce(const SequencerInputs& in, SequencerActions& out) {
-  if (in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
+  if (phase_ == 0 && in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
     forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
     if (!in.forces->applied) return fail(Outcome::ForceInfeasible, in.forces->reason, in.now_ns, out);
+    recordForces(0, *in.forces);
     held_ = true;
-    enter(GraspState::Holding, in.now_ns, out);
-    commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, true);
-    commandArm(lifted_, true, out);
-    return;
+    phase_ = 1;  // the loop applies them: the flexible joints wind up to the torques
+    settled_since_ = in.now_ns;
+  }
+  if (phase_ == 1) {
+    if (!takeResolve(in, out, "FORCE")) return;
+    // Lift only once the forces are built up and every finger still touches: lifting while
+    // they wind up drags the object through the fingers.
+    bool touching = true;
+    for (int f = 0; f < hand_.fingerCount(); ++f) touching = touching && in.loop->fingers[static_cast<std::size_t>(f)].contact;
+    if (touching && seconds(in.now_ns - settled_since_) >= settings_.sequence.force_ramp_time + settings_.sequence.settle_time) {
+      enter(GraspState::Holding, in.now_ns, out);
+      commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, true);
+      commandArm(lifted_, true, out);
+      return;
+    }
   }
   if (timedOut(settings_.timeouts.force, in.now_ns))
-    fail(Outcome::Timeout, "FORCE: no force solution in time", in.now_ns, out);
+    fail(Outcome::Timeout, phase_ == 0 ? "FORCE: no force solution in time"
+                                       : "FORCE: not every finger kept its contact while the forces built up",
+         in.now_ns, out);
+}
+
+void GraspSequencer::recordForces(int task_state, const worker::ForceAnswer& a) {
+  config::Json fingers = config::Json::array();
+  for (std::size_t f = 0; f < a.forces.size() && f < a.normals.size() && f < a.points.size(); ++f) {
+    const double fn = a.forces[f].dot(a.normals[f]);
+    fingers.push_back(config::Json{{"finger", hand_.finger_names[f]},
+                                   {"force_on_object_n", config::vectorJson(a.forces[f])},
+                                   {"inward_normal", config::vectorJson(a.normals[f])},
+                                   {"point_in_hand_m", config::vectorJson(a.points[f])},
+                                   {"normal_force_n", fn},
+                                   {"tangential_force_n", (a.forces[f] - fn * a.normals[f]).norm()}});
+  }
+  record_forces_.push_back(config::Json{{"task_state", task_state},
+                                        {"sum_normal_force_n", a.sum_normal_force},
+                                        {"reduced_friction", a.reduced_friction},
+                                        {"wrenches", a.wrenches},
+                                        {"fingers", fingers}});
+}
+
+bool GraspSequencer::takeResolve(const SequencerInputs& in, SequencerActions& out, const std::string& where) {
+  if (in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
+    if (in.forces->applied) {
+      forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
+      unverified_since_ = 0;
+    } else {
+      ++failed_resolves_;
+      last_resolve_failure_ = in.forces->reason;
+      if (unverified_since_ == 0) {
+        unverified_since_ = in.now_ns;
+        out.events.push_back(where + ": a re-solve failed, the last verified forces hold: " + in.forces->reason);
+      }
+    }
+  }
+  if (unverified_since_ != 0 && seconds(in.now_ns - unverified_since_) > settings_.timeouts.force) {
+    char span[48];
+    std::snprintf(span, sizeof span, " for %.1f s: ", settings_.timeouts.force);
+    fail(Outcome::ForceInfeasible, where + ": no feasible forces for the measured contacts" + span + last_resolve_failure_,
+         in.now_ns, out);
+    return false;
+  }
+  return true;
 }
 
 void GraspSequencer::onHolding(const SequencerInputs& in, SequencerActions& out) {
   const control::LoopSnapshot& s = *in.loop;
-  if (in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
-    forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
-    if (!in.forces->applied) return fail(Outcome::ForceInfeasible, "re-solving while holding: " + in.forces->reason, in.now_ns, out);
-  }
+  if (!takeResolve(in, out, "HOLDING")) return;
   const double hold = goal_.hold_time.value_or(settings_.sequence.hold_time);
   if (phase_ == 0 && armAt(lifted_, s)) {
     phase_ = 1;
@@ -245,13 +329,15 @@ void GraspSequencer::nextTaskState(std::int64_t now_ns, SequencerActions& out) {
 
 void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
   const control::LoopSnapshot& s = *in.loop;
-  if (in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
-    forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
+  if (phase_ > 0 && !takeResolve(in, out, "TASK state " + std::to_string(task_index_))) return;
+  if (phase_ == 0 && in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
+    // The first answer of a new task state must hold it before the arm turns there.
     if (!in.forces->applied)
       return fail(Outcome::ForceInfeasible, "task state " + std::to_string(task_index_) + ": " + in.forces->reason, in.now_ns, out);
-    if (phase_ == 0) {
-      record_forces_.push_back(config::Json{{"task_state", task_index_}, {"sum_normal_force", in.forces->sum_normal_force},
-                                            {"reduced_friction", in.forces->reduced_friction}});
+    {
+      forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
+      unverified_since_ = 0;  // verified for the new state
+      recordForces(task_index_, *in.forces);
       phase_ = 1;
       commandArm(task_pose_, true, out);
     }
@@ -372,6 +458,7 @@ config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
   r["approach"] = approach_;
   r["contacts"] = record_contacts_;
   r["contact_uncertainty_m"] = contact_uncertainty_;
+  r["failed_resolves"] = failed_resolves_;
   if (forces_) {
     config::Json forces = config::Json::array();
     for (std::size_t f = 0; f < forces_->forces.size(); ++f)
@@ -385,7 +472,8 @@ config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
                                {"reduced_friction", forces_->reduced_friction},
                                {"solve_seconds", forces_->solve_seconds}};
   }
-  r["task_states"] = record_forces_;
+  r["force_solutions"] = record_forces_;
+  r["object_fit"] = record_object_fit_;
   return r;
 }
 

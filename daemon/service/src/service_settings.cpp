@@ -14,6 +14,8 @@ control::ControlLoopSettings loopSettings(const config::DaemonConfig& c) {
   s.contact.noise_floor = static_cast<std::uint8_t>(c.contact.noise_floor);
   s.contact.geometry.pitch_x = s.contact.geometry.pitch_y = c.contact.pitch;
   s.torque_residual_threshold = c.contact.torque_residual_threshold;
+  s.force_ramp_time = c.sequence.force_ramp_time;
+  s.stop_kept_deflection = c.contact.stop_kept_deflection;
   s.overrun_budget = c.loop.overrun_budget;
   s.overrun_drain = c.loop.overrun_drain;
   s.slip_distance = c.contact.slip_distance;

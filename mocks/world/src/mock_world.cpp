@@ -334,7 +334,9 @@ std::string MockWorld::stateJson() const {
   const auto& contacts = sim_.contacts();
   for (std::size_t f = 0; f < contacts.size(); ++f)
     out << (f ? "," : "") << "{\"touching\":" << (contacts[f].touching ? "true" : "false")
-        << ",\"normal_force\":" << contacts[f].normal_force << ",\"sliding\":" << (contacts[f].sliding ? "true" : "false") << "}";
+        << ",\"normal_force\":" << contacts[f].normal_force << ",\"sliding\":" << (contacts[f].sliding ? "true" : "false")
+        << ",\"point_in_object\":[" << contacts[f].anchor_in_object.x() << "," << contacts[f].anchor_in_object.y() << ","
+        << contacts[f].anchor_in_object.z() << "]}";
   out << "],\"joint_position\":[";
   const auto& q = sim_.hand().jointPosition();
   for (std::size_t i = 0; i < q.size(); ++i) out << (i ? "," : "") << q[i];

@@ -81,6 +81,10 @@ struct ContactConfig {
   int noise_floor = 8;     // raw units subtracted from every sensel
   double pitch = 0.0038;   // m between sensel centres
   double torque_residual_threshold = 0.0;  // N·m, 0: tactile alone stops fingers
+  // Share of a joint spring's deflection a finger keeps when it stops on contact: 0 lets the
+  // spring go slack, so the finger rests where it touched and does not push a light object away
+  // before the others arrive; 1 freezes the motor command (the thesis's literal stop).
+  double stop_kept_deflection = 0.0;
   double resolve_distance = 0.001;  // m: contacts moved this far → the worker re-solves
   double slip_distance = 0.008;     // m: a contact moved this far on the fingertip → slip
   int lost_cycles = 50;             // cycles without tactile contact and torque → contact lost
@@ -107,10 +111,17 @@ struct TimeoutConfig {
 struct SequenceConfig {
   Eigen::VectorXd open_posture;   // rad, one per joint: the hand before closing and after release
   double approach_distance = 0.08;  // m: the pre-grasp pose, this far back along the approach line
-  double preshape_opening = 0.45;   // rad each flexion opens from the plan for the approach (≈ 26°)
+  // The pre-shape, per finger (sequencer/closing_preshape.hpp): the flexions opened from the plan
+  // by up to preshape_opening, or the tip backed off its contact by up to preshape_standoff along
+  // the surface normal, whichever closes cleanly onto the planned contact with the larger gap.
+  double preshape_opening = 0.45;   // rad (≈ 26°)
+  double preshape_standoff = 0.02;  // m
   double approach_clearance = 0.004;  // m the pre-shaped hand keeps off the object on the way in
   double lift_height = 0.05;      // m: the object is lifted this far before the task
   double settle_time = 0.5;       // s: held still after each arm motion before it is judged
+  // s over which the first forces of a grasp grow from 0 to full, all in proportion (balanced at
+  // every scale), before the settle time and the lift.
+  double force_ramp_time = 0.5;
   double hold_time = 1.0;         // s in HOLDING and in each task state (a goal may set more)
   double overshoot = 0.15;        // rad: fingers close this far past the planned angles
 };

@@ -42,6 +42,8 @@ struct ControlLoopSettings {
   CommandLimits limits;                 // joint limits, speed, torque (command_limiter.hpp)
   FingertipContactSettings contact;     // tactile detection and mapping
   double torque_residual_threshold = 0.0;  // N·m for contact stop, 0: tactile only
+  double stop_kept_deflection = 0.0;    // [0, 1] of the spring's deflection a stopped finger keeps
+  double force_ramp_time = 0.5;         // s over which the first forces of a grasp grow from 0 to full
   double reach_tolerance = 1e-3;        // rad: a closing finger's command counts as arrived
   // Sustained overruns, as a leaky bucket: every missed deadline adds one, every cycle drains
   // overrun_drain; Overrun when the bucket passes overrun_budget. A lone stall of the machine
@@ -119,6 +121,7 @@ class ControlLoop {
   std::array<int, kMaxFingers> lost_streak_{};
   std::array<online::Vector3, kMaxFingers> law_forces_{};
   bool holding_started_ = false;
+  std::uint64_t force_ramp_cycles_ = 0;  // cycles of forces applied since Force mode began
   bool seen_hand_ = false, seen_tactile_ = false, seen_arm_ = false;  // each has delivered once
   double overrun_bucket_ = 0.0;
   int torque_streak_ = 0;

@@ -35,7 +35,7 @@ struct GraspGoal {
   double mass = 0.1;                 // kg: the task's mass, or the object library's
   bool skip_task = false;
   std::optional<double> hold_time;   // s in HOLDING and each task state; default: config
-  std::optional<double> contact_uncertainty;  // δp_max floor of the force LP, m; default: config
+  std::optional<double> contact_uncertainty;  // δp_max of the force LP, m; default: config
 };
 
 struct ArmRequest {
@@ -123,6 +123,12 @@ class GraspSequencer {
   void startForceTask(SequencerActions& out);
   void nextTaskState(std::int64_t now_ns, SequencerActions& out);
   config::Json recordJson(std::int64_t now_ns) const;
+  // HOLDING and TASK: takes the worker's newest answer; false when the grasp failed on it.
+  bool takeResolve(const SequencerInputs& in, SequencerActions& out, const std::string& where);
+  // The grasp record's entry for the forces that hold a task state (0: held, before the task).
+  void recordForces(int task_state, const worker::ForceAnswer& answer);
+  // CONTACT: the object's position in the hand from the measured contacts (object_position_fit.hpp).
+  void locateObject(const std::vector<Eigen::Vector3d>& contacts, SequencerActions& out);
 
   SequencerSettings settings_;
   online::HandModel hand_;
@@ -158,9 +164,15 @@ class GraspSequencer {
   std::vector<Eigen::Vector3d> deviations_;  // measured − planned contact, {H}
   double contact_uncertainty_ = 0.0;
   std::int64_t settled_since_ = 0;
+  // A re-solve of the held grasp that fails leaves the last verified forces in the loop; the
+  // grasp fails when none succeeds within timeouts.force of the first failure.
+  std::int64_t unverified_since_ = 0;  // 0: the applied forces are verified for the newest contacts
+  int failed_resolves_ = 0;
+  std::string last_resolve_failure_;
   std::vector<std::pair<std::string, double>> state_times_;  // state, seconds since the goal began
   config::Json record_contacts_ = config::Json::array();
   config::Json record_forces_ = config::Json::array();
+  config::Json record_object_fit_;
 };
 
 }  // namespace graspd::sequencer

@@ -1,0 +1,144 @@
+// Each finger's pre-shape for a clean closing; see closing_preshape.hpp.
+#include "sequencer/closing_preshape.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+#include "planner_online/finger_kinematics.hpp"
+
+namespace graspd::sequencer {
+
+namespace {
+
+// One finger, its chain and the geometry it closes onto.
+struct FingerScene {
+  online::FingerKinematics chain;
+  const Eigen::VectorXd& lower;
+  const Eigen::VectorXd& upper;
+  const planner::ObjectShape& shape;
+  Eigen::Isometry3d hand_in_object;
+  Eigen::Vector3d contact;  // the planned contact, {H}
+
+  Eigen::Vector3d tip(const Eigen::VectorXd& q) {
+    (void)chain.update(std::span<const double>(q.data(), static_cast<std::size_t>(q.size())));
+    return chain.tipPosition();
+  }
+  double gap(const Eigen::VectorXd& q) { return shape.signedDistance(hand_in_object * tip(q)); }
+};
+
+// The closing line from `start` through `planned` and past it; a candidate is clean when it
+// starts off the surface and first touches within the tolerance of the planned contact.
+bool cleanClosing(FingerScene& scene, const Eigen::VectorXd& start, const Eigen::VectorXd& planned,
+                  const PreshapeSettings& s, FingerPreshape& out) {
+  out.gap = scene.gap(start);
+  const Eigen::VectorXd travel = planned - start;
+  const double farthest = travel.cwiseAbs().maxCoeff();
+  if (!(out.gap > 0.0) || farthest <= 0.0) return false;
+  const double end = 1.0 + s.overshoot / farthest;
+  const int samples = static_cast<int>(std::ceil(end * farthest / s.path_step));
+  Eigen::Vector3d previous = scene.tip(start);
+  for (int i = 1; i <= samples; ++i) {
+    const Eigen::VectorXd q = start + travel * (end * i / samples);
+    const Eigen::Vector3d tip = scene.tip(q);
+    const Eigen::Vector3d tip_o = scene.hand_in_object * tip;
+    if (scene.shape.signedDistance(tip_o) <= 0.0) {
+      out.first_touch_offset = (tip - scene.contact).norm();
+      // Head-on: the tip moves into the surface, not along it (a grazing tip slides and pushes).
+      const Eigen::Vector3d motion = scene.hand_in_object.linear() * (tip - previous);
+      out.approach_angle = std::acos(std::clamp(-motion.normalized().dot(scene.shape.outwardNormal(tip_o)), -1.0, 1.0));
+      return out.first_touch_offset <= s.touch_tolerance && out.approach_angle <= s.max_approach_angle;
+    }
+    previous = tip;
+  }
+  return false;  // the line never meets the surface
+}
+
+// Damped least squares of the finger's joints q toward the tip position `target`; returns the
+// distance left.
+double solveTip(FingerScene& scene, Eigen::VectorXd& q, const Eigen::Vector3d& target, const PreshapeSettings& s) {
+  Eigen::Matrix3Xd jacobian(3, q.size());
+  double error = 0.0;
+  for (int it = 0; it < s.ik_iterations; ++it) {
+    const Eigen::Vector3d e = target - scene.tip(q);
+    error = e.norm();
+    if (error < 1e-5) break;
+    scene.chain.tipJacobian(jacobian);
+    const Eigen::Matrix3d jjt = jacobian * jacobian.transpose() + s.ik_damping * s.ik_damping * Eigen::Matrix3d::Identity();
+    q = (q + jacobian.transpose() * jjt.ldlt().solve(e)).cwiseMax(scene.lower).cwiseMin(scene.upper);
+  }
+  return (target - scene.tip(q)).norm();
+}
+
+// The tip backed off along the normal, in ten steps so the solver stays on the plan's branch;
+// the posture of the last step it reached within a millimetre, and how far that was.
+std::pair<Eigen::VectorXd, double> standoffPosture(FingerScene& scene, const Eigen::VectorXd& planned,
+                                                   const PreshapeSettings& s) {
+  const Eigen::Vector3d normal =
+      scene.hand_in_object.linear().transpose() * scene.shape.outwardNormal(scene.hand_in_object * scene.contact);
+  Eigen::VectorXd q = planned, kept = planned;
+  double reached = 0.0;
+  constexpr int kSteps = 10;
+  for (int k = 1; k <= kSteps; ++k) {
+    const double d = s.standoff * k / kSteps;
+    if (solveTip(scene, q, scene.contact + d * normal, s) > 1e-3) break;
+    kept = q;
+    reached = d;
+  }
+  return {kept, reached};
+}
+
+}  // namespace
+
+ClosingPreshape closingPreshape(const online::HandModel& hand, const planner::ObjectShape& shape,
+                                const Eigen::Isometry3d& object_in_hand, const Eigen::VectorXd& planned,
+                                const Eigen::VectorXd& open, const PreshapeSettings& s) {
+  ClosingPreshape out{planned, {}};
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    const auto fi = static_cast<std::size_t>(f);
+    const int n = hand.fingers[fi].actuated_count;
+    const int offset = hand.jointOffset(f);
+    FingerScene scene{online::FingerKinematics(hand.fingers[fi]), hand.lower[fi], hand.upper[fi], shape,
+                      object_in_hand.inverse(), Eigen::Vector3d::Zero()};
+    const Eigen::VectorXd q_plan = planned.segment(offset, n);
+    scene.contact = scene.tip(q_plan);
+    FingerPreshape best{0.0, 0.0, 0.0, "planned"};
+    Eigen::VectorXd best_q = q_plan;
+    const auto consider = [&](const Eigen::VectorXd& q, const std::string& kind) {
+      FingerPreshape candidate{0.0, 0.0, 0.0, kind};
+      if (cleanClosing(scene, q, q_plan, s, candidate) && candidate.gap > best.gap) {
+        best = candidate;
+        best_q = q;
+      }
+    };
+    char kind[48];
+    constexpr double kDeg = 3.14159265358979323846 / 180.0;
+    for (int k = s.opening_steps; k >= 1; --k) {
+      const double opening = s.opening * k / s.opening_steps;
+      Eigen::VectorXd q = q_plan;
+      for (int j = 1; j < n; ++j) {  // the flexions: every actuated joint but the abduction
+        const double o = open[offset + j];
+        q[j] = o < q_plan[j] ? std::max(q_plan[j] - opening, o) : std::min(q_plan[j] + opening, o);
+      }
+      std::snprintf(kind, sizeof kind, "opened %.1f°", opening / kDeg);
+      consider(q, kind);
+      // One joint turned alone, either way, within its limits.
+      for (int j = 0; j < n; ++j)
+        for (const double sign : {-1.0, 1.0}) {
+          q = q_plan;
+          q[j] = std::clamp(q_plan[j] + sign * opening, scene.lower[j], scene.upper[j]);
+          std::snprintf(kind, sizeof kind, "joint %d turned %+.1f°", j + 1, (q[j] - q_plan[j]) / kDeg);
+          consider(q, kind);
+        }
+    }
+    const auto [q_standoff, reached] = standoffPosture(scene, q_plan, s);
+    std::snprintf(kind, sizeof kind, "standoff %.1f mm", reached * 1e3);
+    if (reached > 0.0) consider(q_standoff, kind);
+    out.posture.segment(offset, n) = best_q;
+    out.fingers.push_back(best);
+  }
+  return out;
+}
+
+}  // namespace graspd::sequencer

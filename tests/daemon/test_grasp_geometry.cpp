@@ -1,0 +1,127 @@
+// The sequencer's geometry off the real-time path: each finger's pre-shape closes onto its
+// planned contact (checked by a finer brute-force walk along the closing line), and the object's
+// position recovered from measured contacts (against a known displacement).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <span>
+
+#include "config/hand_config.hpp"
+#include "planner_online/finger_kinematics.hpp"
+#include "sequencer/closing_preshape.hpp"
+#include "sequencer/object_position_fit.hpp"
+#include "support/config_paths.hpp"
+
+using graspd::sequencer::closingPreshape;
+using graspd::sequencer::fitObjectPosition;
+
+namespace {
+
+// The seed cylinder lying along world −y, and the plan graspd made for it (posture and wrist of
+// config/scenarios/seed_cylinder_task.yaml with seed 1, as a grasp record gave them).
+struct SeedGrasp {
+  graspd::config::HandConfig hand = graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.yaml"));
+  std::unique_ptr<graspd::planner::ObjectShape> cylinder = graspd::planner::makeCylinder(0.0225, 0.13);
+  Eigen::VectorXd planned{15};
+  Eigen::Isometry3d object_in_hand = Eigen::Isometry3d::Identity();
+  SeedGrasp() {
+    planned << -0.23272822836702886, 0.08726646259971647, 0.3118213666378393, -0.2107693669429729, 0.10866139760743451,
+        0.659818859267296, -0.02933495924561877, 0.1540259195077272, 0.5986264195384392, 0.01511497976773761,
+        0.6979639683024746, 0.8442793451460209, 0.015284543944383621, 0.9923993503424252, 0.10778651233282333;
+    Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
+    wrist.translation() << 0.7057167765143373, -0.0838878285203451, 0.31031149174298944;
+    wrist.linear() = Eigen::Quaterniond(-0.202950698069152, -0.20112450139994195, 0.8406433848777939, 0.46008547961338025)
+                         .normalized().toRotationMatrix();
+    Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+    object.translation() << 0.55, 0.0, 0.25;
+    object.linear() = Eigen::Quaterniond(0.7071067811865476, 0.7071067811865476, 0.0, 0.0).toRotationMatrix();
+    object_in_hand = wrist.inverse() * object;
+  }
+  Eigen::Vector3d tip(int f, const Eigen::VectorXd& q) const {
+    graspd::online::FingerKinematics chain(hand.model.fingers[static_cast<std::size_t>(f)]);
+    (void)chain.update(std::span<const double>(q.data() + 3 * f, 3));
+    return chain.tipPosition();
+  }
+  double distance(const Eigen::Vector3d& p_hand) const { return cylinder->signedDistance(object_in_hand.inverse() * p_hand); }
+};
+
+// Brute force: walk finger f's closing line from `start` through the plan in steps of 10 µrad
+// (largest joint) and bisect the first crossing of the surface; the tip position there.
+Eigen::Vector3d firstTouch(const SeedGrasp& g, int f, const Eigen::VectorXd& start) {
+  const Eigen::VectorXd travel = g.planned - start;
+  const double farthest = travel.segment(3 * f, 3).cwiseAbs().maxCoeff();
+  const int steps = static_cast<int>(std::ceil(1.5 * farthest / 1e-5));
+  double before = 0.0;
+  for (int i = 1; i <= steps; ++i) {
+    const double s = 1.5 * i / steps;
+    if (g.distance(g.tip(f, start + s * travel)) <= 0.0) {
+      double lo = before, hi = s;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (g.distance(g.tip(f, start + mid * travel)) > 0.0 ? lo : hi) = mid;
+      }
+      return g.tip(f, start + hi * travel);
+    }
+    before = s;
+  }
+  return Eigen::Vector3d::Constant(1e9);
+}
+
+}  // namespace
+
+TEST_CASE("Each finger's pre-shape closes onto its planned contact, where opening every flexion would not", "[sequencer]") {
+  SeedGrasp g;
+  Eigen::VectorXd open(15);
+  for (int j = 0; j < 15; ++j) open[j] = j % 3 == 0 ? 0.0 : 5.0 * M_PI / 180.0;
+  graspd::sequencer::PreshapeSettings s;
+  s.opening = 30.0 * M_PI / 180.0;
+  const auto preshape = closingPreshape(g.hand.model, *g.cylinder, g.object_in_hand, g.planned, open, s);
+  REQUIRE(preshape.fingers.size() == 5);
+  for (int f = 0; f < 5; ++f) {
+    CAPTURE(f, preshape.fingers[static_cast<std::size_t>(f)].kind);
+    const Eigen::Vector3d contact = g.tip(f, g.planned);
+    REQUIRE(std::abs(g.distance(contact)) < 1e-4);  // the plan's contacts are on the surface
+    // Off the surface at the pre-shape, by the gap it reports…
+    CHECK(g.distance(g.tip(f, preshape.posture)) == Approx(preshape.fingers[static_cast<std::size_t>(f)].gap).margin(1e-9));
+    CHECK(preshape.fingers[static_cast<std::size_t>(f)].gap >= 0.002);
+    // …and the first touch on the way in within the tolerance (plus the walk's coarser sampling).
+    CHECK((firstTouch(g, f, preshape.posture) - contact).norm() < s.touch_tolerance + 1e-4);
+  }
+  // The index (curled along the axis) and the ring: opening all flexions by 30° makes them
+  // meet the cylinder far from their contacts (the index on the end cap's edge).
+  for (const int f : {1, 3}) {
+    Eigen::VectorXd opened = g.planned;
+    for (int k = 1; k < 3; ++k) opened[3 * f + k] = std::max(g.planned[3 * f + k] - s.opening, open[3 * f + k]);
+    CHECK((firstTouch(g, f, opened) - g.tip(f, g.planned)).norm() > 0.02);
+  }
+}
+
+TEST_CASE("The object's position is recovered from contacts on its displaced surface", "[sequencer]") {
+  SeedGrasp g;
+  // The true cylinder is displaced by d: 3 mm across its axis, 2 mm across, 5 mm along it.
+  const Eigen::Matrix3d r = g.object_in_hand.linear();
+  const Eigen::Vector3d across = r * Eigen::Vector3d(0.003, -0.002, 0.0), along = r * Eigen::Vector3d(0.0, 0.0, 0.005);
+  Eigen::Isometry3d truth = g.object_in_hand;
+  truth.translation() += across + along;
+  // Five contacts on the true curved surface, spread around it and along it.
+  std::vector<Eigen::Vector3d> contacts;
+  for (int i = 0; i < 5; ++i) {
+    const double angle = 2.0 * M_PI * i / 5.0 + 0.3;
+    contacts.push_back(truth * Eigen::Vector3d(0.0225 * std::cos(angle), 0.0225 * std::sin(angle), -0.04 + 0.02 * i));
+  }
+  const auto fit = fitObjectPosition(*g.cylinder, g.object_in_hand, contacts);
+  REQUIRE(fit.converged);
+  // Across the axis the contacts fix the position; along it they cannot, and it stays.
+  const Eigen::Vector3d moved = fit.object_in_hand.translation() - g.object_in_hand.translation();
+  const Eigen::Vector3d axis = r.col(2);
+  CHECK((moved - moved.dot(axis) * axis - across).norm() < 1e-6);
+  CHECK(std::abs(moved.dot(axis)) < 1e-6);
+  CHECK(fit.rms_before > 0.002);
+  CHECK(fit.rms_after < 1e-7);
+  CHECK(fit.object_in_hand.linear().isApprox(r));
+  // A contact 5 cm off the surface is not believed: the fit says so and keeps the given pose.
+  contacts[0] += 0.05 * (contacts[0] - truth.translation()).normalized();
+  const auto wild = fitObjectPosition(*g.cylinder, g.object_in_hand, contacts);
+  CHECK_FALSE(wild.converged);
+  CHECK(wild.object_in_hand.isApprox(g.object_in_hand));
+}
