@@ -16,6 +16,16 @@ add_library(random_plan_requests STATIC support/random_plan_requests.cpp)
 target_include_directories(random_plan_requests PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(random_plan_requests PUBLIC graspd::config)
 
+# In the sanitized build the tests' own files are compiled at -O1 (still instrumented): they
+# drive the libraries, which keep -O2, and a third of the build's time goes to them.
+function(graspd_test_options target)
+  if(GRASPD_SANITIZE)
+    target_compile_options(${target} PRIVATE -O1)
+  endif()
+endfunction()
+graspd_test_options(test_support)
+graspd_test_options(random_plan_requests)
+
 # graspd_test(name file… [COST seconds]): one Catch2 executable, its test cases prefixed with its
 # name. COST, roughly the longest case's seconds in the sanitized build: CTest starts the costly
 # ones first, so that on two cores they run beside the many short ones rather than after them.
@@ -23,6 +33,7 @@ function(graspd_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE test_support)
+  graspd_test_options(${name})
   if(arg_COST)
     catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES COST ${arg_COST})
   else()

@@ -51,6 +51,7 @@ struct SequencerRig {
   bool plan_feasible = true;
   int missing_finger = -1;                // this finger closes without contact
   Eigen::Vector3d contact_offset = Eigen::Vector3d::Zero();  // measured − planned, {H}
+  Eigen::Vector3d thumb_offset = Eigen::Vector3d::Zero();    // and for the thumb alone, on top
   int fail_force_from_task = 1 << 30;     // force tasks with this id or later are infeasible
   control::LoopFault persistent_fault = control::LoopFault::None;  // survives a reset
 
@@ -94,7 +95,8 @@ struct SequencerRig {
       }
       s.stopped = s.contact = true;
       s.point_valid = points_valid;
-      const Eigen::Vector3d p = wrist.inverse() * Eigen::Vector3d(plan->contacts.col(f)) + contact_offset;
+      const Eigen::Vector3d p = wrist.inverse() * Eigen::Vector3d(plan->contacts.col(f)) + contact_offset +
+                                (f == 0 ? thumb_offset : Eigen::Vector3d::Zero());
       s.point = {p.x(), p.y(), p.z()};
     }
   }

@@ -118,10 +118,22 @@ TEST_CASE("The object's position is recovered from contacts on its displaced sur
   CHECK(std::abs(moved.dot(axis)) < 1e-6);
   CHECK(fit.rms_before > 0.002);
   CHECK(fit.rms_after < 1e-7);
+  CHECK(fit.worst_after < 1e-7);
   CHECK(fit.object_in_hand.linear().isApprox(r));
-  // A contact 5 cm off the surface is not believed: the fit says so and keeps the given pose.
-  contacts[0] += 0.05 * (contacts[0] - truth.translation()).normalized();
+  // A contact 5 cm off the surface (radially out) is not believed: the fit says so and keeps
+  // the given pose.
+  Eigen::Vector3d off = truth.inverse() * contacts[0];
+  off += 0.05 * Eigen::Vector3d(off.x(), off.y(), 0.0).normalized();
+  contacts[0] = truth * off;
   const auto wild = fitObjectPosition(*g.cylinder, g.object_in_hand, contacts);
   CHECK_FALSE(wild.converged);
   CHECK(wild.object_in_hand.isApprox(g.object_in_hand));
+  CHECK(wild.fitted_rms > 0.003);
+  // Its worst contact is then taken at the given pose: by hand, the distance to the curved side.
+  double worst = 0.0;
+  for (const auto& p : contacts) {
+    const Eigen::Vector3d o = g.object_in_hand.inverse() * p;
+    worst = std::max(worst, std::abs(std::hypot(o.x(), o.y()) - 0.0225));
+  }
+  CHECK(wild.worst_after == Approx(worst).margin(1e-9));
 }

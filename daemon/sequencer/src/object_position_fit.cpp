@@ -1,7 +1,9 @@
 // The object's position from the measured contacts; see object_position_fit.hpp.
 #include "sequencer/object_position_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -10,14 +12,16 @@ namespace graspd::sequencer {
 
 namespace {
 
-double rms(const planner::ObjectShape& shape, const Eigen::Isometry3d& object_in_hand,
-           const std::vector<Eigen::Vector3d>& contacts) {
-  double sum = 0.0;
+// RMS and largest distance of the contacts to the surface.
+std::pair<double, double> offSurface(const planner::ObjectShape& shape, const Eigen::Isometry3d& object_in_hand,
+                                     const std::vector<Eigen::Vector3d>& contacts) {
+  double sum = 0.0, worst = 0.0;
   for (const Eigen::Vector3d& p : contacts) {
     const double d = shape.signedDistance(object_in_hand.inverse() * p);
     sum += d * d;
+    worst = std::max(worst, std::abs(d));
   }
-  return contacts.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(contacts.size()));
+  return {contacts.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(contacts.size())), worst};
 }
 
 }  // namespace
@@ -26,7 +30,8 @@ PositionFit fitObjectPosition(const planner::ObjectShape& shape, const Eigen::Is
                               const std::vector<Eigen::Vector3d>& contacts, const PositionFitSettings& s) {
   PositionFit fit;
   fit.object_in_hand = object_in_hand;
-  fit.rms_before = fit.rms_after = rms(shape, object_in_hand, contacts);
+  std::tie(fit.rms_before, fit.worst_after) = offSurface(shape, object_in_hand, contacts);
+  fit.rms_after = fit.rms_before;
   if (contacts.empty()) return fit;
   const Eigen::Matrix3d r = object_in_hand.linear();
   Eigen::Vector3d t = object_in_hand.translation();
@@ -51,12 +56,15 @@ PositionFit fitObjectPosition(const planner::ObjectShape& shape, const Eigen::Is
   fit.shift = (t - object_in_hand.translation()).norm();
   Eigen::Isometry3d fitted = object_in_hand;
   fitted.translation() = t;
-  fit.rms_after = rms(shape, fitted, contacts);
-  if (!fit.converged || fit.shift > s.max_shift || fit.rms_after > s.max_rms) {
+  const auto [fitted_rms, fitted_worst] = offSurface(shape, fitted, contacts);
+  fit.fitted_rms = fitted_rms;
+  if (!fit.converged || fit.shift > s.max_shift || fitted_rms > s.max_rms) {
     fit.converged = false;
     return fit;
   }
   fit.object_in_hand = fitted;
+  fit.rms_after = fitted_rms;
+  fit.worst_after = fitted_worst;
   return fit;
 }
 

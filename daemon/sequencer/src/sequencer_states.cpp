@@ -176,10 +176,6 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
     return fail(Outcome::ContactOutsideRegion, "finger " + hand_.finger_names[static_cast<std::size_t>(worst_finger)] +
                 ": the measured contact is " + millimetres(worst) + " from the planned one, outside its region of " +
                 millimetres(region), in.now_ns, out);
-  // δp_max is how far a *measured* contact may be from the true one (tactile resolution and the
-  // fingertip mapping), the LP being posed on the measured contacts; how far they are from the
-  // plan says nothing about that (it is checked against the regions above).
-  contact_uncertainty_ = goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty);
   locateObject(measured_points, out);
   startForceTask(out);
   enter(GraspState::Force, in.now_ns, out);
@@ -187,8 +183,13 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
 
 void GraspSequencer::locateObject(const std::vector<Eigen::Vector3d>& contacts, SequencerActions& out) {
   const PositionFit fit = fitObjectPosition(*goal_.request->object.model, object_in_hand_, contacts);
+  // δp_max: how far a measured contact may be from the true one. The LP is posed on the measured
+  // contacts, so their deviation from the plan (checked against the regions) is not it; their
+  // measured deviation from the located object's surface is, with the tactile uncertainty as floor.
+  contact_uncertainty_ = std::max(fit.worst_after, goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty));
   record_object_fit_ = config::Json{{"converged", fit.converged}, {"shift_m", fit.shift},
-                                    {"contact_rms_before_m", fit.rms_before}, {"contact_rms_after_m", fit.rms_after}};
+                                    {"contact_rms_before_m", fit.rms_before}, {"contact_rms_after_m", fit.rms_after},
+                                    {"contact_worst_after_m", fit.worst_after}};
   char text[160];
   if (fit.converged) {
     object_in_hand_ = fit.object_in_hand;
@@ -196,7 +197,7 @@ void GraspSequencer::locateObject(const std::vector<Eigen::Vector3d>& contacts, 
                   fit.shift * 1e3, fit.rms_before * 1e3, fit.rms_after * 1e3);
   } else {
     std::snprintf(text, sizeof text, "object not located from the contacts (a shift of %.1f mm leaving them %.1f mm RMS off its surface is not believed): its given pose stays",
-                  fit.shift * 1e3, fit.rms_after * 1e3);
+                  fit.shift * 1e3, fit.fitted_rms * 1e3);
   }
   out.events.push_back(text);
 }

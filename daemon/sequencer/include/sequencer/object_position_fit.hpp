@@ -31,7 +31,9 @@ struct PositionFit {
   Eigen::Isometry3d object_in_hand = Eigen::Isometry3d::Identity();  // the corrected pose
   double shift = 0.0;            // m the fit moved the object
   double rms_before = 0.0;       // m, RMS distance of the contacts to the surface, given pose
-  double rms_after = 0.0;        // m, and at the fitted one (believed or not)
+  double rms_after = 0.0;        // m, and at the pose returned (the given one if not believed)
+  double worst_after = 0.0;      // m, the largest distance of a contact to the surface there
+  double fitted_rms = 0.0;       // m, RMS at the fitted pose, believed or not
 };
 
 PositionFit fitObjectPosition(const planner::ObjectShape& shape, const Eigen::Isometry3d& object_in_hand,
