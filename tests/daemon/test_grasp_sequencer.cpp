@@ -18,6 +18,7 @@ void requireNewGoalSucceeds(SequencerRig& rig) {
   rig.answer_plans = rig.answer_forces = rig.forces_feasible = rig.plan_feasible = true;
   rig.missing_finger = -1;
   rig.contact_offset.setZero();
+  rig.thumb_offset.setZero();
   rig.fail_force_from_task = 1 << 30;
   REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
   rig.step();
@@ -174,9 +175,11 @@ TEST_CASE("A failing goal names its cause, backs out, and the next goal succeeds
     CHECK(rig.records.front()["cause"].get<std::string>().find("finger middle") != std::string::npos);
   }
   SECTION("a contact outside its region") {
-    rig.contact_offset = Eigen::Vector3d(0.0, 0.0, 0.006);  // 6 mm, the region is 4 mm
+    rig.thumb_offset = Eigen::Vector3d(0.0, 0.0, 0.010);  // one contact 10 mm off, the region is 4 mm
     failAndRecover(rig, GraspState::Contact, Outcome::ContactOutsideRegion);
-    CHECK(rig.records.front()["cause"].get<std::string>().find("6.0 mm") != std::string::npos);
+    const std::string cause = rig.records.front()["cause"].get<std::string>();
+    CHECK(cause.find("finger thumb") != std::string::npos);
+    CHECK(cause.find("outside its region of 4.0 mm") != std::string::npos);
   }
   SECTION("no feasible forces") {
     rig.forces_feasible = false;

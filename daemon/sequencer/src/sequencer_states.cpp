@@ -140,19 +140,23 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
     return;
   }
   const Eigen::Isometry3d wrist = fromWristPose(s.arm.pose);
-  object_in_hand_ = wrist.inverse() * goal_.request->object.pose;
+  const Eigen::Isometry3d given_in_hand = wrist.inverse() * goal_.request->object.pose;
+  object_in_hand_ = given_in_hand;
+  std::vector<Eigen::Vector3d> measured_points;
+  for (int f = 0; f < hand_.fingerCount(); ++f) measured_points.push_back(toVector(s.fingers[static_cast<std::size_t>(f)].point));
+  locateObject(measured_points, out);
+  // The regions are on the object's surface: each measured contact, on the located object, is
+  // compared with its planned one on the object as given (a nudged object moves both alike).
   const double region = std::max(goal_.request->settings.problem.deviation_radius, settings_.contact_region_floor);
   double worst = 0.0;
   int worst_finger = 0;
   deviations_.clear();
-  std::vector<Eigen::Vector3d> measured_points;
   record_contacts_ = config::Json::array();
   for (int f = 0; f < hand_.fingerCount(); ++f) {
     const Eigen::Vector3d planned = wrist.inverse() * Eigen::Vector3d(plan_->contacts.col(f));
-    const Eigen::Vector3d measured = toVector(s.fingers[static_cast<std::size_t>(f)].point);
-    measured_points.push_back(measured);
+    const Eigen::Vector3d& measured = measured_points[static_cast<std::size_t>(f)];
     deviations_.push_back(measured - planned);
-    const double d = deviations_.back().norm();
+    const double d = (object_in_hand_.inverse() * measured - given_in_hand.inverse() * planned).norm();
     if (d > worst) {
       worst = d;
       worst_finger = f;
@@ -170,13 +174,13 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
                                             {"tactile_load", finger.load},
                                             {"measured_in_hand", config::vectorJson(measured)},
                                             {"planned_in_hand", config::vectorJson(planned)},
+                                            {"deviation_in_hand_m", deviations_.back().norm()},
                                             {"deviation_m", d}});
   }
   if (worst > region)
     return fail(Outcome::ContactOutsideRegion, "finger " + hand_.finger_names[static_cast<std::size_t>(worst_finger)] +
-                ": the measured contact is " + millimetres(worst) + " from the planned one, outside its region of " +
+                ": the measured contact is " + millimetres(worst) + " from the planned one on the object, outside its region of " +
                 millimetres(region), in.now_ns, out);
-  locateObject(measured_points, out);
   startForceTask(out);
   enter(GraspState::Force, in.now_ns, out);
 }
