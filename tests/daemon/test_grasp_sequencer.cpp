@@ -191,9 +191,9 @@ TEST_CASE("A failing goal names its cause, backs out, and the next goal succeeds
   }
 }
 
-TEST_CASE("The force problem's contact uncertainty is the contacts' measured deviation from the located object", "[sequencer]") {
+TEST_CASE("The force problem takes the tactile contact uncertainty and the located object, whatever the deviation from the plan", "[sequencer]") {
   SequencerRig rig;
-  SECTION("all contacts 3 mm off the plan alike: the object is there, the tactile uncertainty stays") {
+  {
     rig.contact_offset = Eigen::Vector3d(0.003, 0.0, 0.0);  // inside the 4 mm regions
     REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
     REQUIRE(rig.runUntilState(GraspState::Holding));
@@ -203,20 +203,6 @@ TEST_CASE("The force problem's contact uncertainty is the contacts' measured dev
     const Eigen::Isometry3d wrist = rig.plan->wrist_in_world;  // the grasp pose, where CONTACT measured
     const Eigen::Vector3d given = (wrist.inverse() * rig.request->object.pose).translation();
     CHECK((rig.force_tasks[0]->object_in_hand.translation() - given - rig.contact_offset).norm() < 2e-4);
-  }
-  SECTION("the thumb's contact 2.5 mm inside the surface, the others on it: about that much") {
-    // Along the thumb's inward normal (the plan's): no translation of the cylinder puts all five
-    // back on its surface, so part of the 2.5 mm remains as the worst deviation.
-    const Eigen::Isometry3d& object = rig.request->object.pose;
-    Eigen::Vector3d radial = object.inverse() * Eigen::Vector3d(rig.plan->contacts.col(0));  // {O}, z the axis
-    radial.z() = 0.0;
-    const Eigen::Vector3d inward = -(object.linear() * radial.normalized());  // {W}
-    rig.thumb_offset = rig.plan->wrist_in_world.linear().transpose() * (0.0025 * inward);
-    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
-    REQUIRE(rig.runUntilState(GraspState::Holding));
-    REQUIRE_FALSE(rig.force_tasks.empty());
-    CHECK(rig.force_tasks[0]->contact_uncertainty > 0.001);
-    CHECK(rig.force_tasks[0]->contact_uncertainty < 0.0025);
   }
   CHECK(rig.force_tasks[0]->mass == 0.1);
   CHECK(rig.force_tasks[0]->friction == 0.3);

@@ -187,10 +187,12 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
 
 void GraspSequencer::locateObject(const std::vector<Eigen::Vector3d>& contacts, SequencerActions& out) {
   const PositionFit fit = fitObjectPosition(*goal_.request->object.model, object_in_hand_, contacts);
-  // δp_max: how far a measured contact may be from the true one. The LP is posed on the measured
-  // contacts, so their deviation from the plan (checked against the regions) is not it; their
-  // measured deviation from the located object's surface is, with the tactile uncertainty as floor.
-  contact_uncertainty_ = std::max(fit.worst_after, goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty));
+  // δp_max: how far a measured contact may be from the true one (the tactile centre of force and
+  // the fingertip mapping). The LP is posed on the measured contacts, so their deviation from the
+  // plan (checked against the regions) is not it. Their residual off the located surface (in the
+  // record) was tried as δp: for the seed's grasp it made the LP infeasible (θ_max = 2 asin(δp/2r)
+  // eats the friction of the 22.5 mm cylinder), so the configured tactile uncertainty is used.
+  contact_uncertainty_ = goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty);
   record_object_fit_ = config::Json{{"converged", fit.converged}, {"shift_m", fit.shift},
                                     {"contact_rms_before_m", fit.rms_before}, {"contact_rms_after_m", fit.rms_after},
                                     {"contact_worst_after_m", fit.worst_after}};
@@ -363,6 +365,9 @@ void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out)
   const control::LoopSnapshot& s = *in.loop;
   if (phase_ == 0) {
     phase_ = 1;
+    // Coming down, the table takes the object's weight back and a contact may lift off: the
+    // forces stay, the loop stops judging lost contacts and slip.
+    commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
     commandArm(grasp_, true, out);
   } else if (phase_ == 1 && armAt(grasp_, s)) {
     phase_ = 2;
