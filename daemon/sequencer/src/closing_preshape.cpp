@@ -59,11 +59,9 @@ bool cleanClosing(FingerScene& scene, const Eigen::VectorXd& start, const Eigen:
 // distance left.
 double solveTip(FingerScene& scene, Eigen::VectorXd& q, const Eigen::Vector3d& target, const PreshapeSettings& s) {
   Eigen::Matrix3Xd jacobian(3, q.size());
-  double error = 0.0;
   for (int it = 0; it < s.ik_iterations; ++it) {
     const Eigen::Vector3d e = target - scene.tip(q);
-    error = e.norm();
-    if (error < 1e-5) break;
+    if (e.norm() < 1e-5) break;
     scene.chain.tipJacobian(jacobian);
     const Eigen::Matrix3d jjt = jacobian * jacobian.transpose() + s.ik_damping * s.ik_damping * Eigen::Matrix3d::Identity();
     q = (q + jacobian.transpose() * jjt.ldlt().solve(e)).cwiseMax(scene.lower).cwiseMin(scene.upper);

@@ -43,7 +43,6 @@ std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   unverified_since_ = 0;
   failed_resolves_ = 0;
   last_resolve_failure_.clear();
-  deviations_.clear();
   state_times_.clear();
   record_contacts_ = config::Json::array();
   record_forces_ = config::Json::array();

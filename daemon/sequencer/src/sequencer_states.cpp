@@ -150,12 +150,11 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
   const double region = std::max(goal_.request->settings.problem.deviation_radius, settings_.contact_region_floor);
   double worst = 0.0;
   int worst_finger = 0;
-  deviations_.clear();
   record_contacts_ = config::Json::array();
   for (int f = 0; f < hand_.fingerCount(); ++f) {
     const Eigen::Vector3d planned = wrist.inverse() * Eigen::Vector3d(plan_->contacts.col(f));
     const Eigen::Vector3d& measured = measured_points[static_cast<std::size_t>(f)];
-    deviations_.push_back(measured - planned);
+    const double in_hand = (measured - planned).norm();
     const double d = (object_in_hand_.inverse() * measured - given_in_hand.inverse() * planned).norm();
     if (d > worst) {
       worst = d;
@@ -174,25 +173,25 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
                                             {"tactile_load", finger.load},
                                             {"measured_in_hand", config::vectorJson(measured)},
                                             {"planned_in_hand", config::vectorJson(planned)},
-                                            {"deviation_in_hand_m", deviations_.back().norm()},
+                                            {"deviation_in_hand_m", in_hand},
                                             {"deviation_m", d}});
   }
   if (worst > region)
     return fail(Outcome::ContactOutsideRegion, "finger " + hand_.finger_names[static_cast<std::size_t>(worst_finger)] +
                 ": the measured contact is " + millimetres(worst) + " from the planned one on the object, outside its region of " +
                 millimetres(region), in.now_ns, out);
-  startForceTask(out);
-  enter(GraspState::Force, in.now_ns, out);
-}
-
-void GraspSequencer::locateObject(const std::vector<Eigen::Vector3d>& contacts, SequencerActions& out) {
-  const PositionFit fit = fitObjectPosition(*goal_.request->object.model, object_in_hand_, contacts);
   // δp_max: how far a measured contact may be from the true one (the tactile centre of force and
   // the fingertip mapping). The LP is posed on the measured contacts, so their deviation from the
   // plan (checked against the regions) is not it. Their residual off the located surface (in the
   // record) was tried as δp: for the seed's grasp it made the LP infeasible (θ_max = 2 asin(δp/2r)
   // eats the friction of the 22.5 mm cylinder), so the configured tactile uncertainty is used.
   contact_uncertainty_ = goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty);
+  startForceTask(out);
+  enter(GraspState::Force, in.now_ns, out);
+}
+
+void GraspSequencer::locateObject(const std::vector<Eigen::Vector3d>& contacts, SequencerActions& out) {
+  const PositionFit fit = fitObjectPosition(*goal_.request->object.model, object_in_hand_, contacts);
   record_object_fit_ = config::Json{{"converged", fit.converged}, {"shift_m", fit.shift},
                                     {"contact_rms_before_m", fit.rms_before}, {"contact_rms_after_m", fit.rms_after},
                                     {"contact_worst_after_m", fit.worst_after}};
@@ -341,13 +340,11 @@ void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
     // The first answer of a new task state must hold it before the arm turns there.
     if (!in.forces->applied)
       return fail(Outcome::ForceInfeasible, "task state " + std::to_string(task_index_) + ": " + in.forces->reason, in.now_ns, out);
-    {
-      forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
-      unverified_since_ = 0;  // verified for the new state
-      recordForces(task_index_, *in.forces);
-      phase_ = 1;
-      commandArm(task_pose_, true, out);
-    }
+    forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
+    unverified_since_ = 0;  // verified for the new state
+    recordForces(task_index_, *in.forces);
+    phase_ = 1;
+    commandArm(task_pose_, true, out);
   }
   if (phase_ == 1 && armAt(task_pose_, s)) {
     phase_ = 2;

@@ -1,8 +1,9 @@
 // ApproachPlanner: how the hand comes to the planned grasp without knocking the object over —
-// the pre-shape (per finger, closing_preshape.hpp) and a straight approach line to the grasp pose along which the pre-shaped hand stays
-// clear of the object. Candidates, in order: from the wrist away from the object's centre, then
-// ±x, ±y, ±z of the object's frame, then world up; the first whose whole line (sampled every
-// `sample_spacing`) keeps every fingertip sphere and link capsule `clearance` off the surface wins.
+// the pre-shape (per finger, closing_preshape.hpp) and a straight approach line to the grasp
+// pose along which the pre-shaped hand stays clear of the object. Candidates, in order: from
+// the wrist away from the object's centre, then ±x, ±y, ±z of the object's frame, then world
+// up; the first whose whole line (sampled every `sample_spacing`) keeps every fingertip sphere
+// and link capsule `clearance` off the surface wins.
 // The arm gets there from above: it turns and travels at a safe height (the object's top plus the
 // pre-shaped hand's reach), then comes straight down to the pre-grasp pose (that line checked too).
 //

@@ -12,8 +12,9 @@
 //     Δq = Jᵀ(J Jᵀ + λ² I)⁻¹ (p − tip(q)), which closes head-on whichever way the joints turn;
 // a candidate is clean when its tip starts off the surface and the closing line's first touch
 // is within `touch_tolerance` of the planned contact, the tip moving into the surface within
-// `max_approach_angle` of its normal (a grazing tip slides along the object and pushes it). The clean candidate with the largest gap
-// wins; a finger without one keeps its planned angles (gap 0, which the approach then rejects).
+// `max_approach_angle` of its normal (a grazing tip slides along the object and pushes it). The
+// clean candidate with the largest gap wins; a finger without one keeps its planned angles
+// (gap 0, which the approach then rejects).
 //
 // Frames and units: the hand frame {H} (the plan's wrist), the object's shape in {O}; m, rad.
 // Supervisor thread (allocates, never throws for a finger it cannot place).
