@@ -4,6 +4,7 @@
 # Headers under include/config/ (its own include root: linking this exports nothing else).
 add_library(graspd_config
   src/document_file.cpp
+  src/force_problem_document.cpp
   src/hand_config.cpp
   src/json_fields.cpp
   src/plan_request.cpp

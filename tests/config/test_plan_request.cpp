@@ -2,7 +2,8 @@
 // answer the same bad request with the same message. The test runs the real graspctl binary on
 // bad requests written to files and compares its error line with what the library function
 // graspd's goal intake calls (config::readPlanRequest / parsePlanRequest) throws for the same
-// file — character for character. It also checks the typed object description.
+// file — character for character. It also checks the typed object description, and that a force
+// problem written as a document (as graspd records it) reads back exactly.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -10,10 +11,12 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <variant>
 
+#include "config/force_problem_document.hpp"
 #include "config/plan_request.hpp"
 #include "planner_online/invalid_input.hpp"
 #include "support/config_paths.hpp"
@@ -132,4 +135,40 @@ TEST_CASE("an object entry names the field it rejects") {
   CHECK_THAT(failure(R"({"shape": "sphere", "dimensions": {"radius": 0.1},
                          "pose": {"orientation": [0, 0, 0, 0]}})"),
              Catch::StartsWith("object.pose.orientation: must be a non-zero quaternion"));
+}
+
+TEST_CASE("a force problem written as a document and read back is the same problem") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  graspd::online::RobustForceProblem p;
+  for (int i = 0; i < 4; ++i) {
+    graspd::online::FingerContact c;
+    c.position = 0.05 * graspd::online::Vector3(u(rng), u(rng), u(rng));
+    c.normal = graspd::online::Vector3(u(rng), u(rng), u(rng)).normalized();
+    c.jacobian = Eigen::Matrix3Xd::NullaryExpr(3, 2 + i % 2, [&] { return 0.1 * u(rng); });
+    c.torque_limits = Eigen::VectorXd::NullaryExpr(2 + i % 2, [&] { return 0.5 + std::abs(u(rng)); });
+    p.contacts.push_back(c);
+  }
+  p.center_of_mass = graspd::online::Vector3(0.01, -0.02, 0.03);
+  p.wrenches = graspd::online::Matrix6X::NullaryExpr(6, 5, [&] { return u(rng); });
+  p.friction = 0.37;
+  p.cone_edges = 6;
+  p.contact_uncertainty = 0.0015;
+  p.curvature_radius = 0.0225;
+  // Through text, as a record on disk is read by `graspctl forces`.
+  const auto text = graspd::config::forceProblemJson(p).dump();
+  const auto q = graspd::config::parseForceProblem(graspd::config::Json::parse(text));
+  REQUIRE(q.contacts.size() == p.contacts.size());
+  for (std::size_t i = 0; i < p.contacts.size(); ++i) {
+    CHECK(q.contacts[i].position == p.contacts[i].position);
+    CHECK(q.contacts[i].normal.isApprox(p.contacts[i].normal, 1e-15));  // normalised again on reading
+    CHECK(q.contacts[i].jacobian == p.contacts[i].jacobian);
+    CHECK(q.contacts[i].torque_limits == p.contacts[i].torque_limits);
+  }
+  CHECK(q.center_of_mass == p.center_of_mass);
+  CHECK(q.wrenches == p.wrenches);
+  CHECK(q.friction == p.friction);
+  CHECK(q.cone_edges == p.cone_edges);
+  CHECK(q.contact_uncertainty == p.contact_uncertainty);
+  CHECK(q.curvature_radius == p.curvature_radius);
 }

@@ -113,6 +113,15 @@ struct GraspdRig {
     }
     return pred(daemon->status());
   }
+  // What graspd said (transitions and events) since event `from`, one per line.
+  std::string transitionsSince(std::size_t from) {
+    std::string out;
+    const auto all = events.snapshot();
+    for (std::size_t i = from; i < all.size(); ++i)
+      if (all[i].event.kind == service::ServiceEvent::Kind::Transition || all[i].event.kind == service::ServiceEvent::Kind::Finished)
+        out += all[i].event.text + "\n";
+    return out;
+  }
   std::vector<std::string> filesStartingWith(const std::string& prefix) const {
     std::vector<std::string> out;
     for (const auto& e : std::filesystem::directory_iterator(records.path()))

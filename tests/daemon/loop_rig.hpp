@@ -70,6 +70,10 @@ struct LoopRig {
   void send(const control::LoopCommand& c) { commands.writeFromNonRt(c); }
   // Every finger touching (tactile frames past the debounce), and a first force setpoint of
   // `fz` N along each fingertip's z, grasp task 1.
+  // Forces solved at the fake hand's present posture, as the worker solves them on a snapshot.
+  void solvedHere(control::ForceSetpoint& set) const {
+    std::copy(fake_hand.sample.joint_position.begin(), fake_hand.sample.joint_position.begin() + 15, set.link_reference.begin());
+  }
   control::ForceSetpoint touchAllWithSetpoint(double fz) {
     cycle();
     for (int f = 0; f < 5; ++f) fake_tactile.press(f, 60);
@@ -79,6 +83,7 @@ struct LoopRig {
     set.task_id = 1;
     set.finger_count = 5;
     set.force.fill({0.0, 0.0, fz});
+    solvedHere(set);
     return set;
   }
   const control::LoopSnapshot& snap() const { return loop->snapshot(); }

@@ -58,7 +58,8 @@ struct SequencerRig {
   // What happened.
   std::vector<sequencer::GraspState> visited{sequencer::GraspState::Idle};
   std::vector<sequencer::SequencerActions> actions;
-  std::vector<Eigen::Isometry3d> arm_targets;
+  std::vector<Eigen::Isometry3d> arm_targets;  // MoveTo poses and each trajectory's last point
+  std::vector<std::vector<drivers::TrajectoryPoint>> arm_trajectories;
   std::vector<std::shared_ptr<const worker::ForceTask>> force_tasks;
   std::vector<config::Json> records;
   int flight_dumps = 0;
@@ -114,10 +115,11 @@ struct SequencerRig {
 
   void apply(const sequencer::SequencerActions& a) {
     if (a.loop) applyLoop(*a.loop);
-    if (a.arm.kind == sequencer::ArmRequest::Kind::MoveTo) {
+    if (a.arm.kind == sequencer::ArmRequest::Kind::MoveTo || a.arm.kind == sequencer::ArmRequest::Kind::Trajectory) {
       arm_targets.push_back(sequencer::fromWristPose(a.arm.pose));
       if (arm_follows) snap.arm.pose = a.arm.pose;
     }
+    if (a.arm.kind == sequencer::ArmRequest::Kind::Trajectory) arm_trajectories.push_back(a.arm.trajectory);
     if (a.arm.kind == sequencer::ArmRequest::Kind::Stop) ++arm_stops;
     if (a.plan_request && answer_plans) {
       worker::PlanAnswer p;

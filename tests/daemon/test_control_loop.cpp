@@ -114,6 +114,7 @@ TEST_CASE("Holding, the loop commands θ = q + K⁻¹(g(q) + Jᵀf), checked by 
   set.finger_count = 5;
   for (int f = 0; f < 5; ++f) set.force[static_cast<std::size_t>(f)] = {0.3 * f - 0.6, 0.5, -0.4};
   set.contact_time_ns = rig.now - 3'000'000;  // solved for a snapshot 3 ms before the loop takes it
+  rig.solvedHere(set);
   rig.forces.writeFromNonRt(set);
   auto c = rig.send(HandMode::Force);
   c.min_force_task = 1;
@@ -146,6 +147,14 @@ TEST_CASE("Holding, the loop commands θ = q + K⁻¹(g(q) + Jᵀf), checked by 
   }
   CHECK(rig.snap().force_generation == 1);
   CHECK(rig.snap().contact_to_force_ns == 3'000'000);
+  // The law is evaluated at the posture the forces were solved for (seed §7.3.3: "for a given q
+  // after contact detection"), not the newest measured one: the links pushed 0.01 rad further
+  // leave θ where it is, so each spring gives K·0.01 less — a joint stiffness about that posture.
+  std::vector<double> before(15);
+  for (int j = 0; j < 15; ++j) before[static_cast<std::size_t>(j)] = rig.command(j);
+  for (double& q : rig.fake_hand.sample.joint_position) q += 0.01;
+  rig.cycles(5);
+  for (int j = 0; j < 15; ++j) CHECK(rig.command(j) == Approx(before[static_cast<std::size_t>(j)]).margin(1e-12));
 }
 
 TEST_CASE("Forces solved for an earlier grasp are never applied", "[control]") {
@@ -241,6 +250,22 @@ TEST_CASE("Holding, torque beyond its limit, a lost contact and a slipping conta
     CHECK(rig.snap().fault == LoopFault::ContactLost);
     CHECK(rig.snap().fault_finger == 2);
   }
+  SECTION("contact lost: the finger closed onto its command, its spring slack") {
+    // The torque the forces ask is K(θ − q_ref), at the posture they were solved for: a finger
+    // whose object is gone closes until its link meets θ, and its measured torque falls to 0.
+    rig.forces.writeFromNonRt(set);
+    rig.send(c);
+    rig.cycles(200);
+    REQUIRE(rig.snap().fault == LoopFault::None);
+    rig.fake_tactile.press(2, 0);
+    for (int j = 6; j < 9; ++j) {
+      rig.fake_hand.sample.joint_position[static_cast<std::size_t>(j)] = rig.command(j);
+      rig.fake_hand.sample.joint_torque[static_cast<std::size_t>(j)] = 0.0;
+    }
+    rig.cycles(52);
+    CHECK(rig.snap().fault == LoopFault::ContactLost);
+    CHECK(rig.snap().fault_finger == 2);
+  }
   SECTION("slip: the centre of force moves across the fingertip") {
     rig.forces.writeFromNonRt(set);
     rig.send(c);
@@ -266,6 +291,7 @@ TEST_CASE("A holding cycle allocates nothing", "[control][allocation]") {
   set.task_id = 1;
   set.finger_count = 5;
   set.force.fill({0.0, 0.2, 0.5});
+  rig.solvedHere(set);
   rig.forces.writeFromNonRt(set);
   auto c = rig.send(HandMode::Force);
   c.min_force_task = 1;

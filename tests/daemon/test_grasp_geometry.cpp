@@ -1,6 +1,7 @@
 // The sequencer's geometry off the real-time path: each finger's pre-shape closes onto its
-// planned contact (checked by a finer brute-force walk along the closing line), and the object's
-// position recovered from measured contacts (against a known displacement).
+// planned contact (checked by a finer brute-force walk along the closing line), the object's
+// position recovered from measured contacts (against a known displacement), the gravity a turn
+// sweeps kept inside three wrenches, and a turn's trajectory along the object's arc.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "config/hand_config.hpp"
 #include "planner_online/finger_kinematics.hpp"
 #include "sequencer/closing_preshape.hpp"
+#include "sequencer/grasp_motion.hpp"
 #include "sequencer/object_position_fit.hpp"
 #include "support/config_paths.hpp"
 
@@ -136,4 +138,74 @@ TEST_CASE("The object's position is recovered from contacts on its displaced sur
     worst = std::max(worst, std::abs(std::hypot(o.x(), o.y()) - 0.0225));
   }
   CHECK(wild.worst_after == Approx(worst).margin(1e-9));
+}
+
+TEST_CASE("Gravity on the way between two wrist orientations lies in the triangle of its ends and the arc's apex", "[sequencer]") {
+  const Eigen::Vector3d g(0.0, 0.0, -9.81);
+  const Eigen::Matrix3d from = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  // A level axis (gravity on a great circle, the seed's turn) and a tilted one (a small circle).
+  for (const Eigen::Vector3d& axis : {Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0.2, -0.6, 0.77).normalized()}) {
+    for (const double angle : {0.5236, 1.5708, 2.5}) {
+      CAPTURE(axis.transpose(), angle);
+      const Eigen::Matrix3d to = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * from;
+      const Eigen::Vector3d a = from.transpose() * g, b = to.transpose() * g;
+      const Eigen::Vector3d apex = graspd::sequencer::gravityArcApex(from, to, g);
+      // Brute force: gravity in {H} at 2000 orientations along the turn, each written in the
+      // barycentric coordinates of the triangle (a, b, apex) by least squares: on its plane, and
+      // every coordinate ≥ 0.
+      Eigen::Matrix3d triangle;
+      triangle << a, b, apex;
+      Eigen::Matrix<double, 4, 3> system;
+      system.topRows<3>() = triangle;
+      system.row(3).setOnes();
+      double worst_coordinate = 1.0, worst_residual = 0.0;
+      for (int k = 0; k <= 2000; ++k) {
+        const Eigen::Matrix3d wrist = Eigen::AngleAxisd(angle * k / 2000.0, axis).toRotationMatrix() * from;
+        Eigen::Vector4d rhs;
+        rhs << wrist.transpose() * g, 1.0;
+        const Eigen::Vector3d w = system.colPivHouseholderQr().solve(rhs);
+        worst_coordinate = std::min(worst_coordinate, w.minCoeff());
+        worst_residual = std::max(worst_residual, (system * w - rhs).norm());
+      }
+      CHECK(worst_residual < 1e-9);
+      CHECK(worst_coordinate > -1e-9);
+      // And the apex is tight: the arc's midpoint is on the segment from it to the chord, not inside.
+      CHECK(apex.norm() > 9.81);
+    }
+  }
+}
+
+TEST_CASE("A turn of a held object is a trajectory along its arc, within its speeds", "[sequencer]") {
+  const Eigen::Vector3d centre(0.55, 0.0, 0.28);
+  Eigen::Isometry3d from = Eigen::Isometry3d::Identity();
+  from.translation() << 0.7057, -0.0839, 0.34;
+  from.linear() = Eigen::Quaterniond(-0.203, -0.201, 0.841, 0.460).normalized().toRotationMatrix();
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d(0, -1, 0)).toRotationMatrix();
+  const Eigen::Isometry3d to = graspd::sequencer::rotatedAbout(from, centre, turn);
+  const double step = 5.0 * M_PI / 180.0, angular_speed = 0.5, speed = 0.05;
+  const auto points = graspd::sequencer::turnTrajectory(from, to, centre, step, angular_speed, speed);
+  REQUIRE(points.size() == 18);  // 90° in steps of at most 5°
+  // The object's centre, fixed in the hand, stays where it is at every point, and the wrist moves
+  // on a circle about the turn's axis through it: each step a chord 2ρ sin(Δ/2), ρ the wrist's
+  // distance from that axis.
+  const Eigen::Vector3d centre_in_hand = from.inverse() * centre;
+  const Eigen::Vector3d axis(0, -1, 0), arm = from.translation() - centre;
+  const double r = (arm - arm.dot(axis) * axis).norm();
+  Eigen::Isometry3d previous = from;
+  double previous_time = 0.0;
+  for (const auto& p : points) {
+    const Eigen::Isometry3d pose = graspd::sequencer::fromWristPose(p.pose);
+    CHECK((pose * centre_in_hand - centre).norm() < 1e-9);
+    const graspd::sequencer::PoseError e = graspd::sequencer::poseError(previous, pose);
+    CHECK(e.angle <= step + 1e-9);
+    const double dt = p.time_from_start - previous_time;
+    REQUIRE(dt > 0.0);
+    CHECK(e.angle / dt <= angular_speed * (1 + 1e-9));
+    CHECK(e.position / dt <= speed * (1 + 1e-9));
+    CHECK(2.0 * r * std::sin(e.angle / 2) == Approx(e.position).epsilon(1e-6));  // a chord of the arc
+    previous = pose;
+    previous_time = p.time_from_start;
+  }
+  CHECK(graspd::sequencer::poseError(previous, to).position < 1e-12);
+  CHECK(graspd::sequencer::poseError(previous, to).angle < 1e-9);
 }

@@ -64,8 +64,9 @@ TEST_CASE("The arm turns high, comes down to the pre-grasp, grasps, lifts, turns
   REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }));
   const Eigen::Isometry3d& grasp = rig.plan->wrist_in_world;
   const auto& cfg = graspd::testing::rigSettings().sequence;
-  // turn, above, pre-grasp, grasp, lift, 3 task states, grasp, pre-grasp, above
-  REQUIRE(rig.arm_targets.size() == 11);
+  // turn, above, pre-grasp, grasp, lift, 3 task states, back to the lift, put down, pre-grasp, above
+  REQUIRE(rig.arm_targets.size() == 12);
+  REQUIRE(rig.arm_trajectories.size() == 4);  // the task's three turns and the turn back
   const auto& t = rig.arm_targets;
   // The turn happens where the arm started (raised, never lowered), in the final orientation.
   CHECK((t[0].translation().head<2>() - start.translation().head<2>()).norm() < 1e-12);
@@ -88,9 +89,43 @@ TEST_CASE("The arm turns high, comes down to the pre-grasp, grasps, lifts, turns
     CHECK((g_object - rig.request->task->gravity[static_cast<std::size_t>(k)]).norm() < 1e-9);
     CHECK((object_k.translation() - object_lifted.translation()).norm() < 1e-12);  // turned about its centre
   }
-  CHECK(t[8].isApprox(grasp, 1e-12));
-  CHECK(t[9].isApprox(t[2], 1e-12));
-  CHECK(t[10].isApprox(t[1], 1e-12));
+  CHECK(t[8].isApprox(t[4], 1e-12));
+  // Put down where the object rested (it did not move in this hand), put_down_clearance higher.
+  CHECK(t[9].linear().isApprox(grasp.linear(), 1e-12));
+  CHECK((t[9].translation() - grasp.translation()).isApprox(Eigen::Vector3d(0, 0, cfg.put_down_clearance), 1e-9));
+  CHECK(t[10].isApprox(t[2], 1e-12));
+  CHECK(t[11].isApprox(t[1], 1e-12));
+  // Each task state's forces hold the object where it is, where it goes, and on the way: the
+  // gravity of the pose it turns to ({H}), and the apex of the arc between (longer than g).
+  int task_tasks = 0;
+  for (const auto& task : rig.force_tasks) {
+    if (task->extra_gravity_hand.empty()) continue;
+    REQUIRE(task->extra_gravity_hand.size() == 2);
+    const Eigen::Isometry3d& target = t[static_cast<std::size_t>(5 + task_tasks)];
+    CHECK((task->extra_gravity_hand[0] - target.linear().transpose() * Eigen::Vector3d(0, 0, -9.81)).norm() < 1e-9);
+    CHECK(task->extra_gravity_hand[1].norm() > 9.81);
+    ++task_tasks;
+  }
+  CHECK(task_tasks == 3);
+}
+
+TEST_CASE("RELEASE puts the object down where it rested, located in the hand again from the contacts", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Task));
+  // The object sank 3 mm in the hand during the task (soft joints): every contact 3 mm lower in {W}.
+  const Eigen::Isometry3d lifted = graspd::sequencer::fromWristPose(rig.snap.arm.pose);
+  REQUIRE(rig.runUntilState(GraspState::Release));
+  const Eigen::Vector3d sink = lifted.linear().transpose() * Eigen::Vector3d(0, 0, -0.003);
+  for (auto& f : rig.snap.fingers)
+    for (int k = 0; k < 3; ++k) f.point[static_cast<std::size_t>(k)] += sink[k];
+  const std::size_t before = rig.arm_targets.size();
+  REQUIRE(rig.runUntil([&] { return rig.arm_targets.size() >= before + 2; }));  // back to the lift, then down
+  const Eigen::Isometry3d& grasp = rig.plan->wrist_in_world;
+  const double raised = rig.arm_targets[before + 1].translation().z() - grasp.translation().z();
+  CHECK(raised == Approx(0.003 + graspd::testing::rigSettings().sequence.put_down_clearance).margin(1e-4));
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle; }));
+  CHECK(rig.seq.outcome() == Outcome::Succeeded);
 }
 
 TEST_CASE("A plan supplied with the goal skips PLANNING", "[sequencer]") {

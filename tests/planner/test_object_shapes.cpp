@@ -119,3 +119,28 @@ TEST_CASE("bad object dimensions are rejected naming the field") {
   REQUIRE_THROWS_AS(makeEllipsoid(Vector3(0.01, 0.02, -1)), InvalidInput);
   REQUIRE_THROWS_WITH(discretizeSurface(*makeSphere(0.01), 2, 2), Catch::Contains("resolution"));
 }
+
+TEST_CASE("Each shape's half extents bound its surface and are reached, and cap the centre-of-mass box", "[object]") {
+  for (const auto& shape : shapes()) {
+    CAPTURE(shape->kind());
+    // Dense samples of the surface map: no coordinate beyond the half extents, and each reached
+    // to within the sampling step.
+    Vector3 largest = Vector3::Zero();
+    const int n = 200;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i < 2 * n; ++i) largest = largest.cwiseMax(shape->surfacePoint(i / (2.0 * n), j / double(n)).cwiseAbs());
+    const Vector3 half = shape->halfExtents();
+    for (int k = 0; k < 3; ++k) {
+      CHECK(largest[k] <= half[k] + 1e-12);
+      CHECK(largest[k] >= half[k] - 1e-3 * half.maxCoeff());
+    }
+    // δc = 3 cm each way, capped per axis at the object's own half size.
+    const Vector3 box = centerOfMassHalfWidths(*shape, 0.03);
+    for (int k = 0; k < 3; ++k) CHECK(box[k] == std::min(0.03, half[k]));
+  }
+  // The seed cylinder: the centre of mass stays within 2.25 cm of the axis, 3 cm along it.
+  const Vector3 seed = centerOfMassHalfWidths(*makeCylinder(0.0225, 0.13), 0.03);
+  CHECK(seed.isApprox(Vector3(0.0225, 0.0225, 0.03)));
+  CHECK(centerOfMassHalfWidths(*makeSphere(0.05), 0.0).isZero());
+  REQUIRE_THROWS_WITH(centerOfMassHalfWidths(*makeSphere(0.05), -0.01), Catch::Contains("center_of_mass_uncertainty"));
+}

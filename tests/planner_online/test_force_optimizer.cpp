@@ -2,6 +2,7 @@
 // oracle, and infeasibility with the right reason.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -360,4 +361,25 @@ TEST_CASE("mu prime at and beyond the friction angle: no friction, never a wrapp
     REQUIRE(result.reduced_friction == 0.0);
     REQUIRE_THAT(result.reason, Catch::Contains("friction angle"));
   }
+}
+
+TEST_CASE("the centre-of-mass box is sampled per axis: its corners, or a grid with its centre") {
+  const Vector3 half(0.01, 0.02, 0.03);
+  const std::vector<Vector3> corners = centerOfMassSamples(half, 2);
+  REQUIRE(corners.size() == 8);
+  // Every sign pattern exactly once.
+  std::vector<int> seen(8, 0);
+  for (const Vector3& c : corners) {
+    CHECK(c.cwiseAbs().isApprox(half, 1e-15));
+    ++seen[static_cast<std::size_t>((c.x() > 0) + 2 * (c.y() > 0) + 4 * (c.z() > 0))];
+  }
+  for (int s : seen) CHECK(s == 1);
+  const std::vector<Vector3> grid = centerOfMassSamples(half, 3);
+  REQUIRE(grid.size() == 27);
+  CHECK(std::count_if(grid.begin(), grid.end(), [](const Vector3& c) { return c.isZero(); }) == 1);
+  // The scalar form is the cube.
+  const std::vector<Vector3> cube = centerOfMassSamples(0.02, 2);
+  const std::vector<Vector3> same = centerOfMassSamples(Vector3::Constant(0.02), 2);
+  REQUIRE(cube.size() == same.size());
+  for (std::size_t i = 0; i < cube.size(); ++i) CHECK(cube[i] == same[i]);
 }

@@ -11,9 +11,6 @@ namespace graspd::graspctl {
 
 using config::Json;
 
-// Parses a problem document (throws online::InvalidInput naming the field).
-online::RobustForceProblem parseForcesRequest(const Json& document);
-
 enum class ForcesOutput { Json, Table };
 
 // Reads a document from `in`, writes the answer to `out` (JSON, or with Table a human summary:

@@ -246,7 +246,7 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   c.open_posture = Eigen::VectorXd::Zero(joints);
   if (!doc.contains("sequence")) return c;
   const std::string p = "sequence";
-  const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "preshape_standoff", "approach_clearance", "lift_height", "settle_time", "force_ramp_time", "hold_time", "overshoot_deg"});
+  const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "preshape_standoff", "approach_clearance", "put_down_clearance", "lift_height", "settle_time", "force_ramp_time", "hold_time", "overshoot_deg"});
   if (s.contains("open_posture_deg")) {
     const Json& o = s["open_posture_deg"];
     const std::string op = "sequence.open_posture_deg";
@@ -267,6 +267,7 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   c.preshape_opening = r.number(s, p, "preshape_opening_deg", c.preshape_opening / kDeg, 0.0, 90.0, kDeg);
   c.preshape_standoff = r.number(s, p, "preshape_standoff", c.preshape_standoff, 0.0, 0.1);
   c.approach_clearance = r.number(s, p, "approach_clearance", c.approach_clearance, 0.0, 0.1);
+  c.put_down_clearance = r.number(s, p, "put_down_clearance", c.put_down_clearance, 0.0, 0.02);
   c.lift_height = r.number(s, p, "lift_height", c.lift_height, 0.0, 0.5);
   c.settle_time = r.number(s, p, "settle_time", c.settle_time, 0.0, 60.0);
   c.force_ramp_time = r.number(s, p, "force_ramp_time", c.force_ramp_time, 0.0, 10.0);

@@ -138,6 +138,9 @@ TaskRequest parseTask(const Json& t, double torque_scale) {
   if (!(task.center_of_mass_uncertainty >= 0.0))
     throw InvalidInput("task.center_of_mass_uncertainty", "must be ≥ 0 (m)");
   // The wrenches are linear in the centre-of-mass offset, so the box's corners span them all.
+  // The box is the seed's whole cube, not capped at the object as graspd's online force problem
+  // caps it (worker/held_grasp_forces.hpp): here it only scales the Q of the Q-distance, where a
+  // larger set asks for a more robust grasp and costs no feasibility.
   const Matrix6X external =
       weightWrenches(task.mass, task.gravity,
                      centerOfMassSamples(task.center_of_mass_uncertainty,

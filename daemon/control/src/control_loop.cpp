@@ -189,11 +189,12 @@ void ControlLoop::checkFaults(std::uint64_t missed_before) noexcept {
 void ControlLoop::checkHeldContacts() noexcept {
   for (int f = 0; f < layout_.fingerCount(); ++f) {
     const auto k = static_cast<std::size_t>(f);
-    // Contact lost: no tactile contact and hardly any of the torque the forces ask for.
+    // Contact lost: no tactile contact and hardly any of the torque the forces ask for, K(θ − q_ref)
+    // (a finger that lost its object closes onto θ, and its spring goes slack).
     double asked = 0.0, measured = 0.0;
     const int offset = layout_.offset(f);
     for (int j = 0; j < layout_.jointsOf(f); ++j) {
-      asked = std::max(asked, std::abs(desired_[offset + j] - hand_.joint_position[offset + j]) *
+      asked = std::max(asked, std::abs(desired_[offset + j] - forces_.link_reference[offset + j]) *
                                   limiter_.limits().stiffness[offset + j]);
       measured = std::max(measured, std::abs(hand_.joint_torque[offset + j]));
     }
@@ -288,7 +289,10 @@ bool ControlLoop::applyForceLaw(std::int64_t now_ns) noexcept {
   }
   const auto& o = snapshot_.arm.pose.orientation;
   const online::Vector3 gravity = online::gravityInHand(Eigen::Quaterniond(o[0], o[1], o[2], o[3]).normalized());
-  const online::CycleStatus s = law_.compute(std::span<const double>(hand_.joint_position.data(), static_cast<std::size_t>(n)),
+  // At the posture the forces were solved for, not the newest measured one: K(θ − q) is then the
+  // asked torque plus K(q_ref − q), a joint stiffness that stops an imbalance of the forces (the
+  // model is never exact) from rolling the object and the fingers away together.
+  const online::CycleStatus s = law_.compute(std::span<const double>(forces_.link_reference.data(), static_cast<std::size_t>(n)),
                                              std::span<const online::Vector3>(law_forces_.data(), static_cast<std::size_t>(layout_.fingerCount())),
                                              gravity, std::span<double>(desired_.data(), static_cast<std::size_t>(n)));
   if (s != online::CycleStatus::Ok) {

@@ -2,6 +2,7 @@
 #include "sequencer/grasp_motion.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace graspd::sequencer {
 
@@ -41,6 +42,37 @@ Eigen::Isometry3d rotatedAbout(const Eigen::Isometry3d& wrist, const Eigen::Vect
   out.linear() = rotation * wrist.linear();
   out.translation() = centre + rotation * (wrist.translation() - centre);
   return out;
+}
+
+Eigen::Vector3d gravityArcApex(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to,
+                               const Eigen::Vector3d& gravity_world) {
+  const Eigen::AngleAxisd turn(to * from.transpose());  // in {W}: to = turn · from
+  const Eigen::Vector3d g = from.transpose() * gravity_world;
+  if (turn.angle() < 1e-9) return g;
+  // In {H}, gravity turns by −t·Δ about the world axis seen in {H}.
+  const Eigen::Vector3d axis = from.transpose() * turn.axis();
+  const Eigen::Vector3d centre = axis.dot(g) * axis;
+  const Eigen::Vector3d middle = Eigen::AngleAxisd(-0.5 * turn.angle(), axis) * g;
+  return centre + (middle - centre) / std::cos(0.5 * turn.angle());
+}
+
+std::vector<drivers::TrajectoryPoint> turnTrajectory(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
+                                                     const Eigen::Vector3d& centre, double max_step,
+                                                     double angular_speed, double speed) {
+  const Eigen::AngleAxisd turn(to.linear() * from.linear().transpose());
+  const int steps = std::clamp(static_cast<int>(std::ceil(turn.angle() / max_step - 1e-9)), 1, drivers::kMaxTrajectoryPoints);
+  std::vector<drivers::TrajectoryPoint> points;
+  Eigen::Isometry3d previous = from;
+  double time = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    const Eigen::Isometry3d pose =
+        k == steps ? to : rotatedAbout(from, centre, Eigen::AngleAxisd(turn.angle() * k / steps, turn.axis()).toRotationMatrix());
+    const PoseError step = poseError(previous, pose);
+    time += std::max(step.angle / angular_speed, step.position / speed);
+    points.push_back(drivers::TrajectoryPoint{time, toWristPose(pose)});
+    previous = pose;
+  }
+  return points;
 }
 
 Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::VectorXd& open,

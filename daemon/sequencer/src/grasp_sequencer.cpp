@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "sequencer/grasp_motion.hpp"
+#include "sequencer/object_position_fit.hpp"
 
 namespace graspd::sequencer {
 
@@ -43,6 +44,7 @@ std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   unverified_since_ = 0;
   failed_resolves_ = 0;
   last_resolve_failure_.clear();
+  last_failed_answer_.reset();
   state_times_.clear();
   record_contacts_ = config::Json::array();
   record_forces_ = config::Json::array();
@@ -146,6 +148,37 @@ void GraspSequencer::commandArm(const Eigen::Isometry3d& pose, bool slow, Sequen
   out.arm.pose = toWristPose(pose);
   out.arm.speed = slow ? settings_.limits.approach_speed : settings_.limits.transfer_speed;
   out.arm.angular_speed = settings_.limits.approach_angular_speed;
+}
+
+void GraspSequencer::commandArmTurn(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
+                                    const Eigen::Vector3d& centre, SequencerActions& out) {
+  commandArm(to, true, out);
+  out.arm.kind = ArmRequest::Kind::Trajectory;
+  out.arm.trajectory = turnTrajectory(from, to, centre, settings_.turn_step, out.arm.angular_speed, out.arm.speed);
+}
+
+bool GraspSequencer::turnedFromGrasp(const control::LoopSnapshot& s) const {
+  return held_ && poseError(fromWristPose(s.arm.pose), grasp_).angle > settings_.arrive_angle;
+}
+
+Eigen::Isometry3d GraspSequencer::putDownPose(const control::LoopSnapshot& s, SequencerActions& out) const {
+  std::vector<Eigen::Vector3d> points;
+  for (int f = 0; f < hand_.fingerCount(); ++f) {
+    const control::FingerState& finger = s.fingers[static_cast<std::size_t>(f)];
+    if (finger.point_valid) points.emplace_back(finger.point[0], finger.point[1], finger.point[2]);
+  }
+  const PositionFit fit = fitObjectPosition(*goal_.request->object.model, object_in_hand_, points);
+  const Eigen::Isometry3d in_hand = fit.converged ? fit.object_in_hand : object_in_hand_;
+  // How far below (> 0) or above where it rested the object would be with the wrist at the grasp pose.
+  const double sank = rest_centre_.z() - (grasp_ * in_hand).translation().z();
+  Eigen::Isometry3d pose = grasp_;
+  pose.translation().z() += sank + settings_.sequence.put_down_clearance;
+  char text[160];
+  std::snprintf(text, sizeof text, "putting down: the object is %.1f mm %s in the hand than when grasped (%s)",
+                std::abs(sank) * 1e3, sank >= 0.0 ? "lower" : "higher",
+                fit.converged ? "located from the contacts" : "not located again: as at CONTACT");
+  out.events.push_back(text);
+  return pose;
 }
 
 bool GraspSequencer::armAt(const Eigen::Isometry3d& pose, const control::LoopSnapshot& s) const {

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "config/force_problem_document.hpp"
 #include "sequencer/approach_planner.hpp"
 #include "sequencer/grasp_motion.hpp"
 #include "sequencer/grasp_sequencer.hpp"
@@ -145,6 +146,7 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
   std::vector<Eigen::Vector3d> measured_points;
   for (int f = 0; f < hand_.fingerCount(); ++f) measured_points.push_back(toVector(s.fingers[static_cast<std::size_t>(f)].point));
   locateObject(measured_points, out);
+  rest_centre_ = (wrist * object_in_hand_).translation();
   // The regions are on the object's surface: each measured contact, on the located object, is
   // compared with its planned one on the object as given (a nudged object moves both alike).
   const double region = std::max(goal_.request->settings.problem.deviation_radius, settings_.contact_region_floor);
@@ -217,11 +219,15 @@ void GraspSequencer::startForceTask(SequencerActions& out) {
   task->friction = goal_.request->settings.problem.wrench.friction;
   task->cone_edges = goal_.request->settings.problem.wrench.cone_edges;
   task->contact_uncertainty = contact_uncertainty_;
-  task->center_of_mass_uncertainty = goal_.request->task ? goal_.request->task->center_of_mass_uncertainty
-                                                         : settings_.uncertainty.center_of_mass_uncertainty;
+  task->center_of_mass_uncertainty = goal_.center_of_mass_uncertainty.value_or(
+      goal_.request->task ? goal_.request->task->center_of_mass_uncertainty : settings_.uncertainty.center_of_mass_uncertainty);
   task->max_fingertip_force = settings_.limits.fingertip_force;
-  if (state_ == GraspState::Task)
-    task->extra_gravity_hand.push_back(task_pose_.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -9.81));
+  if (state_ == GraspState::Task) {
+    // The forces of a task state hold the object where it is, where it goes, and on the way.
+    const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
+    task->extra_gravity_hand.push_back(task_pose_.linear().transpose() * gravity);
+    task->extra_gravity_hand.push_back(gravityArcApex(task_from_.linear(), task_pose_.linear(), gravity));
+  }
   task_ = task;
   out.set_force_task = true;
   out.force_task = task;
@@ -230,8 +236,11 @@ void GraspSequencer::startForceTask(SequencerActions& out) {
 
 void GraspSequencer::onForce(const SequencerInputs& in, SequencerActions& out) {
   if (phase_ == 0 && in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
+    if (!in.forces->applied) {
+      last_failed_answer_ = std::make_shared<worker::ForceAnswer>(*in.forces);
+      return fail(Outcome::ForceInfeasible, in.forces->reason, in.now_ns, out);
+    }
     forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
-    if (!in.forces->applied) return fail(Outcome::ForceInfeasible, in.forces->reason, in.now_ns, out);
     recordForces(0, *in.forces);
     held_ = true;
     phase_ = 1;  // the loop applies them: the flexible joints wind up to the torques
@@ -271,7 +280,8 @@ void GraspSequencer::recordForces(int task_state, const worker::ForceAnswer& a) 
                                         {"sum_normal_force_n", a.sum_normal_force},
                                         {"reduced_friction", a.reduced_friction},
                                         {"wrenches", a.wrenches},
-                                        {"fingers", fingers}});
+                                        {"fingers", fingers},
+                                        {"problem", a.problem ? config::forceProblemJson(*a.problem) : config::Json()}});
 }
 
 bool GraspSequencer::takeResolve(const SequencerInputs& in, SequencerActions& out, const std::string& where) {
@@ -281,6 +291,7 @@ bool GraspSequencer::takeResolve(const SequencerInputs& in, SequencerActions& ou
       unverified_since_ = 0;
     } else {
       ++failed_resolves_;
+      last_failed_answer_ = std::make_shared<worker::ForceAnswer>(*in.forces);
       last_resolve_failure_ = in.forces->reason;
       if (unverified_since_ == 0) {
         unverified_since_ = in.now_ns;
@@ -326,6 +337,7 @@ void GraspSequencer::nextTaskState(std::int64_t now_ns, SequencerActions& out) {
   }
   const Eigen::Matrix3d object_in_world = goal_.request->object.pose.linear();
   const Eigen::Matrix3d turn = taskRotation(object_in_world, gravity.front(), gravity[static_cast<std::size_t>(task_index_)]);
+  task_from_ = task_index_ == 1 ? lifted_ : task_pose_;
   task_pose_ = rotatedAbout(lifted_, lifted_centre_, turn);
   out.events.push_back("task state " + std::to_string(task_index_) + " of " + std::to_string(gravity.size() - 1));
   phase_ = 0;
@@ -338,13 +350,15 @@ void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
   if (phase_ > 0 && !takeResolve(in, out, "TASK state " + std::to_string(task_index_))) return;
   if (phase_ == 0 && in.forces != nullptr && task_ && in.forces->task_id == task_->id) {
     // The first answer of a new task state must hold it before the arm turns there.
-    if (!in.forces->applied)
+    if (!in.forces->applied) {
+      last_failed_answer_ = std::make_shared<worker::ForceAnswer>(*in.forces);
       return fail(Outcome::ForceInfeasible, "task state " + std::to_string(task_index_) + ": " + in.forces->reason, in.now_ns, out);
+    }
     forces_ = std::make_shared<worker::ForceAnswer>(*in.forces);
     unverified_since_ = 0;  // verified for the new state
     recordForces(task_index_, *in.forces);
     phase_ = 1;
-    commandArm(task_pose_, true, out);
+    commandArmTurn(task_from_, task_pose_, lifted_centre_, out);
   }
   if (phase_ == 1 && armAt(task_pose_, s)) {
     phase_ = 2;
@@ -361,24 +375,29 @@ void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
 void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out) {
   const control::LoopSnapshot& s = *in.loop;
   if (phase_ == 0) {
+    // A task left the object turned: back to the lifted pose first, still held and watched.
     phase_ = 1;
+    if (turnedFromGrasp(s)) commandArmTurn(fromWristPose(s.arm.pose), lifted_, lifted_centre_, out);
+  } else if (phase_ == 1 && (armAt(lifted_, s) || !turnedFromGrasp(s))) {
+    phase_ = 2;
     // Coming down, the table takes the object's weight back and a contact may lift off: the
     // forces stay, the loop stops judging lost contacts and slip.
     commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
-    commandArm(grasp_, true, out);
-  } else if (phase_ == 1 && armAt(grasp_, s)) {
-    phase_ = 2;
+    put_down_ = putDownPose(s, out);
+    commandArm(put_down_, true, out);
+  } else if (phase_ == 2 && armAt(put_down_, s)) {
+    phase_ = 3;
     out.set_force_task = true;
     out.force_task = nullptr;
     task_.reset();
     commandLoop(control::HandMode::MoveTo, preshape_, settings_.limits.opening_speed, out);
-  } else if (phase_ == 2 && handAt(preshape_, s)) {
-    phase_ = 3;
-    commandArm(pregrasp_, true, out);
-  } else if (phase_ == 3 && armAt(pregrasp_, s)) {
+  } else if (phase_ == 3 && handAt(preshape_, s)) {
     phase_ = 4;
+    commandArm(pregrasp_, true, out);
+  } else if (phase_ == 4 && armAt(pregrasp_, s)) {
+    phase_ = 5;
     commandArm(above_, false, out);
-  } else if (phase_ == 4 && armAt(above_, s)) {
+  } else if (phase_ == 5 && armAt(above_, s)) {
     return finish(outcome_ == Outcome::None ? Outcome::Succeeded : outcome_, cause_, in.now_ns, out);
   }
   if (timedOut(settings_.timeouts.release, in.now_ns)) fault("RELEASE did not complete in time", in.now_ns, out);
@@ -387,10 +406,20 @@ void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out)
 void GraspSequencer::onAbort(const SequencerInputs& in, SequencerActions& out) {
   const control::LoopSnapshot& s = *in.loop;
   if (phase_ == 0) {
+    // Put a held object back down first (turned back first if a task turned it); otherwise
+    // stop the arm where it is.
     phase_ = 1;
-    // Put a held object back down first; otherwise stop the arm where it is.
-    if (held_) commandArm(grasp_, true, out);
-    else out.arm.kind = ArmRequest::Kind::Hold;
+    if (turnedFromGrasp(s)) {
+      phase_ = -1;
+      commandArmTurn(fromWristPose(s.arm.pose), lifted_, lifted_centre_, out);
+    } else if (held_) {
+      commandArm(grasp_, true, out);
+    } else {
+      out.arm.kind = ArmRequest::Kind::Hold;
+    }
+  } else if (phase_ == -1 && armAt(lifted_, s)) {
+    phase_ = 1;
+    commandArm(grasp_, true, out);
   } else if (phase_ == 1 && (!held_ || armAt(grasp_, s))) {
     phase_ = 2;
     if (task_) {
@@ -480,6 +509,10 @@ config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
                                {"solve_seconds", forces_->solve_seconds}};
   }
   r["force_solutions"] = record_forces_;
+  if (last_failed_answer_)
+    r["failed_force_solve"] = config::Json{
+        {"reason", last_failed_answer_->reason},
+        {"problem", last_failed_answer_->problem ? config::forceProblemJson(*last_failed_answer_->problem) : config::Json()}};
   r["object_fit"] = record_object_fit_;
   return r;
 }

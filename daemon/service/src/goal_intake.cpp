@@ -22,6 +22,9 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
   using online::InvalidInput;
   if (request.hold_time && !(*request.hold_time >= 0.0 && *request.hold_time <= 3600.0))
     throw InvalidInput("options.hold_time", "expected 0 … 3600 s");
+  if (request.center_of_mass_uncertainty &&
+      !(*request.center_of_mass_uncertainty >= 0.0 && *request.center_of_mass_uncertainty <= 0.5))
+    throw InvalidInput("options.center_of_mass_uncertainty", "expected 0 … 0.5 m");
   auto parsed = std::make_shared<config::PlanRequest>(
       config::parsePlanRequestText(request.document, request.source, request.base_dir));
   if (parsed->hand.model.jointCount() != config.hand.model.jointCount() ||
@@ -34,6 +37,7 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
   goal.id = request.id;
   goal.skip_task = request.skip_task;
   goal.hold_time = request.hold_time;
+  goal.center_of_mass_uncertainty = request.center_of_mass_uncertainty;
   goal.plan = request.plan;
   if (parsed->task) {
     goal.mass = parsed->task->mass;

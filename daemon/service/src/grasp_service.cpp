@@ -41,7 +41,7 @@ GraspService::GraspService(config::DaemonConfig config, ServiceOptions options, 
       config_.hand.model, jointStiffness(config_.hand), jointTorqueLimits(config_.hand), *config_.hand.fingertip_cloud,
       loopSettings(config_), control::LoopDrivers{&devices_->hand(), &devices_->tactile(), &devices_->arm()}, channels);
   clock_ = std::make_unique<rt::PeriodicLoop>(static_cast<std::int64_t>(1e9 / config_.loop.rate_hz));
-  worker_ = std::make_unique<worker::GraspWorker>(config_.hand.model, jointTorqueLimits(config_.hand),
+  worker_ = std::make_unique<worker::GraspWorker>(config_.hand.model, forceTorqueLimits(config_),
                                                   workerSettings(config_), force_buffer_, worker_snapshots_);
   sequencer_ = std::make_unique<sequencer::GraspSequencer>(sequencer::sequencerSettings(config_), config_.hand);
   records_ = std::make_unique<records::RecordDirectory>(config_.record_directory, config_.flight_records_kept);
@@ -226,6 +226,18 @@ void GraspService::armRequest(const sequencer::ArmRequest& request) {
         break;
       }
       s = devices_->arm().commandPose(request.pose, request.speed, request.angular_speed);
+      break;
+    }
+    case sequencer::ArmRequest::Kind::Trajectory: {
+      for (const drivers::TrajectoryPoint& point : request.trajectory) {
+        const auto& p = point.pose.position;
+        if ((Eigen::Vector3d(p[0], p[1], p[2]) - config_.limits.workspace_center).norm() > config_.limits.workspace_radius) {
+          logger_->error("arm trajectory refused: a point outside the workspace");
+          s = drivers::CycleStatus::InvalidCommand;
+          break;
+        }
+      }
+      if (s == drivers::CycleStatus::Ok) s = devices_->arm().commandTrajectory(request.trajectory);
       break;
     }
     case sequencer::ArmRequest::Kind::Stop: s = devices_->arm().stop(); break;

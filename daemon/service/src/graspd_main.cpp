@@ -5,6 +5,7 @@
 // outcome. Exit codes: 0 clean stop (or the goal succeeded), 1 a bad configuration or start-up,
 // 2 bad usage, 3 the goal did not succeed.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <optional>
@@ -25,19 +26,23 @@ namespace {
 using namespace graspd;
 
 constexpr const char* kUsage =
-    "usage: graspd --config FILE [--record-directory DIR] [--goal FILE [--skip-task] [--exit-after-goal]]\n"
+    "usage: graspd --config FILE [--record-directory DIR] [--goal FILE [--skip-task] [--center-of-mass-uncertainty M]\n"
+    "                            [--exit-after-goal]]\n"
     "       graspd --check-config FILE\n"
     "  --config FILE            run with this configuration (YAML, docs/configuration.md)\n"
     "  --check-config FILE      validate the configuration and the drivers' parameters, touch no hardware\n"
     "  --record-directory DIR   write grasp and flight records here (default: the config's record_directory)\n"
     "  --goal FILE              once ready, run this goal (a plan request, docs/graspctl-plan.md)\n"
     "  --skip-task              the goal stops after HOLDING (no task states)\n"
+    "  --center-of-mass-uncertainty M\n"
+    "                           δc of the held grasp's force problem, m (default: the goal task's)\n"
     "  --exit-after-goal        exit when the goal ends: 0 if it succeeded, 3 otherwise\n"
     "  --log-level LEVEL        debug, info (default), warn, error\n";
 
 struct Options {
   std::string config, check, records, goal, log_level = "info";
   bool skip_task = false, exit_after_goal = false;
+  std::optional<double> center_of_mass_uncertainty;  // m
 };
 
 std::optional<Options> parseArguments(int argc, char** argv) {
@@ -54,6 +59,14 @@ std::optional<Options> parseArguments(int argc, char** argv) {
     else if (a == "--goal") value(o.goal);
     else if (a == "--log-level") value(o.log_level);
     else if (a == "--skip-task") o.skip_task = true;
+    else if (a == "--center-of-mass-uncertainty") {
+      std::string text;
+      value(text);
+      char* end = nullptr;
+      const double m = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0') throw std::invalid_argument(a + " needs a number (m), got \"" + text + "\"");
+      o.center_of_mass_uncertainty = m;
+    }
     else if (a == "--exit-after-goal") o.exit_after_goal = true;
     else if (a == "--help" || a == "-h") return std::nullopt;
     else throw std::invalid_argument("unknown option " + a);
@@ -114,6 +127,7 @@ int runDaemon(const Options& o, service::SignalWatcher& signals) {
   if (!o.goal.empty()) {
     service::GoalRequest goal = service::goalFromFile(o.goal);
     goal.skip_task = o.skip_task;
+    goal.center_of_mass_uncertainty = o.center_of_mass_uncertainty;
     if (!daemon.submitGoal(goal)) throw std::runtime_error("the goal inbox is full");
   }
   std::thread supervisor([&] { daemon.run(); });

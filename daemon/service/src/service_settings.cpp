@@ -57,4 +57,10 @@ std::vector<double> jointTorqueLimits(const config::HandConfig& hand) {
   return out;
 }
 
+std::vector<double> forceTorqueLimits(const config::DaemonConfig& c) {
+  std::vector<double> out = jointTorqueLimits(c.hand);
+  for (double& limit : out) limit *= c.limits.torque_margin;
+  return out;
+}
+
 }  // namespace graspd::service

@@ -18,5 +18,8 @@ worker::WorkerSettings workerSettings(const config::DaemonConfig& c);
 // Per joint, JointLayout order: stiffness (N·m/rad) and torque limits (N·m) of the hand config.
 std::vector<double> jointStiffness(const config::HandConfig& hand);
 std::vector<double> jointTorqueLimits(const config::HandConfig& hand);
+// What the force problem may ask of each joint: the loop's own bound, limits.torque_margin times
+// the limit, so that forces the worker verified are never cut by the command limiter.
+std::vector<double> forceTorqueLimits(const config::DaemonConfig& c);
 
 }  // namespace graspd::service

@@ -101,6 +101,7 @@ void GraspWorker::solveIfNeeded() {
     for (std::size_t f = 0; f < answer->forces.size(); ++f)
       setpoint.force[f] = {answer->forces[f].x(), answer->forces[f].y(), answer->forces[f].z()};
     setpoint.contact_time_ns = snapshot_.time_ns;
+    setpoint.link_reference = snapshot_.joint_position;
     to_loop_.writeFromNonRt(setpoint);
     answer->setpoint_generation = setpoint.generation;
   }

@@ -4,18 +4,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "planner_online/external_wrench_set.hpp"
 #include "planner_online/force_verification.hpp"
 #include "planner_online/invalid_input.hpp"
 
 namespace graspd::worker {
-
-std::vector<Vector3> centerOfMassSamples(double h) {
-  std::vector<Vector3> out{Vector3::Zero()};
-  if (h <= 0.0) return out;
-  for (int i = 0; i < 8; ++i)
-    out.emplace_back((i & 1 ? h : -h), (i & 2 ? h : -h), (i & 4 ? h : -h));
-  return out;
-}
 
 HeldGraspForces::HeldGraspForces(const online::HandModel& hand, std::vector<double> torque_limits)
     : hand_(hand), torque_limits_(std::move(torque_limits)) {
@@ -58,7 +51,13 @@ online::RobustForceProblem HeldGraspForces::problem(const ForceTask& task,
   p.curvature_radius = radius;
   std::vector<Vector3> gravities{world_to_hand * Vector3(0.0, 0.0, -9.81)};
   for (const Vector3& g : task.extra_gravity_hand) gravities.push_back(g);
-  const std::vector<Vector3> offsets = centerOfMassSamples(task.center_of_mass_uncertainty);
+  // The nominal centre first (its forces are the ones applied), then the corners of the box
+  // (the LP's worst case over a box of weights is at its corners: the wrench is linear in the offset).
+  std::vector<Vector3> offsets{Vector3::Zero()};
+  if (task.center_of_mass_uncertainty > 0.0) {
+    const Vector3 box = planner::centerOfMassHalfWidths(*task.shape, task.center_of_mass_uncertainty);
+    for (const Vector3& corner : online::centerOfMassSamples(box, 2)) offsets.push_back(corner);
+  }
   p.wrenches.resize(6, static_cast<Eigen::Index>(gravities.size() * offsets.size()));
   Eigen::Index l = 0;
   for (const Vector3& g : gravities)
@@ -77,7 +76,9 @@ ForceAnswer HeldGraspForces::solve(const ForceTask& task, const control::LoopSna
   a.task_id = task.id;
   a.contact_time_ns = s.tactile_time_ns;
   std::string missing;
-  const online::RobustForceProblem p = problem(task, s, missing);
+  auto solved = std::make_shared<online::RobustForceProblem>(problem(task, s, missing));
+  a.problem = solved;
+  const online::RobustForceProblem& p = *solved;
   a.wrenches = static_cast<int>(p.wrenches.cols());
   for (const online::FingerContact& c : p.contacts) {
     a.points.push_back(c.position);

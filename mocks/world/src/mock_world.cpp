@@ -203,7 +203,7 @@ std::string MockWorld::execute(const std::string& line, std::int64_t now_ns) {
     return executeStreamFault(verb, in, now_ns);
   if (verb == "can_error" || verb == "hand_fault" || verb == "arm_fault" || verb == "bridge_status")
     return executeDeviceFault(verb, in);
-  if (verb == "freeze" || verb == "push" || verb == "clear") return executeWorldFault(verb, in);
+  if (verb == "freeze" || verb == "push" || verb == "clear" || verb == "place") return executeWorldFault(verb, in);
   return "error: unknown command '" + verb + "'";
 }
 
@@ -283,6 +283,10 @@ std::string MockWorld::executeWorldFault(const std::string& verb, std::istream& 
         !p.force.allFinite() || !p.torque.allFinite() || !(p.remaining > 0))
       return "error: push FX FY FZ TX TY TZ SECONDS (finite, SECONDS > 0)";
     sim_.push(p);
+    return "ok";
+  }
+  if (verb == "place") {
+    sim_.object().place(config_.object_model.pose);
     return "ok";
   }
   hand_.silent = false;  // clear

@@ -4,14 +4,18 @@
 namespace graspd::online {
 
 std::vector<Vector3> centerOfMassSamples(double half_width, int samples_per_axis) {
+  return centerOfMassSamples(Vector3::Constant(half_width), samples_per_axis);
+}
+
+std::vector<Vector3> centerOfMassSamples(const Vector3& half_widths, int samples_per_axis) {
   std::vector<Vector3> out;
   const int n = std::max(samples_per_axis, 1);
-  auto coordinate = [&](int k) {
-    return n == 1 ? 0.0 : -half_width + 2.0 * half_width * k / (n - 1);
+  auto coordinate = [&](int axis, int k) {
+    return n == 1 ? 0.0 : -half_widths[axis] + 2.0 * half_widths[axis] * k / (n - 1);
   };
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) out.emplace_back(coordinate(i), coordinate(j), coordinate(k));
+      for (int k = 0; k < n; ++k) out.emplace_back(coordinate(0, i), coordinate(1, j), coordinate(2, k));
   return out;
 }
 

@@ -51,6 +51,7 @@ class Sphere final : public ObjectShape {
     return (Matrix3::Identity() - n * n.transpose()) / len;
   }
   double boundingRadius() const override { return r_; }
+  Vector3 halfExtents() const override { return Vector3::Constant(r_); }
 
  private:
   static Vector3 direction(const Vector3& p) {
@@ -114,6 +115,7 @@ class Cylinder final : public ObjectShape {
     return d;
   }
   double boundingRadius() const override { return planarNorm(r_, half_); }
+  Vector3 halfExtents() const override { return Vector3(r_, r_, half_); }
 
  private:
   double r_, half_;
@@ -153,6 +155,7 @@ class Box final : public ObjectShape {
   double curvatureRadius(const Vector3&) const override { return kInf; }
   Matrix3 outwardNormalJacobian(const Vector3&) const override { return Matrix3::Zero(); }
   double boundingRadius() const override { return half_.norm(); }
+  Vector3 halfExtents() const override { return half_; }
 
  private:
   Vector3 half_;
@@ -223,6 +226,7 @@ class Ellipsoid final : public ObjectShape {
     return dn_dq * dq_dp;
   }
   double boundingRadius() const override { return a_.maxCoeff(); }
+  Vector3 halfExtents() const override { return a_; }
 
  private:
   double projectionRoot(const Vector3& p) const {
@@ -271,6 +275,12 @@ Vector3 signedDistanceGradient(const ObjectShape& shape, const Vector3& p) {
   const double d = shape.signedDistance(p);
   if (std::abs(d) > 1e-12) return (p - shape.project(p)) / d;
   return shape.outwardNormal(p);
+}
+
+Vector3 centerOfMassHalfWidths(const ObjectShape& shape, double uncertainty) {
+  if (!(uncertainty >= 0.0) || !std::isfinite(uncertainty))
+    throw InvalidInput("center_of_mass_uncertainty", "must be finite and ≥ 0 (m)");
+  return shape.halfExtents().cwiseMin(uncertainty);
 }
 
 SurfaceGraph discretizeSurface(const ObjectShape& shape, int nu, int nv) {

@@ -117,6 +117,9 @@ struct SequenceConfig {
   double preshape_opening = 0.45;   // rad (≈ 26°)
   double preshape_standoff = 0.02;  // m
   double approach_clearance = 0.004;  // m the pre-shaped hand keeps off the object on the way in
+  // m above where it rested that the object is put down: the contacts locate it in the hand again
+  // before it goes down (a task may have let it sink a few mm), and the table takes it after this drop.
+  double put_down_clearance = 0.002;
   double lift_height = 0.05;      // m: the object is lifted this far before the task
   double settle_time = 0.5;       // s: held still after each arm motion before it is judged
   // s over which the first forces of a grasp grow from 0 to full, all in proportion (balanced at

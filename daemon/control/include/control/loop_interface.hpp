@@ -55,6 +55,10 @@ struct ForceSetpoint {
   int finger_count = 0;
   std::array<Point3, kMaxFingers> force{};  // desired force of each fingertip on the object, {H}, N
   std::int64_t contact_time_ns = 0;  // the snapshot of contacts these forces were solved for
+  // The link angles (rad, the hand's joint layout) of that snapshot: the posture the forces were
+  // solved for. The loop evaluates the flexible-joint law there, as the seed does "for a given q
+  // (after contact detection)" (§7.3.3), so the joint springs also hold the fingers at it.
+  JointArray link_reference{};
 };
 
 // Why the loop went to its safe state (it holds the motor commands where they are).

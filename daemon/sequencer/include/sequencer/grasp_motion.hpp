@@ -32,6 +32,24 @@ Eigen::Matrix3d taskRotation(const Eigen::Matrix3d& object_in_world, const Eigen
 Eigen::Isometry3d rotatedAbout(const Eigen::Isometry3d& wrist, const Eigen::Vector3d& centre,
                                const Eigen::Matrix3d& rotation);
 
+// The gravity the hand sees on the way between two wrist orientations. The arm turns by the
+// rotation taking `from` to `to` about its fixed axis, so gravity in {H} sweeps an arc of a
+// circle (a great circle when the axis is level). Every point of an arc of angle Δ < π lies in
+// the triangle of its two ends and the apex c + (m − c)/cos(Δ/2) (c the circle's centre, m the
+// arc's midpoint): forces that hold the weight at both ends and at the apex hold it all the way,
+// as the force problem is linear in the wrench. Returns the apex, {H} of `from`, m/s².
+Eigen::Vector3d gravityArcApex(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to,
+                               const Eigen::Vector3d& gravity_world);
+
+// The wrist's way from `from` to `to` when the rotation between them turns a held object about
+// its centre `centre` ({W}): poses on the arc, at most `max_step` rad apart (and at most
+// drivers::kMaxTrajectoryPoints of them), timed so that neither `angular_speed` (rad/s) nor
+// `speed` (m/s) is exceeded. The last point is `to`. Moving to a single pose instead would take
+// the object along the chord: r(1 − cos Δ/2) off its centre, 56 mm for a 90° turn at r = 0.19 m.
+std::vector<drivers::TrajectoryPoint> turnTrajectory(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
+                                                     const Eigen::Vector3d& centre, double max_step,
+                                                     double angular_speed, double speed);
+
 Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::VectorXd& open,
                               const Eigen::VectorXd& planned, double overshoot);
 

@@ -36,13 +36,16 @@ struct GraspGoal {
   bool skip_task = false;
   std::optional<double> hold_time;   // s in HOLDING and each task state; default: config
   std::optional<double> contact_uncertainty;  // δp_max of the force LP, m; default: config
+  // δc of the force LP, m; default: the task's (or, without a task, the config's).
+  std::optional<double> center_of_mass_uncertainty;
 };
 
 struct ArmRequest {
-  enum class Kind { None, MoveTo, Stop, Hold } kind = Kind::None;
-  drivers::WristPose pose;
+  enum class Kind { None, MoveTo, Trajectory, Stop, Hold } kind = Kind::None;
+  drivers::WristPose pose;     // MoveTo; with Trajectory, its last point
   double speed = 0.0;          // m/s
   double angular_speed = 0.0;  // rad/s
+  std::vector<drivers::TrajectoryPoint> trajectory;  // Trajectory: ≤ drivers::kMaxTrajectoryPoints
 };
 
 struct SequencerActions {
@@ -71,6 +74,9 @@ struct SequencerSettings {
   config::UncertaintyConfig uncertainty;
   double arrive_position = 0.002;  // m: the arm is at its target within this
   double arrive_angle = 0.02;      // rad
+  // rad, 5°: the largest step between the points of a turn of a held object (commandArmTurn). A
+  // step is a chord: the object leaves its arc by r(1 − cos(step/2)), 0.7 mm at r = 0.19 m.
+  double turn_step = 0.0873;
   double contact_region_floor = 0.004;  // m: the smallest region radius around a planned contact
 };
 
@@ -106,6 +112,13 @@ class GraspSequencer {
   void commandLoop(control::HandMode mode, const Eigen::VectorXd& target, double speed,
                    SequencerActions& out, bool watch_contacts = false);
   void commandArm(const Eigen::Isometry3d& pose, bool slow, SequencerActions& out);
+  // A held object turned from `from` to `to` about its centre `centre` ({W}): a timed trajectory
+  // along the arc (grasp_motion.hpp: turnTrajectory), so that the object stays where it is
+  // instead of swinging along the chord the arm would take to a single pose.
+  void commandArmTurn(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, const Eigen::Vector3d& centre,
+                      SequencerActions& out);
+  // Whether a held object is turned away from its grasp orientation (the task left it turned).
+  bool turnedFromGrasp(const control::LoopSnapshot& s) const;
   bool armAt(const Eigen::Isometry3d& pose, const control::LoopSnapshot& s) const;
   bool handAt(const Eigen::VectorXd& target, const control::LoopSnapshot& s) const;
 
@@ -121,6 +134,9 @@ class GraspSequencer {
   void onFault(const SequencerInputs& in, SequencerActions& out);
   void startPlan(std::shared_ptr<const config::PlannedGrasp> plan, std::int64_t now_ns, SequencerActions& out);
   void startForceTask(SequencerActions& out);
+  // The wrist pose that sets the object down where it rested (plus put_down_clearance), with the
+  // object located in the hand again from the contacts of `s`.
+  Eigen::Isometry3d putDownPose(const control::LoopSnapshot& s, SequencerActions& out) const;
   void nextTaskState(std::int64_t now_ns, SequencerActions& out);
   config::Json recordJson(std::int64_t now_ns) const;
   // HOLDING and TASK: takes the worker's newest answer; false when the grasp failed on it.
@@ -157,6 +173,9 @@ class GraspSequencer {
   bool held_ = false;                 // the object is in the hand (after FORCE)
   bool reached_grasp_ = false;        // the arm reached the grasp pose
   Eigen::Isometry3d pregrasp_, grasp_, lifted_, task_pose_, turn_pose_, above_;
+  Eigen::Isometry3d task_from_ = Eigen::Isometry3d::Identity();  // the wrist pose a task state turns from
+  Eigen::Isometry3d put_down_ = Eigen::Isometry3d::Identity();   // where RELEASE lowers the wrist to
+  Eigen::Vector3d rest_centre_ = Eigen::Vector3d::Zero();         // {W}: the object located at CONTACT
   Eigen::VectorXd open_, preshape_, closing_target_;
   std::string approach_;
   Eigen::Isometry3d start_wrist_ = Eigen::Isometry3d::Identity();  // where the arm was at PLANNING  // which approach line the plan's grasp is reached along
@@ -168,6 +187,7 @@ class GraspSequencer {
   std::int64_t unverified_since_ = 0;  // 0: the applied forces are verified for the newest contacts
   int failed_resolves_ = 0;
   std::string last_resolve_failure_;
+  std::shared_ptr<const worker::ForceAnswer> last_failed_answer_;  // the newest unapplied answer
   std::vector<std::pair<std::string, double>> state_times_;  // state, seconds since the goal began
   config::Json record_contacts_ = config::Json::array();
   config::Json record_forces_ = config::Json::array();

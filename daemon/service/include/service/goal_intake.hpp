@@ -23,6 +23,9 @@ struct GoalRequest {
   std::string base_dir;  // resolves the request's relative paths (its hand file)
   bool skip_task = false;
   std::optional<double> hold_time;                   // s
+  // δc of the held grasp's force problem, m (default: the task's center_of_mass_uncertainty,
+  // which also shapes the plan's task wrench set).
+  std::optional<double> center_of_mass_uncertainty;
   std::shared_ptr<const config::PlannedGrasp> plan;  // supplied with the goal: no planning
 };
 

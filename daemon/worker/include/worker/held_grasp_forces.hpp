@@ -35,7 +35,8 @@ struct ForceTask {
   double friction = 0.3;              // μ
   int cone_edges = 8;
   double contact_uncertainty = 0.0;   // δp_max, m
-  double center_of_mass_uncertainty = 0.0;  // m, half-width of the box around the centre
+  double center_of_mass_uncertainty = 0.0;  // m, half-width of the box around the centre (capped
+                                            // at the object's half extents: planner::centerOfMassHalfWidths)
   // Gravity in {H} (m/s²) for hand orientations the forces must also hold (the next task state).
   std::vector<Vector3> extra_gravity_hand;
   double max_fingertip_force = 10.0;  // N
@@ -56,6 +57,8 @@ struct ForceAnswer {
   double solve_seconds = 0.0;
   std::int64_t contact_time_ns = 0;        // the snapshot solved for
   int wrenches = 0;
+  // The problem as solved ({H}), for the grasp record: `graspctl forces` replays it.
+  std::shared_ptr<const online::RobustForceProblem> problem;
 };
 
 class HeldGraspForces {
@@ -74,9 +77,5 @@ class HeldGraspForces {
   std::vector<online::FingerKinematics> chains_;
   online::ForceOptimizer optimizer_;
 };
-
-// The centre-of-mass box sampled at its 8 corners and its centre (the LP's worst case over a
-// box of weights is at its corners, as the wrench is linear in the offset).
-std::vector<Vector3> centerOfMassSamples(double half_width);
 
 }  // namespace graspd::worker

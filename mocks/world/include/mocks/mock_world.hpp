@@ -16,6 +16,7 @@
 //   bridge_status ok|sensor_lost|overload
 //   freeze JOINT on|off                 the link of actuated joint JOINT stops moving
 //   push FX FY FZ TX TY TZ SECONDS      an external wrench on the object ({W}, N, N·m)
+//   place                               the object back at its configured pose, at rest
 //   clear                               every fault off (the arm reset to stopped; the bridge
 //                                       state is sent again only by bridge_status)
 //   state                               (control socket) one JSON line of the world's state

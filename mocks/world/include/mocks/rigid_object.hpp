@@ -81,6 +81,12 @@ class RigidObject {
   const RigidObjectSettings& settings() const { return settings_; }
   // Pins the object in place (a fixture): forces are still computed, the object does not move.
   void setFixed(bool fixed) { fixed_ = fixed; }
+  // Puts the object at `pose`, at rest (the scene set up again between runs).
+  void place(const Eigen::Isometry3d& pose) {
+    pose_ = pose;
+    velocity_.setZero();
+    angular_velocity_.setZero();
+  }
 
  private:
   void contactForce(const ContactProbe& probe, ContactState& state) const;

@@ -15,6 +15,8 @@ namespace graspd::online {
 
 // Offsets of a samples_per_axis³ grid over [−δc, δc]³ (27 for 3 per axis, the seed's size).
 std::vector<Vector3> centerOfMassSamples(double half_width, int samples_per_axis = 3);
+// The same grid over the box [−h_x, h_x] × [−h_y, h_y] × [−h_z, h_z].
+std::vector<Vector3> centerOfMassSamples(const Vector3& half_widths, int samples_per_axis);
 
 // Column (t·S + s) is the weight m·g_t applied at offset s: (m g_t; s × m g_t).
 Matrix6X weightWrenches(double mass, const std::vector<Vector3>& gravity_per_state,

@@ -39,7 +39,15 @@ class ObjectShape {
   virtual Matrix3 outwardNormalJacobian(const Vector3& p) const = 0;
   // Largest distance of a surface point from the origin of {O}, m.
   virtual double boundingRadius() const = 0;
+  // Half-sizes of the smallest box around the object with the axes of {O}, m.
+  virtual Vector3 halfExtents() const = 0;
 };
+
+// Half-widths, per axis of {O}, of the box the centre of mass is assumed to lie in when it is
+// uncertain by `uncertainty` (m) each way: capped at the object's half extents, as the centre of
+// mass of a rigid body lies inside it (a 3 cm box around a 2.25 cm cylinder's axis would put it
+// outside). Throws InvalidInput naming "center_of_mass_uncertainty" when negative or not finite.
+Vector3 centerOfMassHalfWidths(const ObjectShape& shape, double uncertainty);
 
 // Gradient of signedDistance at p: (p − project(p))/d off the surface, the outward normal on
 // it. Unit length.
