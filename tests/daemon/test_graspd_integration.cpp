@@ -87,9 +87,7 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  std::string transitions;
-  for (const auto& entry : rig.events.snapshot())
-    if (entry.event.kind == Kind::Transition || entry.event.kind == Kind::Finished) transitions += entry.event.text + "\n";
+  const std::string transitions = rig.transitionsSince(0);
   INFO("graspd said:\n" << transitions);
   REQUIRE(finished_event() >= 0);
   // The plan was made and the arm brought the hand to it.
