@@ -27,16 +27,24 @@ endfunction()
 graspd_test_options(test_support)
 graspd_test_options(random_plan_requests)
 
-# graspd_test(name file… [COST seconds]): one Catch2 executable, its test cases prefixed with its
-# name. COST, roughly the longest case's seconds in the sanitized build: CTest starts the costly
-# ones first, so that on two cores they run beside the many short ones rather than after them.
+# graspd_test(name file… [COST seconds] [LOCK resource]): one Catch2 executable, its test cases
+# prefixed with its name. COST, roughly the longest case's seconds in the sanitized build: CTest
+# starts the costly ones first, so that on two cores they run beside the many short ones rather
+# than after them. LOCK: a CTest RESOURCE_LOCK, so that no two test cases holding it run at once.
 function(graspd_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST;LOCK" "")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE test_support)
   graspd_test_options(${name})
+  set(properties)
   if(arg_COST)
-    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES COST ${arg_COST})
+    list(APPEND properties COST ${arg_COST})
+  endif()
+  if(arg_LOCK)
+    list(APPEND properties RESOURCE_LOCK ${arg_LOCK})
+  endif()
+  if(properties)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES ${properties})
   else()
     catch_discover_tests(${name} TEST_PREFIX "${name}: ")
   endif()

@@ -63,7 +63,7 @@ inline void setParameter(config::DriverChoice& driver, const std::string& key, c
     if (k == key) v = value;
 }
 
-inline constexpr int kHandStaleMs = 150, kArmStaleMs = 250, kTactileStaleMs = 250;
+inline constexpr int kHandStaleMs = 250, kArmStaleMs = 250, kTactileStaleMs = 250;
 
 struct GraspdRig {
   ScratchDirectory records{"graspd"};

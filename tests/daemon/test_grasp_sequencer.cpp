@@ -214,7 +214,7 @@ TEST_CASE("A failing goal names its cause, backs out, and the next goal succeeds
     failAndRecover(rig, GraspState::Contact, Outcome::ContactOutsideRegion);
     const std::string cause = rig.records.front()["cause"].get<std::string>();
     CHECK(cause.find("finger thumb") != std::string::npos);
-    CHECK(cause.find("outside its region of 4.0 mm") != std::string::npos);
+    CHECK(cause.find("outside its region of 4.0 mm by more than its own uncertainty of 1.0 mm") != std::string::npos);
   }
   SECTION("no feasible forces") {
     rig.forces_feasible = false;
@@ -223,6 +223,28 @@ TEST_CASE("A failing goal names its cause, backs out, and the next goal succeeds
   SECTION("no feasible forces for a task state") {
     rig.fail_force_from_task = 3;
     failAndRecover(rig, GraspState::Task, Outcome::ForceInfeasible);
+  }
+}
+
+TEST_CASE("A contact beyond its region by less than its own uncertainty is taken and farther out the goal fails", "[sequencer]") {
+  // The thumb's contact slid along the cylinder's axis: a position fit of a cylinder cannot see
+  // that direction, so on the object the contact lies exactly that far from its plan. The region
+  // is 4 mm and δp (uncertainty.contact_uncertainty) 1 mm.
+  SequencerRig rig;
+  const Eigen::Isometry3d object_in_hand = rig.plan->wrist_in_world.inverse() * rig.request->object.pose;
+  const Eigen::Vector3d axis = object_in_hand.linear().col(2);
+  SECTION("4.5 mm: the true contact may be inside, the grasp goes on") {
+    rig.thumb_offset = 0.0045 * axis;
+    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+    REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }));
+    CHECK(rig.seq.outcome() == Outcome::Succeeded);
+    REQUIRE_FALSE(rig.records.empty());
+    CHECK(rig.records.back()["contacts"][0]["deviation_m"].get<double>() == Approx(0.0045).margin(1e-5));
+  }
+  SECTION("5.5 mm: outside by more than δp") {
+    rig.thumb_offset = 0.0055 * axis;
+    failAndRecover(rig, GraspState::Contact, Outcome::ContactOutsideRegion);
+    CHECK(rig.records.front()["cause"].get<std::string>().find("5.5 mm from the planned one") != std::string::npos);
   }
 }
 

@@ -64,12 +64,12 @@ TEST_CASE("graspd starts against the simulated world: every driver delivers and 
 TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it through the task's turns", "[integration]") {
   graspd::testing::GraspdRig rig;
   auto goal = seedTask();
-  [[maybe_unused]] const double start_z = rig.world.snapshot().object_pose.translation().z();
+  const double start_z = rig.world.snapshot().object_pose.translation().z();
   REQUIRE(rig.daemon->submitGoal(goal));
   REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0) >= 0);
   // Watch the object while graspd works: in HOLDING and TASK, how low it got, and how far each
   // contact moved on the object's surface (a slip) from where it was when HOLDING began.
-  [[maybe_unused]] double lowest_held = 1e9, worst_slip = 0.0;
+  double lowest_held = 1e9, worst_slip = 0.0;
   std::vector<Eigen::Vector3d> held_at;
   const auto finished_event = [&] {
     return rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 0.0);
@@ -92,10 +92,8 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
   REQUIRE(finished_event() >= 0);
   // The plan was made and the arm brought the hand to it.
   for (const char* t : {"PLANNING → REACHING", "REACHING → CLOSING"}) CHECK(transitions.find(t) != std::string::npos);
-#if !defined(GRASPD_SANITIZED)
-  // The whole grasp. Not asserted under the sanitizers: they slow the loop and the in-process
-  // world several times, and with both cores busy (ctest -j2) the ring was seen to stop 4.3 mm
-  // from its planned contact there, outside its 4 mm region (contact_outside_region).
+  // The whole grasp, in every build (the sanitized one too, where the loop and the in-process
+  // world run several times slower beside the other tests).
   for (const char* t : {"CLOSING → CONTACT", "CONTACT → FORCE", "FORCE → HOLDING", "HOLDING → TASK", "task state 1 of 3",
                         "task state 2 of 3", "task state 3 of 3", "TASK → RELEASE", "RELEASE → IDLE"})
     CHECK(transitions.find(t) != std::string::npos);
@@ -105,7 +103,6 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
   // more than 2 mm (the tactile slip check trips at 8 mm on the fingertip).
   CHECK(lowest_held - start_z > 0.02);
   CHECK(worst_slip < 0.002);
-#endif
   // Every finished grasp leaves a whole record naming its outcome, with the forces that held:
   // each finger's inside its friction cone (μ = 0.3) on the measured contact, pressing.
   const int record = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Record; }, 5.0);
@@ -116,9 +113,7 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
   CHECK(doc["outcome"] == std::string(graspd::sequencer::toString(rig.daemon->status().outcome)));
   CHECK(doc["plan"]["feasible"] == true);
   CHECK_FALSE(doc["approach"].get<std::string>().empty());
-#if !defined(GRASPD_SANITIZED)
   CHECK(doc["force_solutions"].size() == 4);  // the hold, and each of the three task states
-#endif
   for (const auto& held : doc["force_solutions"]) {
     REQUIRE(held["fingers"].size() == 5);
     for (const auto& f : held["fingers"]) checkHeldForce(held["task_state"].get<int>(), f);
@@ -195,11 +190,7 @@ TEST_CASE("Each device fault ends in FAULT within its bound with a flight record
   const int end = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 600.0, from);
   INFO("graspd said:\n" << rig.transitionsSince(from));
   REQUIRE(end >= 0);
-#if !defined(GRASPD_SANITIZED)
-  // Asserted outside the sanitized build only, as the whole grasp in the test before: there a
-  // goal of this test was also once seen not to reach CLOSING (the wait above says what graspd said).
   CHECK(rig.events.snapshot()[static_cast<std::size_t>(end)].event.outcome == Outcome::Succeeded);
-#endif
 }
 
 TEST_CASE("A bad goal is rejected with its reason while graspd keeps serving", "[integration]") {

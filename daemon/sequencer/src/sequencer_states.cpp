@@ -147,9 +147,18 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
   for (int f = 0; f < hand_.fingerCount(); ++f) measured_points.push_back(toVector(s.fingers[static_cast<std::size_t>(f)].point));
   locateObject(measured_points, out);
   rest_centre_ = (wrist * object_in_hand_).translation();
+  // δp_max: how far a measured contact may be from the true one (the tactile centre of force and
+  // the fingertip mapping). The LP is posed on the measured contacts, so their deviation from the
+  // plan (checked against the regions) is not it. Their residual off the located surface (in the
+  // record) was tried as δp: for the seed's grasp it made the LP infeasible (θ_max = 2 asin(δp/2r)
+  // eats the friction of the 22.5 mm cylinder), so the configured tactile uncertainty is used.
+  contact_uncertainty_ = goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty);
   // The regions are on the object's surface: each measured contact, on the located object, is
   // compared with its planned one on the object as given (a nudged object moves both alike).
+  // Outside is a verdict only beyond the region plus δp: nearer, the true contact may be inside,
+  // and the force LP, posed on the measured contacts with that δp, decides whether it holds.
   const double region = std::max(goal_.request->settings.problem.deviation_radius, settings_.contact_region_floor);
+  const double allowed = region + contact_uncertainty_;
   double worst = 0.0;
   int worst_finger = 0;
   record_contacts_ = config::Json::array();
@@ -178,16 +187,10 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
                                             {"deviation_in_hand_m", in_hand},
                                             {"deviation_m", d}});
   }
-  if (worst > region)
+  if (worst > allowed)
     return fail(Outcome::ContactOutsideRegion, "finger " + hand_.finger_names[static_cast<std::size_t>(worst_finger)] +
                 ": the measured contact is " + millimetres(worst) + " from the planned one on the object, outside its region of " +
-                millimetres(region), in.now_ns, out);
-  // δp_max: how far a measured contact may be from the true one (the tactile centre of force and
-  // the fingertip mapping). The LP is posed on the measured contacts, so their deviation from the
-  // plan (checked against the regions) is not it. Their residual off the located surface (in the
-  // record) was tried as δp: for the seed's grasp it made the LP infeasible (θ_max = 2 asin(δp/2r)
-  // eats the friction of the 22.5 mm cylinder), so the configured tactile uncertainty is used.
-  contact_uncertainty_ = goal_.contact_uncertainty.value_or(settings_.uncertainty.contact_uncertainty);
+                millimetres(region) + " by more than its own uncertainty of " + millimetres(contact_uncertainty_), in.now_ns, out);
   startForceTask(out);
   enter(GraspState::Force, in.now_ns, out);
 }
