@@ -6,6 +6,7 @@
 #   sequencer/  the grasp procedure as a plain state machine
 #   records/    the flight recorder dump and the grasp records, written atomically
 #   service/    the process: threads, drivers, sd_notify, signals; graspd's main()
+#   dds/        the public DDS interface: graspd.idl and its generated types (graspd::dds_types)
 add_subdirectory(config)
 add_subdirectory(logging)
 add_subdirectory(control)
@@ -13,3 +14,4 @@ add_subdirectory(worker)
 add_subdirectory(sequencer)
 add_subdirectory(records)
 add_subdirectory(service)
+add_subdirectory(dds)

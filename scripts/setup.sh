@@ -24,6 +24,8 @@ packages=(
   pkg-config           # finds libsystemd for CMake
   libsystemd-dev       # sd_notify: graspd tells systemd READY, STATUS and WATCHDOG (Type=notify)
   systemd              # systemd-analyze: the test that verifies systemd/graspd.service
+  libfastrtps-dev      # Fast DDS 2.9 (and Fast CDR): graspd's DDS interface, daemon/dds/
+  fastddsgen           # compiles daemon/dds/graspd.idl into C++ types at build time (needs a Java runtime, which it pulls in)
 )
 
 missing=()

@@ -1,0 +1,25 @@
+# graspd::dds_types: the C++ types of graspd.idl and their CDR serialisation, generated at build
+# time by fastddsgen (Debian's fastddsgen 2.3, for Fast DDS 2.9); nothing generated is kept in the
+# repository. The generated folder lies outside the source tree's folder names, so the naming
+# check of .clang-tidy, which is for our own code, leaves it alone.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_program(GRASPD_FASTDDSGEN fastddsgen REQUIRED)
+
+set(generated ${CMAKE_BINARY_DIR}/generated/dds)
+set(generated_sources ${generated}/graspd.cxx ${generated}/graspdPubSubTypes.cxx)
+set(generated_headers ${generated}/graspd.h ${generated}/graspdPubSubTypes.h)
+add_custom_command(
+  OUTPUT ${generated_sources} ${generated_headers}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${generated}
+  COMMAND ${GRASPD_FASTDDSGEN} -replace -d ${generated} ${CMAKE_CURRENT_SOURCE_DIR}/graspd.idl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graspd.idl
+  COMMENT "fastddsgen: daemon/dds/graspd.idl"
+  VERBATIM)
+
+add_library(graspd_dds_types STATIC ${generated_sources} ${generated_headers})
+add_library(graspd::dds_types ALIAS graspd_dds_types)
+# SYSTEM and -w: the generated code's warnings are fastddsgen's, not ours (-Werror stays on ours).
+target_include_directories(graspd_dds_types SYSTEM PUBLIC ${generated})
+target_compile_options(graspd_dds_types PRIVATE -w)
+target_link_libraries(graspd_dds_types PUBLIC fastrtps fastcdr)
