@@ -43,10 +43,12 @@ function(graspd_test name)
   if(arg_LOCK)
     list(APPEND properties RESOURCE_LOCK ${arg_LOCK})
   endif()
+  # --warn NoTests: an entry whose name matches no test case fails instead of passing empty (a
+  # ';' in a TEST_CASE name splits it into two such entries).
   if(properties)
-    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES ${properties})
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES ${properties})
   else()
-    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
   endif()
 endfunction()
 

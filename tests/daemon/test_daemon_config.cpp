@@ -76,6 +76,20 @@ TEST_CASE("The default configuration loads with its documented values in SI unit
   CHECK(c.record_directory.find("build/records") != std::string::npos);
 }
 
+TEST_CASE("An open posture left out is zero moved inside each joint's limits", "[config][daemon]") {
+  // config/hands/dlr_hit2.yaml: abduction −15…15°, flexion_1 5…85°, flexion_2 5…65°.
+  graspd::testing::ScratchDirectory dir("config");
+  const auto path = variant(dir, "  open_posture_deg: [0, 5, 5]", "");
+  const graspd::config::DaemonConfig c = graspd::config::loadDaemonConfig(path);
+  REQUIRE(c.sequence.open_posture.size() == 15);
+  for (int f = 0; f < 5; ++f) {
+    CAPTURE(f);
+    CHECK(c.sequence.open_posture[3 * f] == 0.0);
+    CHECK(c.sequence.open_posture[3 * f + 1] == Approx(5.0 * M_PI / 180.0).margin(1e-12));
+    CHECK(c.sequence.open_posture[3 * f + 2] == Approx(5.0 * M_PI / 180.0).margin(1e-12));
+  }
+}
+
 TEST_CASE("Each configuration error names the file, the line and the key path", "[config][daemon]") {
   graspd::testing::ScratchDirectory dir("config");
   SECTION("an unknown key") {

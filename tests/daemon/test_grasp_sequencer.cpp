@@ -309,7 +309,7 @@ TEST_CASE("A reset is refused while the fault persists, and taken once it clears
   CHECK(rig.seq.reset(rig.now).find("nothing to reset") != std::string::npos);
 }
 
-TEST_CASE("An abort while closing opens the hand and retreats; while holding it puts the object down first", "[sequencer]") {
+TEST_CASE("An abort while closing opens the hand and retreats and while holding it puts the object down first", "[sequencer]") {
   SequencerRig rig;
   SECTION("closing") {
     REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());

@@ -1,6 +1,7 @@
 // Reading graspd's configuration file; see daemon_config.hpp and docs/configuration.md.
 #include "config/daemon_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -243,14 +244,18 @@ TimeoutConfig readTimeouts(const Reader& r, const Json& doc) {
 SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& hand) {
   SequenceConfig c;
   const int joints = hand.model.jointCount();
+  // Left out, the open hand is every joint at zero or, where zero lies outside its limits, at
+  // the nearest limit (the DLR/HIT II's flexions start at 5°): a posture the hand can reach.
+  const int per_finger = static_cast<int>(hand.joints.size());
   c.open_posture = Eigen::VectorXd::Zero(joints);
+  for (int j = 0; j < joints; ++j)
+    c.open_posture[j] = std::clamp(0.0, hand.model.lower[j / per_finger][j % per_finger], hand.model.upper[j / per_finger][j % per_finger]);
   if (!doc.contains("sequence")) return c;
   const std::string p = "sequence";
   const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "preshape_standoff", "approach_clearance", "put_down_clearance", "lift_height", "settle_time", "force_ramp_time", "hold_time", "overshoot_deg"});
   if (s.contains("open_posture_deg")) {
     const Json& o = s["open_posture_deg"];
     const std::string op = "sequence.open_posture_deg";
-    const int per_finger = static_cast<int>(hand.joints.size());
     if (!o.is_array() || (static_cast<int>(o.size()) != per_finger && static_cast<int>(o.size()) != joints))
       r.fail(op, "expected " + std::to_string(per_finger) + " angles (every finger alike) or " + std::to_string(joints));
     for (int j = 0; j < joints; ++j) {
