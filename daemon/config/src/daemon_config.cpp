@@ -247,7 +247,7 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   // Left out, the open hand is every joint at zero or, where zero lies outside its limits, at
   // the nearest limit (the DLR/HIT II's flexions start at 5°): a posture the hand can reach.
   const int per_finger = static_cast<int>(hand.joints.size());
-  c.open_posture = Eigen::VectorXd::Zero(joints);
+  c.open_posture.resize(joints);
   for (int j = 0; j < joints; ++j)
     c.open_posture[j] = std::clamp(0.0, hand.model.lower[j / per_finger][j % per_finger], hand.model.upper[j / per_finger][j % per_finger]);
   if (!doc.contains("sequence")) return c;
