@@ -26,3 +26,11 @@ add_dependencies(bench_drivers graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_
 add_executable(bench_graspd bench_graspd.cpp)
 target_link_libraries(bench_graspd PRIVATE graspd::worker graspd::sequencer graspd::control graspd::fake_drivers benchmark::benchmark)
 target_compile_definitions(bench_graspd PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# graspd's DDS interface: status delivery on loopback, and graspd in-process (the integration
+# tests' rig, tests/daemon/graspd_rig.hpp) driven through DDS.
+add_executable(bench_dds bench_dds.cpp)
+target_link_libraries(bench_dds PRIVATE graspd::dds graspctl_commands mock_world_lib benchmark::benchmark)
+target_include_directories(bench_dds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_dds PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_dds graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)

@@ -73,7 +73,7 @@ struct HoldRig {
     settings.overrun_budget = 1e12;
     loop = std::make_unique<control::ControlLoop>(hand.model, stiffness, torque_limits, *hand.fingertip_cloud, settings,
                                                   control::LoopDrivers{&fake_hand, &fake_tactile, &fake_arm},
-                                                  control::LoopChannels{&commands, &forces, &to_supervisor, &to_worker, &recorder, nullptr});
+                                                  control::LoopChannels{&commands, &forces, &to_supervisor, &to_worker, nullptr, &recorder, nullptr});
     worker = std::make_unique<worker::GraspWorker>(hand.model, torque_limits, worker::WorkerSettings{}, forces, to_worker);
     task->id = 1;
     task->shape = grasp.request.object.model;

@@ -40,6 +40,8 @@ limits:
   transfer_speed: 0.15      # m/s in free space
   approach_angular_speed_deg_s: 30
   workspace: {center: [0, 0, 0.3], radius: 0.9}
+  object_mass: 1.0          # kg, the heaviest object a goal may name
+  friction: {min: 0.05, max: 1.5}   # the friction coefficients a goal may claim
 contact:
   on_load: 40               # raw Tekscan units over a 4x4 region (~0.4 N in mock_world)
   off_load: 15

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The main job: graspd grasps the seed's cylinder in the simulated world. Starts mock_world,
-# runs graspd (best-effort real time: it says which privileges it lacks) with the seed's task
-# as its goal — plan, reach, close each finger onto its contact, locate the cylinder, lift it,
-# turn it through the task states with forces re-solved for each, put it back, back out — then
-# stops both and names the grasp record. Exits non-zero when the goal did not succeed.
+# The main job: graspd grasps the seed's cylinder in the simulated world. Starts mock_world and
+# graspd (best-effort real time: it says which privileges it lacks), sends the seed's task as a
+# goal over DDS with graspctl, which shows it through — the plan (a table like the seed's
+# Fig. 7.6), each finger's contact stop, the forces and torques, the task states, the loop's
+# timing — then stops both and names the one folder with the plan, its figure, the grasp record
+# and the plot of the run. Exits non-zero when the goal did not succeed.
 # Installs its own dependencies first (scripts/setup.sh). The offline commands (plan, robustness,
 # analyze, forces): scripts/demo_offline.sh.
 set -euo pipefail
@@ -14,7 +15,7 @@ build=build/release
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRASPD_BUILD_TESTS=OFF -DGRASPD_BUILD_BENCH=OFF >/dev/null
 # The build's output is shown only if it fails (g++ 12 at -O3 prints false -Wrestrict notes
 # inside std::string that the warnings-as-errors build of scripts/test.sh does not).
-cmake --build "$build" -j2 --target graspd mock_world > "$build/build.log" 2>&1 || { cat "$build/build.log"; exit 1; }
+cmake --build "$build" -j2 --target graspd graspctl mock_world > "$build/build.log" 2>&1 || { cat "$build/build.log"; exit 1; }
 out="$build/demo"
 rm -rf "$out" && mkdir -p "$out"
 
@@ -29,13 +30,28 @@ for _ in $(seq 100); do
 done
 grep -q '^ready' "$out/mock_world.log" || { echo "demo: mock_world did not become ready" >&2; exit 1; }
 
-# The seed's 3 cm centre-of-mass box is more than this hand holds once the cylinder is turned
-# (the force LP names the thumb's distal torque limit at 30°); 2 cm it holds in every state.
+# graspd as a daemon, its goals over DDS (domain 0, shared memory and loopback only).
+"$build/daemon/service/graspd" --config config/graspd.yaml --record-directory "$out" > "$out/graspd.log" 2>&1 &
+daemon=$!
+trap 'kill "$daemon" 2>/dev/null || true; wait "$daemon" 2>/dev/null || true
+      kill "$world" 2>/dev/null || true; wait "$world" 2>/dev/null || true' EXIT
+
+# The seed's experiment as a goal: the 100 g cylinder of liquid turned about its axis through the
+# task states. Its 3 cm centre-of-mass box shapes the plan; the held grasp's force problem asks
+# for 2 cm, which this hand holds in every state (at 3 cm the force LP names the thumb's distal
+# torque limit at 30°).
 task=config/scenarios/seed_cylinder_task.yaml
-echo "graspd --config config/graspd.yaml --goal $task --center-of-mass-uncertainty 0.02 --exit-after-goal"
+echo "graspctl goal $task --center-of-mass-uncertainty 0.02 --output $out"
 status=0
-"$build/daemon/service/graspd" --config config/graspd.yaml --goal "$task" --center-of-mass-uncertainty 0.02 \
-  --exit-after-goal --record-directory "$out" 2>&1 | tee "$out/graspd.log" || status=$?
+"$build/tools/graspctl/graspctl" goal "$task" --id seed-cylinder --center-of-mass-uncertainty 0.02 \
+  --connect-timeout 30 --output "$out" || status=$?
+
+# A clean stop: graspd holds the hand, stops the arm and closes its drivers on SIGTERM.
+kill -TERM "$daemon" && wait "$daemon" || true
 echo
-echo "demo: everything is in $out (graspd.log, mock_world.log, the grasp record grasp-*.json)"
+echo "graspd said:"
+grep -E "warn|error|real time|ready|finished" "$out/graspd.log" | cut -c1-200 || true
+echo
+echo "demo: everything is in $out — plan.txt and plan.svg (the plan), run.svg (the plot of the run),"
+echo "      grasp-*.json (the grasp record), run.jsonl (every message), graspd.log, mock_world.log"
 exit "$status"

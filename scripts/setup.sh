@@ -25,6 +25,7 @@ packages=(
   libsystemd-dev       # sd_notify: graspd tells systemd READY, STATUS and WATCHDOG (Type=notify)
   systemd              # systemd-analyze: the test that verifies systemd/graspd.service
   libfastrtps-dev      # Fast DDS 2.9 (and Fast CDR): graspd's DDS interface, daemon/dds/
+  libcli11-dev         # CLI11 (header-only): the command lines of graspd and graspctl, --help on each subcommand
   fastddsgen           # compiles daemon/dds/graspd.idl into C++ types at build time (needs a Java runtime, which it pulls in)
 )
 

@@ -23,3 +23,18 @@ add_library(graspd::dds_types ALIAS graspd_dds_types)
 target_include_directories(graspd_dds_types SYSTEM PUBLIC ${generated})
 target_compile_options(graspd_dds_types PRIVATE -w)
 target_link_libraries(graspd_dds_types PUBLIC fastrtps fastcdr)
+
+# graspd::dds: the participant and QoS of graspd's topics, the conversions between the DDS types
+# and graspd's own, and the adapter that serves them from a GraspService (graspd) — graspctl's
+# client commands use the same participant and conversions.
+add_library(graspd_dds STATIC
+  src/dds_adapter.cpp
+  src/dds_participant.cpp
+  src/goal_from_request.cpp
+  src/goal_message.cpp
+  src/plan_message.cpp
+  src/status_message.cpp
+)
+add_library(graspd::dds ALIAS graspd_dds)
+target_include_directories(graspd_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(graspd_dds PUBLIC graspd::dds_types graspd::service)

@@ -17,7 +17,7 @@ target_link_libraries(graspd_service
   PRIVATE PkgConfig::SYSTEMD)
 
 add_executable(graspd src/graspd_main.cpp)
-target_link_libraries(graspd PRIVATE graspd_service)
+target_link_libraries(graspd PRIVATE graspd_service graspd_dds)
 install(TARGETS graspd RUNTIME DESTINATION bin)
 # graspd loads its drivers at run time: building graspd builds the plugins it names by default.
 add_dependencies(graspd graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)

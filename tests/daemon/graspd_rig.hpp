@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -24,10 +25,20 @@ namespace graspd::testing {
 class EventLog : public service::GraspListener {
  public:
   void onEvent(const service::ServiceEvent& e) override {
-    std::lock_guard lock(mutex_);
-    events_.push_back({e, std::chrono::steady_clock::now()});
-    changed_.notify_all();
+    {
+      std::lock_guard lock(mutex_);
+      events_.push_back({e, std::chrono::steady_clock::now()});
+      changed_.notify_all();
+    }
+    if (next_ != nullptr) next_->onEvent(e);
   }
+  void onPlan(const std::string& goal_id, const worker::PlanAnswer& plan) override {
+    if (next_ != nullptr) next_->onPlan(goal_id, plan);
+  }
+  void onForces(const std::string& goal_id, int task_state, const worker::ForceAnswer& forces) override {
+    if (next_ != nullptr) next_->onForces(goal_id, task_state, forces);
+  }
+  void forwardTo(service::GraspListener* next) { next_ = next; }  // before the service starts
   struct Entry {
     service::ServiceEvent event;
     std::chrono::steady_clock::time_point at;
@@ -56,6 +67,7 @@ class EventLog : public service::GraspListener {
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<Entry> events_;
+  service::GraspListener* next_ = nullptr;
 };
 
 inline void setParameter(config::DriverChoice& driver, const std::string& key, const std::string& value) {
@@ -65,16 +77,23 @@ inline void setParameter(config::DriverChoice& driver, const std::string& key, c
 
 inline constexpr int kHandStaleMs = 250, kArmStaleMs = 250, kTactileStaleMs = 250;
 
+// An adapter on the service (the DDS adapter), made before the service starts; it gets every
+// event, plan and force solution after the rig's EventLog.
+using ListenerFactory =
+    std::function<service::GraspListener*(service::GraspService&, const config::DaemonConfig&)>;
+
 struct GraspdRig {
   ScratchDirectory records{"graspd"};
   mocks::MockWorld world{privateWorldConfig()};
   EventLog events;
+  config::DaemonConfig config;  // as the service runs it
   std::unique_ptr<service::GraspService> daemon;
   std::thread supervisor;
 
-  GraspdRig() {
+  explicit GraspdRig(const ListenerFactory& attach = nullptr) {
     world.start();
-    config::DaemonConfig c = config::loadDaemonConfig(configPath("graspd.yaml"));
+    config::DaemonConfig& c = config;
+    c = config::loadDaemonConfig(configPath("graspd.yaml"));
     setParameter(c.hand_driver, "endpoint", world.handEndpoint());
     setParameter(c.arm_driver, "endpoint", world.armEndpoint());
     setParameter(c.tactile_driver, "endpoint", world.tactileEndpoint());
@@ -91,7 +110,8 @@ struct GraspdRig {
     auto logger = std::make_shared<spdlog::logger>("graspd-test", std::make_shared<spdlog::sinks::null_sink_mt>());
     service::ServiceOptions options;
     options.notify_systemd = false;
-    daemon = std::make_unique<service::GraspService>(std::move(c), options, logger);
+    daemon = std::make_unique<service::GraspService>(c, options, logger);
+    if (attach) events.forwardTo(attach(*daemon, config));
     daemon->setListener(&events);
     daemon->start();
     supervisor = std::thread([this] { daemon->run(); });

@@ -39,7 +39,7 @@ struct LoopRig {
     loop = std::make_unique<control::ControlLoop>(
         hand.model, stiffness, torque_limits, *hand.fingertip_cloud, settings,
         control::LoopDrivers{&fake_hand, &fake_tactile, &fake_arm},
-        control::LoopChannels{&commands, &forces, &to_supervisor, &to_worker, &recorder, nullptr});
+        control::LoopChannels{&commands, &forces, &to_supervisor, &to_worker, nullptr, &recorder, nullptr});
   }
   static control::ControlLoopSettings defaults() {
     control::ControlLoopSettings s;

@@ -165,5 +165,9 @@ TEST_CASE("graspd --check-config validates without touching hardware and names w
   CHECK(out.find("drivers.arm (pa10): parameter") != std::string::npos);
   CHECK(out.find("speed") != std::string::npos);
   CHECK(run("--config", out) == 2);
-  CHECK(out.find("--config needs a value") != std::string::npos);
+  CHECK(out.find("graspd: --config: 1 required TEXT missing") != std::string::npos);
+  CHECK(run("", out) == 2);
+  CHECK(out.find("give --config FILE or --check-config FILE") != std::string::npos);
+  CHECK(run("--help", out) == 0);
+  CHECK(out.find("--exit-after-goal") != std::string::npos);
 }

@@ -1,93 +1,28 @@
-// graspctl: the command-line client and planner front end of graspd.
-#include <algorithm>
+// graspctl: the command-line client of graspd and the planner's front end. The offline commands
+// (analyze, forces, plan, robustness) run the maths here; the client commands (goal, watch,
+// status, abort, release, reset) talk to a running graspd over DDS (docs/dds.md). The command
+// line is CLI11's: `graspctl --help`, `graspctl <command> --help`; bad usage exits 2.
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <string>
-#include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "analyze_command.hpp"
 #include "forces_command.hpp"
+#include "goal_command.hpp"
+#include "monitor_commands.hpp"
 #include "plan_command.hpp"
 #include "robustness_command.hpp"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: graspctl <command> [arguments]\n"
-    "\n"
-    "commands:\n"
-    "  analyze [--no-wrenches] FILE|-\n"
-    "                   analyse the grasp described by a JSON document (a file, or - for standard\n"
-    "                   input) and print the analysis as JSON; --no-wrenches leaves out the list "
-    "of\n"
-    "                   primitive wrenches. See docs/graspctl-analyze.md\n"
-    "  forces [--table] FILE|-\n"
-    "                   robust internal forces for a held object (JSON in, JSON out, or with\n"
-    "                   --table a per-joint torque summary); see docs/graspctl-forces.md\n"
-    "  plan [--table] [--svg FILE] REQUEST|-\n"
-    "                   plan a robust grasp posture (two-stage optimisation) for the YAML or JSON\n"
-    "                   request and print the plan as JSON, or with --table like the seed's\n"
-    "                   Fig. 7.6; --svg draws it. Exit 3 when no feasible posture exists.\n"
-    "                   See docs/graspctl-plan.md\n"
-    "  robustness [--samples N] [--seed S] [--joint-error-deg E] [--friction-reduction K]\n"
-    "             [--table] REQUEST|-\n"
-    "                   plan the request, then Monte Carlo over joint errors and friction for the\n"
-    "                   plan, its stage-1 posture and the naive closing posture; see\n"
-    "                   docs/robustness.md\n"
-    "  help             show this text\n";
-
-// The shape of every subcommand: plain flags, flags with a value, then one FILE path or "-".
-struct Flags {
-  std::vector<std::string> plain, valued;
-};
-
-int runSubcommand(const std::string& name, const std::string& usage, int argc, char** argv,
-                  const Flags& flags,
-                  const std::function<void(const std::string&, const std::string&)>& set,
-                  const std::function<int(const std::string&)>& run) {
-  auto listed = [](const std::vector<std::string>& list, const std::string& arg) {
-    return std::find(list.begin(), list.end(), arg) != list.end();
-  };
-  std::string source;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << usage;
-      return 0;
-    }
-    try {
-      if (listed(flags.plain, arg)) {
-        set(arg, "");
-        continue;
-      }
-      if (listed(flags.valued, arg)) {
-        if (i + 1 >= argc) throw std::invalid_argument(arg);
-        set(arg, argv[++i]);
-        continue;
-      }
-    } catch (const std::exception&) {
-      std::cerr << "graspctl " << name << ": " << arg << " needs a valid value\n" << usage;
-      return 2;
-    }
-    if (source.empty() && (arg == "-" || arg[0] != '-')) {
-      source = arg;
-      continue;
-    }
-    std::cerr << "graspctl " << name << ": unexpected argument \"" << arg << "\"\n" << usage;
-    return 2;
-  }
-  if (source.empty()) {
-    std::cerr << usage;
-    return 2;
-  }
-  return run(source);
-}
+using namespace graspd::graspctl;
 
 // analyze and forces read a stream; plan and robustness take the path itself (a YAML
 // request's folder anchors its relative hand path).
-int withStream(const std::string& name, const std::string& source,
-               const std::function<int(std::istream&)>& run) {
+int withStream(const std::string& name, const std::string& source, const std::function<int(std::istream&)>& run) {
   if (source == "-") return run(std::cin);
   std::ifstream file(source);
   if (!file) {
@@ -97,86 +32,143 @@ int withStream(const std::string& name, const std::string& source,
   return run(file);
 }
 
-int analyze(int argc, char** argv) {
-  graspd::graspctl::AnalyzeOutputOptions options;
-  return runSubcommand(
-      "analyze", "usage: graspctl analyze [--no-wrenches] FILE|-\n", argc, argv,
-      {{"--no-wrenches"}, {}},
-      [&](const std::string&, const std::string&) { options.include_wrenches = false; },
-      [&](const std::string& source) {
-        return withStream("analyze", source, [&](std::istream& in) {
-          return graspd::graspctl::runAnalyze(in, std::cout, std::cerr, options);
-        });
-      });
+struct Offline {
+  std::string source;
+  AnalyzeOutputOptions analyze;
+  bool table = false;
+  PlanOutputOptions plan;
+  RobustnessOptions robustness;
+};
+
+struct Client {
+  ClientOptions options;
+  std::string goal_file;
+  GoalCommandOptions goal;
+  WatchOptions watch;
+  CommandOptions command;
+};
+
+void addClientOptions(CLI::App* app, Client& c) {
+  app->add_option("--domain", c.options.domain, "DDS domain id of graspd (its dds.domain)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app->add_flag("--json", c.options.json, "JSON Lines on stdout, one object per message");
+  app->add_option("--connect-timeout", c.options.connect_timeout, "s to wait for graspd to answer")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
-int forces(int argc, char** argv) {
-  auto format = graspd::graspctl::ForcesOutput::Json;
-  return runSubcommand(
-      "forces", "usage: graspctl forces [--table] FILE|-\n", argc, argv, {{"--table"}, {}},
-      [&](const std::string&, const std::string&) {
-        format = graspd::graspctl::ForcesOutput::Table;
-      },
-      [&](const std::string& source) {
-        return withStream("forces", source, [&](std::istream& in) {
-          return graspd::graspctl::runForces(in, std::cout, std::cerr, format);
-        });
+std::function<int()> defineOffline(CLI::App& app, Offline& o) {
+  auto* analyze = app.add_subcommand("analyze", "analyse a grasp (JSON in, JSON out); docs/graspctl-analyze.md");
+  analyze->add_flag("--no-wrenches", [&o](std::int64_t) { o.analyze.include_wrenches = false; },
+                    "leave out the list of primitive wrenches");
+  analyze->add_option("FILE", o.source, "the grasp document, or - for standard input")->required();
+
+  auto* forces = app.add_subcommand("forces", "robust internal forces for a held object; docs/graspctl-forces.md");
+  forces->add_flag("--table", o.table, "a per-joint torque summary instead of JSON");
+  forces->add_option("FILE", o.source, "the force problem, or - for standard input")->required();
+
+  auto* plan = app.add_subcommand("plan", "plan a robust grasp posture (exit 3: no feasible posture); "
+                                          "docs/graspctl-plan.md");
+  plan->add_flag("--table", o.plan.table, "a table like the seed's Fig. 7.6 instead of JSON");
+  plan->add_option("--svg", o.plan.svg_path, "draw the plan into this SVG file");
+  plan->add_option("REQUEST", o.source, "the plan request (YAML or JSON), or - for standard input")->required();
+
+  auto* robust = app.add_subcommand("robustness", "Monte Carlo of a plan over joint errors and friction; "
+                                                  "docs/robustness.md");
+  robust->add_option("--samples", o.robustness.samples, "Monte Carlo samples")->check(CLI::PositiveNumber);
+  robust->add_option("--seed", o.robustness.rng_seed, "random seed");
+  robust->add_option("--joint-error-deg", o.robustness.joint_error_deg, "joint error, degrees (default: the request's)")
+      ->check(CLI::NonNegativeNumber);
+  robust->add_option("--friction-reduction", o.robustness.friction_reduction, "k ≥ 1: μ drawn from [μ/k, μ]")
+      ->check(CLI::Range(1.0, 100.0));
+  robust->add_flag("--table", o.robustness.table, "a table instead of JSON");
+  robust->add_option("REQUEST", o.source, "the plan request, or - for standard input")->required();
+
+  return [&o, analyze, forces, plan, robust]() -> int {
+    if (analyze->parsed())
+      return withStream("analyze", o.source, [&](std::istream& in) { return runAnalyze(in, std::cout, std::cerr, o.analyze); });
+    if (forces->parsed())
+      return withStream("forces", o.source, [&](std::istream& in) {
+        return runForces(in, std::cout, std::cerr, o.table ? ForcesOutput::Table : ForcesOutput::Json);
       });
+    if (plan->parsed()) return runPlan(o.source, std::cout, std::cerr, o.plan);
+    if (robust->parsed()) return runRobustness(o.source, std::cout, std::cerr, o.robustness);
+    return -1;
+  };
 }
 
-int plan(int argc, char** argv) {
-  graspd::graspctl::PlanOutputOptions options;
-  return runSubcommand(
-      "plan", "usage: graspctl plan [--table] [--svg FILE] REQUEST|-\n", argc, argv,
-      {{"--table"}, {"--svg"}},
-      [&](const std::string& flag, const std::string& value) {
-        if (flag == "--table") options.table = true;
-        if (flag == "--svg") options.svg_path = value;
-      },
-      [&](const std::string& source) {
-        return graspd::graspctl::runPlan(source, std::cout, std::cerr, options);
-      });
-}
+std::function<int()> defineClient(CLI::App& app, Client& c) {
+  auto* goal = app.add_subcommand("goal", "send a goal to graspd and follow it to its end (exit 0: it succeeded)");
+  goal->add_option("FILE", c.goal_file, "the goal: a plan request, as graspctl plan reads")->required()->check(CLI::ExistingFile);
+  goal->add_option("--id", c.goal.id, "the goal's id (default: the file's name and the time)");
+  goal->add_flag("--skip-task", c.goal.skip_task, "stop after HOLDING: lift, hold and put back");
+  goal->add_option("--hold-time", c.goal.hold_time, "s in HOLDING and each task state")->check(CLI::Range(0.0, 3600.0));
+  goal->add_option("--center-of-mass-uncertainty", c.goal.center_of_mass, "m, overrides the task's")
+      ->check(CLI::Range(0.0, 0.5));
+  goal->add_option("--plan-svg", c.goal.plan_svg, "draw the plan into this SVG file when it arrives");
+  goal->add_option("--output", c.goal.output, "keep the run in this folder: the plan, its figure, every message, "
+                                              "the plot of the run and the grasp record");
+  goal->add_option("--timeout", c.goal.timeout, "s for the whole goal (0: graspd's own time-outs only)")
+      ->check(CLI::NonNegativeNumber);
+  addClientOptions(goal, c);
 
-int robustness(int argc, char** argv) {
-  graspd::graspctl::RobustnessOptions options;
-  return runSubcommand(
-      "robustness",
-      "usage: graspctl robustness [--samples N] [--seed S] [--joint-error-deg E]\n"
-      "                           [--friction-reduction K] [--table] REQUEST|-\n",
-      argc, argv,
-      {{"--table"}, {"--samples", "--seed", "--joint-error-deg", "--friction-reduction"}},
-      [&](const std::string& flag, const std::string& value) {
-        if (flag == "--table") options.table = true;
-        if (flag == "--samples") {
-          options.samples = std::stoi(value);
-          if (options.samples < 1) throw std::invalid_argument(flag);
-        }
-        if (flag == "--seed") options.rng_seed = std::stoull(value);
-        if (flag == "--joint-error-deg") options.joint_error_deg = std::stod(value);
-        if (flag == "--friction-reduction") options.friction_reduction = std::stod(value);
-      },
-      [&](const std::string& source) {
-        return graspd::graspctl::runRobustness(source, std::cout, std::cerr, options);
-      });
+  auto* watch = app.add_subcommand("watch", "follow graspd: state changes, plans, forces and a live line");
+  watch->add_option("--interval", c.watch.interval, "s between live lines")->check(CLI::PositiveNumber)->capture_default_str();
+  watch->add_option("--duration", c.watch.duration, "s to watch (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+  addClientOptions(watch, c);
+
+  auto* status = app.add_subcommand("status", "graspd's newest status, once");
+  addClientOptions(status, c);
+
+  std::vector<std::pair<CLI::App*, graspd::CommandKind>> commands;
+  const std::pair<const char*, graspd::CommandKind> kinds[] = {
+      {"abort", graspd::COMMAND_ABORT}, {"release", graspd::COMMAND_RELEASE}, {"reset", graspd::COMMAND_RESET}};
+  const char* help[] = {"stop the goal that runs: open the hand and back out",
+                        "skip the rest of the task: put the object down and back out",
+                        "after a fault whose cause has cleared: back to IDLE"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    auto* sub = app.add_subcommand(kinds[i].first, help[i]);
+    sub->add_option("--goal", c.command.goal_id, "the goal it is meant for (default: whatever runs)");
+    sub->add_option("--timeout", c.command.timeout, "s for graspd to act on it")->check(CLI::PositiveNumber)->capture_default_str();
+    addClientOptions(sub, c);
+    commands.emplace_back(sub, kinds[i].second);
+  }
+  return [&c, goal, watch, status, commands]() -> int {
+    if (goal->parsed()) return runGoal(c.goal_file, c.options, c.goal, std::cout, std::cerr);
+    if (watch->parsed()) return runWatch(c.options, c.watch, std::cout, std::cerr);
+    if (status->parsed()) return runStatus(c.options, std::cout, std::cerr);
+    for (const auto& [sub, kind] : commands)
+      if (sub->parsed()) {
+        c.command.kind = kind;
+        return runCommand(c.options, c.command, std::cout, std::cerr);
+      }
+    return -1;
+  };
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << kUsage;
+  CLI::App app("graspctl: graspd's client and the planner's front end");
+  app.require_subcommand(1);
+  Offline offline;
+  Client client;
+  const auto run_offline = defineOffline(app, offline);
+  const auto run_client = defineClient(app, client);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "graspctl: " << e.what() << " (graspctl --help, or graspctl COMMAND --help)\n";
     return 2;
   }
-  const std::string command = argv[1];
-  if (command == "analyze") return analyze(argc, argv);
-  if (command == "forces") return forces(argc, argv);
-  if (command == "plan") return plan(argc, argv);
-  if (command == "robustness") return robustness(argc, argv);
-  if (command == "help" || command == "--help" || command == "-h") {
-    std::cout << kUsage;
-    return 0;
+  try {
+    if (const int status = run_offline(); status >= 0) return status;
+    return run_client();
+  } catch (const std::exception& e) {  // a participant Fast DDS refused
+    std::cerr << "graspctl: " << e.what() << "\n";
+    return 1;
   }
-  std::cerr << "graspctl: unknown command \"" << command << "\"\n" << kUsage;
-  return 2;
 }

@@ -173,7 +173,7 @@ LimitsConfig readLimits(const Reader& r, const Json& doc) {
   const Json& l = r.object(doc["limits"], p,
                            {"motor_speed_deg_s", "closing_speed_deg_s", "opening_speed_deg_s",
                             "torque_margin", "fingertip_force", "approach_speed", "transfer_speed",
-                            "approach_angular_speed_deg_s", "workspace"});
+                            "approach_angular_speed_deg_s", "workspace", "object_mass", "friction"});
   c.motor_speed = r.number(l, p, "motor_speed_deg_s", c.motor_speed, 1.0, 1000.0, kDeg);
   c.closing_speed = r.number(l, p, "closing_speed_deg_s", c.closing_speed, 1.0, 500.0, kDeg);
   c.opening_speed = r.number(l, p, "opening_speed_deg_s", c.opening_speed, 1.0, 500.0, kDeg);
@@ -182,6 +182,14 @@ LimitsConfig readLimits(const Reader& r, const Json& doc) {
   c.approach_speed = r.number(l, p, "approach_speed", c.approach_speed, 0.001, 1.0);
   c.transfer_speed = r.number(l, p, "transfer_speed", c.transfer_speed, 0.001, 2.0);
   c.approach_angular_speed = r.number(l, p, "approach_angular_speed_deg_s", c.approach_angular_speed, 1.0, 180.0, kDeg);
+  c.object_mass = r.number(l, p, "object_mass", c.object_mass, 0.001, 50.0);
+  if (l.contains("friction")) {
+    const std::string fp = "limits.friction";
+    const Json& f = r.object(l["friction"], fp, {"min", "max"});
+    c.friction_min = r.number(f, fp, "min", c.friction_min, 0.001, 10.0);
+    c.friction_max = r.number(f, fp, "max", c.friction_max, 0.001, 10.0);
+    if (c.friction_max < c.friction_min) r.fail(fp + ".max", "expected at least limits.friction.min");
+  }
   if (l.contains("workspace")) {
     const std::string wp = "limits.workspace";
     const Json& w = r.object(l["workspace"], wp, {"center", "radius"});

@@ -340,6 +340,7 @@ void ControlLoop::publish(std::int64_t now_ns, std::int64_t wake_latency_ns) noe
   }
   channels_.to_supervisor->writeFromRt(snapshot_);
   channels_.to_worker->writeFromRt(snapshot_);
+  if (channels_.to_status != nullptr) channels_.to_status->writeFromRt(snapshot_);
   if (channels_.recorder == nullptr) return;
   record.cycle = cycle_;
   record.time_ns = now_ns;

@@ -1,6 +1,7 @@
 // Goals into sequencer goals; see goal_intake.hpp.
 #include "service/goal_intake.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,39 @@ namespace {
 bool sameObject(const config::Json& entry, const config::ObjectRequest& object) {
   config::Json dims = entry.value("dimensions", config::Json());
   return entry.value("shape", std::string()) == object.shape() && dims == config::dimensionsJson(object.dimensions);
+}
+
+std::string newtons(double f) {
+  std::ostringstream s;
+  s.precision(3);
+  s << f << " N";
+  return s.str();
+}
+
+// The configured limits no goal can raise, and the weight no force of this hand can hold: every
+// fingertip force lies in its cone, so |f_i| ≤ f_n,i·√(1+μ²), and the forces' sum ≤ Σ|f_i| must
+// carry m·g — with Σf_n at most F_G (the task's grasp force) and each f_n at most the
+// fingertip limit. Necessary conditions only: the planner and the force LP decide the rest.
+void checkGoalBounds(const config::PlanRequest& parsed, double mass, const config::DaemonConfig& config) {
+  using online::InvalidInput;
+  const config::LimitsConfig& limits = config.limits;
+  if (!(mass > 0.0 && mass <= limits.object_mass))
+    throw InvalidInput("task.mass", "expected (0, " + std::to_string(limits.object_mass) +
+                                        "] kg (limits.object_mass), got " + std::to_string(mass));
+  const double mu = parsed.settings.problem.wrench.friction;
+  if (!(mu >= limits.friction_min && mu <= limits.friction_max))
+    throw InvalidInput("friction", "expected " + std::to_string(limits.friction_min) + " … " +
+                                       std::to_string(limits.friction_max) + " (limits.friction), got " + std::to_string(mu));
+  const double weight = mass * 9.81;
+  const double cone = std::sqrt(1.0 + mu * mu);
+  const double fingers = static_cast<double>(config.hand.model.fingerCount());
+  if (weight > fingers * limits.fingertip_force * cone)
+    throw InvalidInput("task.mass", "no force of this hand holds it: its weight " + newtons(weight) + " exceeds " +
+                                        std::to_string(config.hand.model.fingerCount()) + " fingertips × " +
+                                        newtons(limits.fingertip_force) + " (limits.fingertip_force) × √(1+μ²)");
+  if (parsed.task && weight > parsed.task->set.grasp_force * cone)
+    throw InvalidInput("task.grasp_force", "no force within it holds the object: its weight " + newtons(weight) +
+                                               " exceeds F_G × √(1+μ²) = " + newtons(parsed.task->set.grasp_force * cone));
 }
 
 }  // namespace
@@ -41,6 +75,10 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
   goal.plan = request.plan;
   if (parsed->task) {
     goal.mass = parsed->task->mass;
+    if (request.mass && *request.mass != goal.mass)
+      throw InvalidInput("task.mass", "differs from the goal's object mass");
+  } else if (request.mass) {
+    goal.mass = *request.mass;
   } else {
     const config::ObjectEntry* known = nullptr;
     for (const config::ObjectEntry& e : config.objects)
@@ -50,6 +88,7 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
                                       "configuration's objects library");
     goal.mass = known->mass;
   }
+  checkGoalBounds(*parsed, goal.mass, config);
   goal.request = std::move(parsed);
   return goal;
 }

@@ -36,7 +36,7 @@ GraspService::GraspService(config::DaemonConfig config, ServiceOptions options, 
   devices_ = std::make_unique<DeviceSet>(config_, pluginSearchPath(config_));
   recorder_ = std::make_unique<control::FlightRecorder>(static_cast<std::size_t>(config_.loop.flight_recorder_cycles));
   control::LoopChannels channels{&command_buffer_, &force_buffer_, &supervisor_snapshots_, &worker_snapshots_,
-                                 recorder_.get(), &rt_log_};
+                                 &status_snapshots_, recorder_.get(), &rt_log_};
   loop_ = std::make_unique<control::ControlLoop>(
       config_.hand.model, jointStiffness(config_.hand), jointTorqueLimits(config_.hand), *config_.hand.fingertip_cloud,
       loopSettings(config_), control::LoopDrivers{&devices_->hand(), &devices_->tactile(), &devices_->arm()}, channels);
@@ -307,7 +307,12 @@ void GraspService::superviseOnce(std::int64_t now_ns) {
   finishReset(now_ns);
   worker::WorkerResult result;
   std::vector<worker::WorkerResult> results;
-  while (worker_->pollResult(result)) results.push_back(result);
+  while (worker_->pollResult(result)) {
+    results.push_back(result);
+    if (listener_ == nullptr) continue;
+    if (result.plan) listener_->onPlan(sequencer_->goalId(), *result.plan);
+    if (result.forces) listener_->onForces(sequencer_->goalId(), sequencer_->taskState(), *result.forces);
+  }
   sequencer::SequencerInputs in{now_ns, &snapshot_, nullptr, nullptr};
   std::size_t next = 0;
   do {  // one step per worker answer, so none is lost

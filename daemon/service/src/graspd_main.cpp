@@ -2,20 +2,23 @@
 // Type=notify service, systemd/graspd.service); `graspd --check-config FILE` validates a
 // configuration without touching hardware; `--goal FILE` runs one goal (a plan request, as
 // `graspctl plan` reads) once graspd is ready, and with `--exit-after-goal` exits with its
-// outcome. Exit codes: 0 clean stop (or the goal succeeded), 1 a bad configuration or start-up,
+// outcome. Goals, commands and answers travel over DDS (daemon/dds, docs/dds.md) unless
+// --no-dds. The command line is CLI11's (`--help`). Exit codes: 0 clean stop (or the goal succeeded), 1 a bad configuration or start-up,
 // 2 bad usage, 3 the goal did not succeed.
-#include <cstdio>
+#include <atomic>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
+#include <mutex>
 #include <optional>
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "config/daemon_config.hpp"
+#include "dds/dds_adapter.hpp"
 #include "service/device_set.hpp"
 #include "service/goal_intake.hpp"
 #include "service/grasp_service.hpp"
@@ -25,55 +28,33 @@ namespace {
 
 using namespace graspd;
 
-constexpr const char* kUsage =
-    "usage: graspd --config FILE [--record-directory DIR] [--goal FILE [--skip-task] [--center-of-mass-uncertainty M]\n"
-    "                            [--exit-after-goal]]\n"
-    "       graspd --check-config FILE\n"
-    "  --config FILE            run with this configuration (YAML, docs/configuration.md)\n"
-    "  --check-config FILE      validate the configuration and the drivers' parameters, touch no hardware\n"
-    "  --record-directory DIR   write grasp and flight records here (default: the config's record_directory)\n"
-    "  --goal FILE              once ready, run this goal (a plan request, docs/graspctl-plan.md)\n"
-    "  --skip-task              the goal stops after HOLDING (no task states)\n"
-    "  --center-of-mass-uncertainty M\n"
-    "                           δc of the held grasp's force problem, m (default: the goal task's)\n"
-    "  --exit-after-goal        exit when the goal ends: 0 if it succeeded, 3 otherwise\n"
-    "  --log-level LEVEL        debug, info (default), warn, error\n";
-
 struct Options {
   std::string config, check, records, goal, log_level = "info";
-  bool skip_task = false, exit_after_goal = false;
+  bool skip_task = false, exit_after_goal = false, no_dds = false;
   std::optional<double> center_of_mass_uncertainty;  // m
+  std::optional<int> domain;
 };
 
-std::optional<Options> parseArguments(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      out = argv[++i];
-    };
-    if (a == "--config") value(o.config);
-    else if (a == "--check-config") value(o.check);
-    else if (a == "--record-directory") value(o.records);
-    else if (a == "--goal") value(o.goal);
-    else if (a == "--log-level") value(o.log_level);
-    else if (a == "--skip-task") o.skip_task = true;
-    else if (a == "--center-of-mass-uncertainty") {
-      std::string text;
-      value(text);
-      char* end = nullptr;
-      const double m = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0') throw std::invalid_argument(a + " needs a number (m), got \"" + text + "\"");
-      o.center_of_mass_uncertainty = m;
-    }
-    else if (a == "--exit-after-goal") o.exit_after_goal = true;
-    else if (a == "--help" || a == "-h") return std::nullopt;
-    else throw std::invalid_argument("unknown option " + a);
-  }
-  if (o.config.empty() == o.check.empty()) throw std::invalid_argument("give exactly one of --config and --check-config");
-  if (o.exit_after_goal && o.goal.empty()) throw std::invalid_argument("--exit-after-goal needs --goal");
-  return o;
+void defineOptions(CLI::App& app, Options& o) {
+  app.description("graspd: the grasp-control daemon (docs/architecture.md). Exit status: 0 a clean stop or a goal "
+                  "that succeeded, 1 a bad configuration or start-up, 2 bad usage, 3 the goal did not succeed.");
+  auto* config = app.add_option("--config", o.config, "run with this configuration (YAML, docs/configuration.md)");
+  auto* check = app.add_option("--check-config", o.check,
+                               "validate the configuration and the drivers' parameters, touch no hardware");
+  config->excludes(check);
+  app.add_option("--record-directory", o.records, "write grasp and flight records here (default: record_directory)");
+  auto* goal = app.add_option("--goal", o.goal, "once ready, run this goal (a plan request, docs/graspctl-plan.md)");
+  app.add_flag("--skip-task", o.skip_task, "the --goal goal stops after HOLDING (no task states)")->needs(goal);
+  app.add_option("--center-of-mass-uncertainty", o.center_of_mass_uncertainty,
+                 "δc of the --goal grasp's force problem, m (default: the goal task's)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->needs(goal);
+  app.add_flag("--exit-after-goal", o.exit_after_goal, "exit when the --goal goal ends: 0 if it succeeded, 3 otherwise")
+      ->needs(goal);
+  app.add_option("--domain", o.domain, "DDS domain id (default: the config's dds.domain)")->check(CLI::Range(0, 232));
+  app.add_flag("--no-dds", o.no_dds, "no DDS interface: goals only by --goal");
+  app.add_option("--log-level", o.log_level, "debug, info, warn or error")
+      ->check(CLI::IsMember({"debug", "info", "warn", "error"}));
 }
 
 std::shared_ptr<spdlog::logger> makeLogger(const std::string& level) {
@@ -96,40 +77,78 @@ int checkConfig(const std::string& path) {
   return 0;
 }
 
-// Follows the --goal goal to its end, for --exit-after-goal.
+// Follows the --goal goal to its end, for --exit-after-goal, and passes everything on to the DDS
+// adapter (the service has one listener).
 class GoalFollower : public service::GraspListener {
  public:
+  explicit GoalFollower(service::GraspListener* next) : next_(next) {}
   void onEvent(const service::ServiceEvent& e) override {
-    if (e.kind == service::ServiceEvent::Kind::GoalRejected) finish(false, "rejected: " + e.text);
+    if (e.kind == service::ServiceEvent::Kind::GoalRejected) finish(false, "rejected: " + e.text, e.goal_id);
     if (e.kind == service::ServiceEvent::Kind::Finished)
-      finish(e.outcome == sequencer::Outcome::Succeeded, e.text);
-    if (e.kind == service::ServiceEvent::Kind::Fault) finish(false, "fault, flight record " + e.text);
-    if (e.kind == service::ServiceEvent::Kind::Record) record = e.text;
+      finish(e.outcome == sequencer::Outcome::Succeeded, e.text, e.goal_id);
+    if (e.kind == service::ServiceEvent::Kind::Fault) finish(false, "fault, flight record " + e.text, e.goal_id);
+    if (e.kind == service::ServiceEvent::Kind::Record && e.goal_id == goal_id_) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      record_ = e.text;
+    }
+    if (next_ != nullptr) next_->onEvent(e);
   }
-  void finish(bool ok, const std::string& why) {
-    if (done) return;
-    done = true;
-    succeeded = ok;
-    reason = why;
+  void onPlan(const std::string& goal_id, const worker::PlanAnswer& plan) override {
+    if (next_ != nullptr) next_->onPlan(goal_id, plan);
   }
-  bool done = false, succeeded = false;
-  std::string reason, record;
+  void onForces(const std::string& goal_id, int task_state, const worker::ForceAnswer& forces) override {
+    if (next_ != nullptr) next_->onForces(goal_id, task_state, forces);
+  }
+  void follow(const std::string& goal_id) { goal_id_ = goal_id; }  // before the service runs
+  bool done() const { return done_.load(); }
+  // After done(): the outcome, in words, and the record.
+  bool succeeded() const { return succeeded_; }
+  std::string reason() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return reason_;
+  }
+  std::string record() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return record_;
+  }
+
+ private:
+  void finish(bool ok, const std::string& why, const std::string& goal_id) {
+    if (goal_id_.empty() || goal_id != goal_id_ || done_.load()) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      succeeded_ = ok;
+      reason_ = why;
+    }
+    done_.store(true);
+  }
+  service::GraspListener* next_;
+  std::string goal_id_;
+  mutable std::mutex mutex_;
+  bool succeeded_ = false;
+  std::string reason_, record_;
+  std::atomic<bool> done_{false};
 };
 
 int runDaemon(const Options& o, service::SignalWatcher& signals) {
   auto logger = makeLogger(o.log_level);
   config::DaemonConfig c = config::loadDaemonConfig(o.config);
   if (!o.records.empty()) c.record_directory = o.records;
-  service::GraspService daemon(std::move(c), service::ServiceOptions{}, logger);
-  GoalFollower follower;
+  if (o.domain) c.dds.domain = *o.domain;
+  service::GraspService daemon(c, service::ServiceOptions{}, logger);
+  std::unique_ptr<graspd::dds::DdsAdapter> adapter;
+  if (!o.no_dds) adapter = std::make_unique<graspd::dds::DdsAdapter>(daemon, c, logger);
+  GoalFollower follower(adapter.get());
   daemon.setListener(&follower);
   daemon.start();
   if (!o.goal.empty()) {
     service::GoalRequest goal = service::goalFromFile(o.goal);
     goal.skip_task = o.skip_task;
     goal.center_of_mass_uncertainty = o.center_of_mass_uncertainty;
+    follower.follow(goal.id);
     if (!daemon.submitGoal(goal)) throw std::runtime_error("the goal inbox is full");
   }
+  if (adapter) adapter->start();
   std::thread supervisor([&] { daemon.run(); });
   while (true) {
     const service::SignalEvent s = signals.poll();
@@ -139,35 +158,40 @@ int runDaemon(const Options& o, service::SignalWatcher& signals) {
       if (refused.empty()) logger->info("SIGHUP: configuration re-read (limits, time-outs, sequence, objects)");
       else logger->warn("SIGHUP: {}", refused);
     }
-    if (o.exit_after_goal && follower.done) break;
+    if (o.exit_after_goal && follower.done()) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   daemon.requestStop();
   supervisor.join();
+  if (adapter) adapter->stop();
   if (!o.exit_after_goal) return 0;
-  std::cout << "goal " << (follower.succeeded ? "succeeded" : "failed") << ": " << follower.reason << "\n";
-  if (!follower.record.empty()) std::cout << "record: " << follower.record << "\n";
-  return follower.succeeded ? 0 : 3;
+  std::cout << "goal " << (follower.succeeded() ? "succeeded" : "failed") << ": " << follower.reason() << "\n";
+  if (!follower.record().empty()) std::cout << "record: " << follower.record() << "\n";
+  return follower.succeeded() ? 0 : 3;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::optional<Options> options;
+  CLI::App app("graspd");
+  Options options;
+  defineOptions(app, options);
   try {
-    options = parseArguments(argc, argv);
-    if (!options) {
-      std::cout << kUsage;
-      return 0;
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "graspd: " << e.what() << "\n" << kUsage;
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "graspd: " << e.what() << " (graspd --help lists the options)\n";
+    return 2;
+  }
+  if (options.config.empty() && options.check.empty()) {
+    std::cerr << "graspd: give --config FILE or --check-config FILE (graspd --help lists the options)\n";
     return 2;
   }
   try {
-    if (!options->check.empty()) return checkConfig(options->check);
+    if (!options.check.empty()) return checkConfig(options.check);
     service::SignalWatcher signals;  // before any thread: every thread inherits the blocked set
-    return runDaemon(*options, signals);
+    return runDaemon(options, signals);
   } catch (const std::exception& e) {
     std::cerr << "graspd: " << e.what() << "\n";
     return 1;

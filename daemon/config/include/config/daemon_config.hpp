@@ -72,6 +72,9 @@ struct LimitsConfig {
   double approach_angular_speed = 0.5;  // rad/s
   Eigen::Vector3d workspace_center{0.0, 0.0, 0.3};  // {W}, m
   double workspace_radius = 0.9;   // m: no wrist command outside this sphere
+  double object_mass = 1.0;        // kg: the heaviest object a goal may name (the hand's payload)
+  double friction_min = 0.05;      // the friction coefficients a goal may claim: below, no grasp
+  double friction_max = 1.5;       //   holds by friction; above, the claim is not a real material
 };
 
 struct ContactConfig {

@@ -63,6 +63,7 @@ struct LoopChannels {
   rt::ToRtBuffer<ForceSetpoint>* forces = nullptr;
   rt::FromRtBuffer<LoopSnapshot>* to_supervisor = nullptr;
   rt::FromRtBuffer<LoopSnapshot>* to_worker = nullptr;
+  rt::FromRtBuffer<LoopSnapshot>* to_status = nullptr;  // may be null: the status publisher (DDS)
   FlightRecorder* recorder = nullptr;   // may be null
   rt::RtLogQueue* log = nullptr;        // may be null
 };

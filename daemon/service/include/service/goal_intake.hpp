@@ -1,8 +1,10 @@
 // GoalIntake: a goal as an adapter hands it to graspd (the plan-request document of
 // `graspctl plan`, docs/graspctl-plan.md, plus options) turned into the sequencer's GraspGoal —
 // validated by the planner's one request validation (config::parsePlanRequest) before anything
-// moves, and completed from the configuration: the object's mass from the request's task or,
-// without a task, from the config's object library (same shape and dimensions).
+// moves, and completed from the configuration: the object's mass from the goal, the request's
+// task or, without either, from the config's object library (same shape and dimensions). The config's
+// limits bound it (limits.object_mass, limits.friction), and a weight no fingertip force within
+// limits.fingertip_force — or within the task's F_G — can carry is refused before planning.
 // Supervisor thread; throws online::InvalidInput naming the field.
 #pragma once
 
@@ -22,6 +24,7 @@ struct GoalRequest {
   std::string source;    // names the document in messages (a file name, "dds")
   std::string base_dir;  // resolves the request's relative paths (its hand file)
   bool skip_task = false;
+  std::optional<double> mass;                        // kg; a request with a task must agree
   std::optional<double> hold_time;                   // s
   // δc of the held grasp's force problem, m (default: the task's center_of_mass_uncertainty,
   // which also shapes the plan's task wrench set).

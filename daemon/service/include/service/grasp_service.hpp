@@ -8,9 +8,9 @@
 //                 actions carried out (loop commands, arm commands, worker jobs, records), the
 //                 RT log drained, sd_notify READY/STATUS/WATCHDOG, stop and reload requests
 //
-// Its outside interface is internal — submitGoal / command in, GraspListener events and
-// status() out — so adapters (the --goal option today, DDS next) and tests drive it the same
-// way, without sockets of their own. Data crosses threads only through rt/ buffers and queues.
+// Its outside interface is internal — submitGoal / command in, GraspListener events, plans and
+// forces, status() and readLoopSnapshot() out — so adapters (the --goal option, the DDS adapter
+// of daemon/dds) and tests drive it the same way, without sockets of their own. Data crosses threads only through rt/ buffers and queues.
 // Lifecycle calls (construction, start, run's end) may block and throw with messages naming
 // the setting or driver.
 #pragma once
@@ -60,6 +60,17 @@ class GraspListener {
  public:
   virtual ~GraspListener() = default;
   virtual void onEvent(const ServiceEvent& event) = 0;
+  // Every plan the worker finishes for a goal (feasible or not).
+  virtual void onPlan(const std::string& goal_id, const worker::PlanAnswer& plan) {
+    (void)goal_id;
+    (void)plan;
+  }
+  // Every force problem the worker solves while a grasp is held; task_state 0 is the hold.
+  virtual void onForces(const std::string& goal_id, int task_state, const worker::ForceAnswer& forces) {
+    (void)goal_id;
+    (void)task_state;
+    (void)forces;
+  }
 };
 
 struct ServiceStatus {
@@ -104,6 +115,8 @@ class GraspService {
   void setListener(GraspListener* listener) { listener_ = listener; }  // before start()
 
   ServiceStatus status() const;
+  // The loop's newest snapshot, for ONE status publisher thread (true when newer than the last).
+  bool readLoopSnapshot(control::LoopSnapshot& out) noexcept { return status_snapshots_.readFromNonRt(out); }
   const rt::PeriodicLoop* loopClock() const { return clock_.get(); }
   const std::string& recordDirectory() const;
 
@@ -132,6 +145,7 @@ class GraspService {
   rt::ToRtBuffer<control::ForceSetpoint> force_buffer_;
   rt::FromRtBuffer<control::LoopSnapshot> supervisor_snapshots_;
   rt::FromRtBuffer<control::LoopSnapshot> worker_snapshots_;
+  rt::FromRtBuffer<control::LoopSnapshot> status_snapshots_;
   rt::RtLogQueue rt_log_;
   std::unique_ptr<control::FlightRecorder> recorder_;
   std::unique_ptr<control::ControlLoop> loop_;

@@ -9,4 +9,7 @@
 
 namespace graspd::planner {
 using namespace graspd::online;  // NOLINT(google-build-using-namespace): one vocabulary
+// Declared, not only made visible: the directive above puts online's names in graspd's scope
+// for lookup, where the DDS types of graspd.idl (graspd::Vector3, …) would make them ambiguous.
+using graspd::online::Vector3;
 }  // namespace graspd::planner

@@ -1,0 +1,98 @@
+// DdsAdapter: graspd's public DDS interface (docs/dds.md) on graspd's internal one. It reads
+// graspd/goal and graspd/command and hands them to the GraspService; it writes graspd/plan and
+// graspd/forces as the worker answers, and graspd/status at dds.status_rate_hz from the loop's
+// snapshot buffer and the service's status.
+//
+// Threads: one publisher thread of its own (start() … stop()) takes the readers, converts and
+// submits, and runs every writer — never the control loop, and never the supervisor, whose
+// listener calls (onEvent, onPlan, onForces) only queue a copy under a short mutex.
+// Goals are checked before anything moves: the conversion (goal_message.hpp) refuses what the
+// IDL cannot express, graspd's intake refuses the rest (the planner's request validation, the
+// configured limits, a goal while another runs). Every refusal is answered on graspd/status
+// (refused_id, refusal) and graspd keeps serving.
+// Lifecycle calls may block and throw std::runtime_error (the participant, a topic refused).
+#pragma once
+
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "config/daemon_config.hpp"
+#include "dds/dds_participant.hpp"
+#include "dds/status_message.hpp"
+#include "graspd.h"
+#include "service/grasp_service.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace graspd::dds {
+
+struct AdapterCounters {
+  std::uint64_t goals = 0, commands = 0, refusals = 0;  // received, and refused of both
+  std::uint64_t status_sent = 0, plans_sent = 0, forces_sent = 0;
+};
+
+class DdsAdapter : public service::GraspListener {
+ public:
+  // Creates the participant, its topics, readers and writers (throws); set it as the service's
+  // listener before service.start().
+  DdsAdapter(service::GraspService& service, const config::DaemonConfig& config, std::shared_ptr<spdlog::logger> logger);
+  ~DdsAdapter() override;
+  DdsAdapter(const DdsAdapter&) = delete;
+  DdsAdapter& operator=(const DdsAdapter&) = delete;
+
+  void start();
+  void stop();
+
+  void onEvent(const service::ServiceEvent& event) override;
+  void onPlan(const std::string& goal_id, const worker::PlanAnswer& plan) override;
+  void onForces(const std::string& goal_id, int task_state, const worker::ForceAnswer& forces) override;
+
+  AdapterCounters counters() const;
+  int domain() const { return participant_.domain(); }
+
+ private:
+  struct Outgoing {  // what the supervisor handed over, in order
+    std::vector<graspd::GraspPlan> plans;
+    std::vector<graspd::GraspForces> forces;
+    std::vector<service::ServiceEvent> events;
+    std::vector<double> normal_forces;
+    bool normal_forces_changed = false;
+  };
+  void run();
+  void takeGoals();
+  void takeCommands();
+  void publishOutgoing();
+  void publishStatus();
+  void refuse(const std::string& id, const std::string& reason);
+
+  service::GraspService& service_;
+  const config::DaemonConfig& config_;
+  std::shared_ptr<spdlog::logger> logger_;
+  DdsParticipant participant_;
+  std::int64_t status_period_ns_ = 10'000'000;
+
+  std::mutex outgoing_mutex_;  // supervisor → publisher thread; held only to append or swap
+  Outgoing outgoing_;
+
+  // Publisher thread only.
+  control::LoopSnapshot snapshot_{};
+  std::vector<double> normal_forces_;
+  Refusal refusal_;
+  std::string record_goal_, record_;
+  graspd::GraspGoal goal_sample_;
+  graspd::GraspCommand command_sample_;
+
+  mutable std::mutex counters_mutex_;
+  AdapterCounters counters_;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+}  // namespace graspd::dds

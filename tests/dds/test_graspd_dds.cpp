@@ -1,0 +1,319 @@
+// graspd end to end through DDS: the graspd binary against an in-process MockWorld on private
+// endpoints, driven by the graspctl binary and by a DaemonClient in the test, each test case on
+// its own domain id (210–229) and nothing outside loopback. The seed's goal is held through its
+// task and released with every applied force inside the friction cone of its measured contact; an
+// abort while closing ends in the open, idle hand; malformed and out-of-bounds goals are refused
+// by name while a valid goal after them succeeds, and a late client gets its plan; killing graspd
+// mid-grasp leaves a record directory a restarted graspd serves from.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "config/daemon_config.hpp"
+#include "config/document_file.hpp"
+#include "daemon/scratch_directory.hpp"
+#include "daemon_client.hpp"
+#include "dds/goal_message.hpp"
+#include "mocks/mock_world.hpp"
+#include "support/child_process.hpp"
+#include "support/config_paths.hpp"
+#include "support/mock_world_config.hpp"
+
+namespace {
+
+using graspd::testing::ChildProcess;
+using graspd::testing::configPath;
+using graspd::testing::ScratchDirectory;
+using Catch::Matchers::Contains;
+
+const std::string kSeedTask = configPath("scenarios/seed_cylinder_task.yaml");
+
+void replace(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  INFO("config/graspd.yaml no longer has: " << from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+}
+
+// graspd on config/graspd.yaml, pointed at the world's endpoints, with generous stale times and
+// time-outs: in the sanitized build graspd and the world are separate instrumented processes,
+// and a stall of the world's process of a quarter second was seen (arm and tactile stale at once).
+std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockWorld& world) {
+  std::ifstream in(configPath("graspd.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  replace(text, "hand: hands/dlr_hit2.yaml", "hand: " + configPath("hands/dlr_hit2.yaml"));
+  replace(text, "endpoint: \"unix:/tmp/graspd-mock-hand.sock\", stale_after_ms: 60",
+          "endpoint: \"" + world.handEndpoint() + "\", stale_after_ms: 500");
+  replace(text, "endpoint: \"127.0.0.1:47010\", stale_after_ms: 100",
+          "endpoint: \"" + world.armEndpoint() + "\", stale_after_ms: 500");
+  replace(text, "endpoint: \"127.0.0.1:47011\", stale_after_ms: 50",
+          "endpoint: \"" + world.tactileEndpoint() + "\", stale_after_ms: 500");
+  const std::size_t t = text.find("timeouts_s:");
+  REQUIRE(t != std::string::npos);
+  text.replace(t, text.find('\n', t) - t,
+               "timeouts_s: {planning: 600, reaching: 120, closing: 8, contact: 1, force: 2, holding: 120, "
+               "task_state: 120, release: 120}");
+  const std::size_t r = text.find("record_directory:");
+  REQUIRE(r != std::string::npos);
+  text.replace(r, text.find('\n', r) - r, "record_directory: " + dir.file("records"));
+  const std::string path = dir.file("graspd.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+// One graspd process, its world and a client, on one domain.
+struct DdsRig {
+  explicit DdsRig(int domain_id) : domain(domain_id) {
+    world.start();
+    config = writeConfig(scratch, world);
+    startGraspd();
+    client_options.domain = domain;
+    client_options.connect_timeout = 60.0;
+    client = std::make_unique<graspd::graspctl::DaemonClient>(client_options);
+  }
+  ~DdsRig() {
+    graspd.reset();
+    world.stop();
+  }
+  void startGraspd() {
+    graspd = std::make_unique<ChildProcess>(
+        std::vector<std::string>{GRASPD_EXECUTABLE, "--config", config, "--domain", std::to_string(domain)},
+        scratch.file("graspd-" + std::to_string(++starts) + ".log"));
+  }
+  // graspctl with these arguments and the rig's domain, its output in the scratch folder.
+  std::unique_ptr<ChildProcess> graspctl(std::vector<std::string> args, const std::string& log) {
+    args.insert(args.begin(), GRASPCTL_EXECUTABLE);
+    args.insert(args.end(), {"--domain", std::to_string(domain), "--connect-timeout", "60"});
+    return std::make_unique<ChildProcess>(args, scratch.file(log));
+  }
+  // The next status matching pred within `seconds` (fails the test otherwise).
+  template <class Pred>
+  graspd::GraspStatus waitStatus(Pred pred, double seconds, const std::string& what) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    graspd::GraspStatus s;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (!client->nextStatus(s, 0.5)) continue;
+      if (pred(s)) return s;
+      if (s.state() == "FAULT") break;  // nothing waited for comes after a fault
+    }
+    INFO("graspd's log:\n" << graspd->output());
+    FAIL("no status " << what << " within " << seconds << " s (last: " << s.state() << " " << s.goal_id() << ")");
+    return s;
+  }
+  graspd::GraspStatus ready() {
+    return waitStatus([](const graspd::GraspStatus& s) { return s.state() == "IDLE"; }, 120.0, "IDLE");
+  }
+
+  int domain;
+  ScratchDirectory scratch{"dds"};
+  graspd::mocks::MockWorld world{graspd::testing::privateWorldConfig()};
+  std::string config;
+  std::unique_ptr<ChildProcess> graspd;
+  int starts = 0;
+  graspd::graspctl::ClientOptions client_options;
+  std::unique_ptr<graspd::graspctl::DaemonClient> client;
+};
+
+std::vector<graspd::config::Json> jsonLines(const std::string& text) {
+  std::vector<graspd::config::Json> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] == '{') lines.push_back(graspd::config::Json::parse(line));
+  return lines;
+}
+
+graspd::GraspGoal seedGoal(const std::string& id, bool skip_task) {
+  graspd::GraspGoal g = graspd::dds::graspGoal(graspd::config::readDocumentFile(kSeedTask), id).goal;
+  g.options().skip_task(skip_task);
+  g.uncertainty().center_of_mass_given(true);
+  g.uncertainty().center_of_mass_uncertainty(0.02);  // the held grasp's δc (README)
+  return g;
+}
+
+constexpr double kGoalSeconds = 900.0;  // a whole goal in the sanitized build, beside other tests
+
+}  // namespace
+
+TEST_CASE("The seed's goal through DDS is held through its task and released, every force inside its cone") {
+  DdsRig rig(210);
+  rig.ready();
+  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "seed", "--json", "--center-of-mass-uncertainty", "0.02",
+                            "--output", rig.scratch.file("out")},
+                           "goal.log");
+  const auto status = goal->wait(kGoalSeconds);
+  INFO("graspctl:\n" << goal->output().substr(0, 4000) << "\ngraspd:\n" << rig.graspd->output());
+  REQUIRE(status);
+  CHECK(*status == 0);
+  const auto lines = jsonLines(goal->output());
+  REQUIRE(!lines.empty());
+  CHECK(lines.back()["type"] == "result");
+  CHECK(lines.back()["outcome"] == "succeeded");
+  // The states in order, each task state among them.
+  std::vector<std::string> states;
+  int applied = 0;
+  for (const auto& l : lines) {
+    if (l["type"] == "status") {
+      std::string s = l["state"];
+      if (s == "TASK") s += " " + std::to_string(l["task_state"].get<int>());
+      if (states.empty() || states.back() != s) states.push_back(s);
+    }
+    if (l["type"] != "forces" || !l["feasible"].get<bool>()) continue;
+    ++applied;
+    // In the cone of the goal's μ = 0.3, from the vectors alone: f_n > 0 and ‖f − f_n n‖ ≤ μ f_n.
+    for (const auto& c : l["contacts"]) {
+      const Eigen::Vector3d f(c["force"][0], c["force"][1], c["force"][2]);
+      const Eigen::Vector3d n(c["normal"][0], c["normal"][1], c["normal"][2]);
+      const double fn = f.dot(n);
+      CHECK(fn > 0.0);
+      CHECK((f - fn * n).norm() <= 0.3 * fn + 1e-9);
+    }
+  }
+  CHECK(applied > 0);
+  // The seed's four states are the hold at 0° and the three turned ones (30°, 60°, 90°).
+  const std::vector<std::string> expected = {"PLANNING", "REACHING", "CLOSING", "CONTACT", "FORCE", "HOLDING",
+                                             "TASK 1", "TASK 2", "TASK 3", "RELEASE", "IDLE"};
+  CHECK(states == expected);
+  // One output folder: the plan, its figure, every message, the run's plot, the grasp record.
+  const std::filesystem::path out = rig.scratch.file("out");
+  for (const char* f : {"plan.json", "plan.txt", "plan.svg", "run.jsonl", "run.svg"})
+    CHECK(std::filesystem::file_size(out / f) > 100);
+  const std::string record = lines.back()["record"];
+  REQUIRE_FALSE(record.empty());
+  CHECK(std::filesystem::exists(out / std::filesystem::path(record).filename()));
+  std::ifstream svg(out / "run.svg");
+  const std::string drawing((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  CHECK_THAT(drawing, Contains("TASK 3") && Contains("normal force (N)") && Contains("wake latency"));
+}
+
+TEST_CASE("An abort while the fingers close ends in the open hand, idle, the goal aborted") {
+  DdsRig rig(211);
+  rig.ready();
+  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "aborted", "--json", "--skip-task"}, "goal.log");
+  // Mid-closing: 0.5 s into CLOSING, the farthest-travelling joint has come ~0.2 rad from the
+  // pre-shape at limits.closing_speed_deg_s = 25 (unless a contact stopped it first).
+  std::int64_t closing_since = 0;
+  std::vector<double> preshape;  // the commands as CLOSING began: the pre-shape
+  const graspd::GraspStatus closing = rig.waitStatus(
+      [&](const graspd::GraspStatus& s) {
+        if (s.goal_id() != "aborted" || s.state() != "CLOSING") return false;
+        if (closing_since == 0) {
+          closing_since = s.stamp_ns();
+          preshape = s.motor_commands();
+        }
+        return s.stamp_ns() - closing_since > 500'000'000;
+      },
+      kGoalSeconds, "0.5 s into CLOSING");
+  auto abort = rig.graspctl({"abort"}, "abort.log");
+  const auto aborted = abort->wait(60.0);
+  INFO("graspctl abort: " << abort->output());
+  REQUIRE(aborted);
+  CHECK(*aborted == 0);
+  const auto end = goal->wait(300.0);
+  REQUIRE(end);
+  CHECK(*end == 3);
+  const auto lines = jsonLines(goal->output());
+  REQUIRE(!lines.empty());
+  CHECK(lines.back()["outcome"] == "aborted");
+  const graspd::GraspStatus idle = rig.waitStatus([](const graspd::GraspStatus& s) { return s.state() == "IDLE"; }, 120.0, "IDLE");
+  CHECK(idle.outcome() == "aborted");
+  // The safe state: no finger touches, and the hand is back at the pre-shape it closed from
+  // (the commands as CLOSING began), which the closing had left by more than 0.05 rad.
+  for (const auto& f : idle.fingers()) CHECK_FALSE(f.contact());
+  REQUIRE(idle.motor_commands().size() == 15);
+  REQUIRE(preshape.size() == 15);
+  double moved = 0.0;
+  for (std::size_t j = 0; j < 15; ++j) {
+    CHECK(idle.motor_commands()[j] == Approx(preshape[j]).margin(0.01));
+    moved = std::max(moved, std::abs(closing.motor_commands()[j] - preshape[j]));
+  }
+  CHECK(moved > 0.05);
+  // Nothing left to abort: graspd says so.
+  auto again = rig.graspctl({"abort"}, "abort-again.log");
+  REQUIRE(again->wait(60.0) == std::optional<int>(3));
+  CHECK_THAT(again->output(), Contains("no goal runs"));
+}
+
+TEST_CASE("Malformed and out-of-bounds goals are refused by name while graspd serves, and a late client gets the plan") {
+  DdsRig rig(212);
+  std::uint32_t refusals = rig.ready().refusals();
+  auto refused = [&](graspd::GraspGoal g, const std::string& field, const char* state = "IDLE") {
+    INFO(field);
+    REQUIRE(rig.client->send(g));
+    const graspd::GraspStatus s = rig.waitStatus([&](const graspd::GraspStatus& st) { return st.refusals() > refusals; },
+                                                 60.0, "with a refusal");
+    refusals = s.refusals();
+    CHECK(s.refused_id() == g.goal_id());
+    CHECK_THAT(s.refusal(), Contains(field));
+    CHECK(s.state() == state);
+  };
+  graspd::GraspGoal g = seedGoal("shape", true);
+  g.object_spec().shape(static_cast<graspd::ObjectShape>(9));
+  refused(g, "object_spec.shape");
+  g = seedGoal("nan", true);
+  g.object_spec().dimensions({std::numeric_limits<double>::quiet_NaN(), 0.13});
+  refused(g, "object_spec.dimensions[0]");
+  g = seedGoal("negative", true);
+  g.object_spec().dimensions({-0.0225, 0.13});
+  refused(g, "object.dimensions.radius");
+  g = seedGoal("heavy", true);
+  g.object_spec().mass(5.0);
+  refused(g, "limits.object_mass");
+  g = seedGoal("slippery", true);
+  g.friction(3.0);
+  refused(g, "limits.friction");
+  g = seedGoal("weak", true);
+  g.task().grasp_force(0.5);
+  refused(g, "task.grasp_force");
+  g = seedGoal("", true);
+  refused(g, "goal_id");
+
+  REQUIRE(rig.client->send(seedGoal("valid", true)));
+  rig.waitStatus([](const graspd::GraspStatus& s) { return s.goal_id() == "valid" && s.state() == "REACHING"; },
+                 kGoalSeconds, "REACHING");
+  refused(seedGoal("second", true), "is running", "REACHING");
+  // A client that joins now receives the plan made before it existed.
+  graspd::graspctl::DaemonClient late(rig.client_options);
+  graspd::GraspPlan plan;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!late.takePlan(plan) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  CHECK(plan.goal_id() == "valid");
+  CHECK(plan.feasible());
+  CHECK(plan.joint_angles().size() == 15);
+  const graspd::GraspStatus end = rig.waitStatus(
+      [](const graspd::GraspStatus& s) { return s.goal_id() == "valid" && (s.state() == "IDLE" || s.state() == "FAULT"); },
+      kGoalSeconds, "the end of the valid goal");
+  CHECK(end.outcome() == "succeeded");
+}
+
+TEST_CASE("Killing graspd mid-grasp leaves a record directory a restarted graspd serves from") {
+  DdsRig rig(213);
+  rig.ready();
+  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "killed", "--skip-task"}, "goal.log");
+  rig.waitStatus([](const graspd::GraspStatus& s) { return s.goal_id() == "killed" && s.state() == "CLOSING"; },
+                 kGoalSeconds, "CLOSING");
+  rig.graspd->signal(SIGKILL);
+  REQUIRE(rig.graspd->wait(10.0) == std::optional<int>(128 + SIGKILL));
+  const auto followed = goal->wait(60.0);
+  REQUIRE(followed);
+  CHECK(*followed == 4);
+  CHECK_THAT(goal->output(), Contains("graspd stopped answering"));
+  rig.startGraspd();
+  const graspd::GraspStatus fresh = rig.ready();
+  CHECK(fresh.goal_id().empty());
+  // Every record is whole JSON (or CSV, for flight records); no half-written file is left.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(rig.scratch.file("records"))) {
+    ++files;
+    CHECK(e.path().extension() != ".tmp");
+    if (e.path().extension() == ".json") CHECK_NOTHROW(graspd::config::readDocumentFile(e.path().string()));
+  }
+  INFO(files << " files");
+  auto status = rig.graspctl({"status", "--json"}, "status.log");
+  REQUIRE(status->wait(60.0) == std::optional<int>(0));
+  CHECK_THAT(status->output(), Contains("\"state\":\"IDLE\""));
+}

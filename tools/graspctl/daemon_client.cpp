@@ -1,0 +1,87 @@
+// graspctl's DDS participant; see daemon_client.hpp.
+#include "daemon_client.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+
+namespace graspd::graspctl {
+
+std::atomic<bool> interrupted{false};
+
+namespace {
+
+void onSignal(int) { interrupted.store(true); }
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+void installInterruptHandler() {
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+}
+
+DaemonClient::DaemonClient(const ClientOptions& options)
+    : options_(options),
+      participant_(dds::TransportSettings{options.domain, {}}, "graspctl-" + std::to_string(getpid())) {
+  (void)participant_.writer(dds::Topic::Goal);
+  (void)participant_.writer(dds::Topic::Command);
+  (void)participant_.reader(dds::Topic::Status);
+  (void)participant_.reader(dds::Topic::Plan);
+  (void)participant_.reader(dds::Topic::Forces);
+}
+
+bool DaemonClient::waitForGraspd(dds::Topic topic, double seconds) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  const bool ours_writes = topic == dds::Topic::Goal || topic == dds::Topic::Command;
+  while (!interrupted.load()) {
+    const int matched = ours_writes ? participant_.matchedReaders(topic) : participant_.matchedWriters(topic);
+    if (matched > 0) return true;
+    if (Clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+std::string DaemonClient::noAnswer(double seconds) const {
+  char s[32];
+  std::snprintf(s, sizeof s, "%g", seconds);
+  return "no graspd answers on DDS domain " + std::to_string(options_.domain) + " within " + s +
+         " s (is it running, with dds.domain " + std::to_string(options_.domain) +
+         "? `systemctl status graspd`, or --domain)";
+}
+
+bool DaemonClient::send(const graspd::GraspGoal& goal) {
+  graspd::GraspGoal copy = goal;
+  return participant_.writer(dds::Topic::Goal).write(&copy);
+}
+
+bool DaemonClient::send(const graspd::GraspCommand& command) {
+  graspd::GraspCommand copy = command;
+  return participant_.writer(dds::Topic::Command).write(&copy);
+}
+
+bool DaemonClient::nextStatus(graspd::GraspStatus& out, double seconds) {
+  auto& reader = participant_.reader(dds::Topic::Status);
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  while (!interrupted.load()) {
+    if (dds::takeNext(reader, out)) return true;
+    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    if (left <= 0.0) return false;
+    (void)dds::waitForData(reader, std::min(left, 0.1));
+  }
+  return false;
+}
+
+bool DaemonClient::takePlan(graspd::GraspPlan& out) { return dds::takeNext(participant_.reader(dds::Topic::Plan), out); }
+
+bool DaemonClient::takeForces(graspd::GraspForces& out) {
+  return dds::takeNext(participant_.reader(dds::Topic::Forces), out);
+}
+
+}  // namespace graspd::graspctl
