@@ -41,6 +41,7 @@ limits:
   approach_angular_speed_deg_s: 30
   workspace: {center: [0, 0, 0.3], radius: 0.9}
   object_mass: 1.0          # kg, the heaviest object a goal may name
+  object_radius: 0.15       # m, the largest bounding radius of an object a goal may name
   friction: {min: 0.05, max: 1.5}   # the friction coefficients a goal may claim
 contact:
   on_load: 40               # raw Tekscan units over a 4x4 region (~0.4 N in mock_world)

@@ -132,6 +132,9 @@ TEST_CASE("graspd's intake bounds a goal by the configured limits and by what an
   g.object_spec().mass(1.5);
   CHECK_THAT(refusal([&] { intake(g); }), Contains("task.mass") && Contains("limits.object_mass"));
   g = seed;
+  g.object_spec().dimensions({0.2, 0.5});  // bounding radius √(0.2² + 0.25²) = 0.32 m > 0.15 m
+  CHECK_THAT(refusal([&] { intake(g); }), Contains("object.dimensions") && Contains("0.32 m"));
+  g = seed;
   g.friction(2.0);
   CHECK_THAT(refusal([&] { intake(g); }), Contains("friction") && Contains("limits.friction"));
   // 5 fingertips × 0.1 N × √(1 + 0.3²) = 0.522 N < 0.1 kg · 9.81 m/s² = 0.981 N: no force holds it.

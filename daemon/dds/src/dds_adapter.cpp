@@ -58,25 +58,34 @@ AdapterCounters DdsAdapter::counters() const {
 void DdsAdapter::onEvent(const service::ServiceEvent& event) {
   using Kind = service::ServiceEvent::Kind;
   if (event.kind != Kind::GoalRejected && event.kind != Kind::CommandRejected && event.kind != Kind::Record) return;
-  std::lock_guard<std::mutex> lock(outgoing_mutex_);
-  outgoing_.events.push_back(event);
+  {
+    std::lock_guard<std::mutex> lock(outgoing_mutex_);
+    outgoing_.events.push_back(event);
+  }
+  outgoing_ready_.notify_one();
 }
 
 void DdsAdapter::onPlan(const std::string& goal_id, const worker::PlanAnswer& plan) {
   graspd::GraspPlan message = planMessage(goal_id, plan, config_.hand.model);
-  std::lock_guard<std::mutex> lock(outgoing_mutex_);
-  outgoing_.plans.push_back(std::move(message));
+  {
+    std::lock_guard<std::mutex> lock(outgoing_mutex_);
+    outgoing_.plans.push_back(std::move(message));
+  }
+  outgoing_ready_.notify_one();
 }
 
 void DdsAdapter::onForces(const std::string& goal_id, int task_state, const worker::ForceAnswer& forces) {
   graspd::GraspForces message = forcesMessage(goal_id, task_state, forces, config_.hand.model);
   std::vector<double> normal = normalForces(forces, config_.hand.model.fingerCount());
-  std::lock_guard<std::mutex> lock(outgoing_mutex_);
-  outgoing_.forces.push_back(std::move(message));
-  if (forces.applied) {
-    outgoing_.normal_forces = std::move(normal);
-    outgoing_.normal_forces_changed = true;
+  {
+    std::lock_guard<std::mutex> lock(outgoing_mutex_);
+    outgoing_.forces.push_back(std::move(message));
+    if (forces.applied) {
+      outgoing_.normal_forces = std::move(normal);
+      outgoing_.normal_forces_changed = true;
+    }
   }
+  outgoing_ready_.notify_one();
 }
 
 void DdsAdapter::refuse(const std::string& id, const std::string& reason) {
@@ -194,8 +203,11 @@ void DdsAdapter::run() {
       next_status += status_period_ns_;
       if (next_status < now) next_status = now + status_period_ns_;  // behind: skip, do not burst
     }
+    // Until the next status, what the supervisor queues, or a look at the readers.
     const std::int64_t wait = std::min(next_status - rt::monotonicNowNs(), kIdleNs);
-    if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
+    std::unique_lock<std::mutex> lock(outgoing_mutex_);
+    if (wait > 0)
+      outgoing_ready_.wait_for(lock, std::chrono::nanoseconds(wait), [this] { return !outgoing_.empty(); });
   }
 }
 

@@ -17,12 +17,16 @@ bool sameObject(const config::Json& entry, const config::ObjectRequest& object) 
   return entry.value("shape", std::string()) == object.shape() && dims == config::dimensionsJson(object.dimensions);
 }
 
-std::string newtons(double f) {
+constexpr double kStandardGravity = 9.81;  // m/s², the weight the bounds below compare
+
+// A number as people read it (3 significant digits), with its unit.
+std::string quantity(double v, const char* unit) {
   std::ostringstream s;
   s.precision(3);
-  s << f << " N";
+  s << v << unit;
   return s.str();
 }
+std::string newtons(double f) { return quantity(f, " N"); }
 
 // The configured limits no goal can raise, and the weight no force of this hand can hold: every
 // fingertip force lies in its cone, so |f_i| ≤ f_n,i·√(1+μ²), and the forces' sum ≤ Σ|f_i| must
@@ -32,13 +36,17 @@ void checkGoalBounds(const config::PlanRequest& parsed, double mass, const confi
   using online::InvalidInput;
   const config::LimitsConfig& limits = config.limits;
   if (!(mass > 0.0 && mass <= limits.object_mass))
-    throw InvalidInput("task.mass", "expected (0, " + std::to_string(limits.object_mass) +
-                                        "] kg (limits.object_mass), got " + std::to_string(mass));
+    throw InvalidInput("task.mass", "expected (0, " + quantity(limits.object_mass, "] kg") +
+                                        " (limits.object_mass), got " + quantity(mass, " kg"));
+  const double radius = parsed.object.model->boundingRadius();
+  if (radius > limits.object_radius)
+    throw InvalidInput("object.dimensions", "the object's bounding radius " + quantity(radius, " m") + " exceeds " +
+                                                quantity(limits.object_radius, " m") + " (limits.object_radius)");
   const double mu = parsed.settings.problem.wrench.friction;
   if (!(mu >= limits.friction_min && mu <= limits.friction_max))
-    throw InvalidInput("friction", "expected " + std::to_string(limits.friction_min) + " … " +
-                                       std::to_string(limits.friction_max) + " (limits.friction), got " + std::to_string(mu));
-  const double weight = mass * 9.81;
+    throw InvalidInput("friction", "expected " + quantity(limits.friction_min, "") + " … " +
+                                       quantity(limits.friction_max, "") + " (limits.friction), got " + quantity(mu, ""));
+  const double weight = mass * kStandardGravity;
   const double cone = std::sqrt(1.0 + mu * mu);
   const double fingers = static_cast<double>(config.hand.model.fingerCount());
   if (weight > fingers * limits.fingertip_force * cone)

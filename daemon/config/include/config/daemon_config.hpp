@@ -73,6 +73,8 @@ struct LimitsConfig {
   Eigen::Vector3d workspace_center{0.0, 0.0, 0.3};  // {W}, m
   double workspace_radius = 0.9;   // m: no wrist command outside this sphere
   double object_mass = 1.0;        // kg: the heaviest object a goal may name (the hand's payload)
+  double object_radius = 0.15;     // m: the largest bounding radius of an object a goal may name
+                                   //   (the DLR/HIT II spans about 0.2 m)
   double friction_min = 0.05;      // the friction coefficients a goal may claim: below, no grasp
   double friction_max = 1.5;       //   holds by friction; above, the claim is not a real material
 };

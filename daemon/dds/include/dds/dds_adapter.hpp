@@ -5,7 +5,7 @@
 //
 // Threads: one publisher thread of its own (start() … stop()) takes the readers, converts and
 // submits, and runs every writer — never the control loop, and never the supervisor, whose
-// listener calls (onEvent, onPlan, onForces) only queue a copy under a short mutex.
+// listener calls (onEvent, onPlan, onForces) only queue a copy under a short mutex and wake it.
 // Goals are checked before anything moves: the conversion (goal_message.hpp) refuses what the
 // IDL cannot express, graspd's intake refuses the rest (the planner's request validation, the
 // configured limits, a goal while another runs). Every refusal is answered on graspd/status
@@ -14,6 +14,7 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -64,6 +65,7 @@ class DdsAdapter : public service::GraspListener {
     std::vector<service::ServiceEvent> events;
     std::vector<double> normal_forces;
     bool normal_forces_changed = false;
+    bool empty() const { return plans.empty() && forces.empty() && events.empty() && !normal_forces_changed; }
   };
   void run();
   void takeGoals();
@@ -79,6 +81,7 @@ class DdsAdapter : public service::GraspListener {
   std::int64_t status_period_ns_ = 10'000'000;
 
   std::mutex outgoing_mutex_;  // supervisor → publisher thread; held only to append or swap
+  std::condition_variable outgoing_ready_;  // wakes the publisher thread for what was queued
   Outgoing outgoing_;
 
   // Publisher thread only.

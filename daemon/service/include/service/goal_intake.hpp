@@ -3,7 +3,7 @@
 // validated by the planner's one request validation (config::parsePlanRequest) before anything
 // moves, and completed from the configuration: the object's mass from the goal, the request's
 // task or, without either, from the config's object library (same shape and dimensions). The config's
-// limits bound it (limits.object_mass, limits.friction), and a weight no fingertip force within
+// limits bound it (limits.object_mass, object_radius, friction), and a weight no fingertip force within
 // limits.fingertip_force — or within the task's F_G — can carry is refused before planning.
 // Supervisor thread; throws online::InvalidInput naming the field.
 #pragma once
