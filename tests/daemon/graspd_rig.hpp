@@ -75,7 +75,10 @@ inline void setParameter(config::DriverChoice& driver, const std::string& key, c
     if (k == key) v = value;
 }
 
-inline constexpr int kHandStaleMs = 250, kArmStaleMs = 250, kTactileStaleMs = 250;
+// The drivers' stale times in the tests. In the sanitized build, with another test beside it, the
+// world's arm and tactile streams were seen to stall together for a quarter second (an arm_link
+// fault in REACHING that does not happen alone): 500 ms, as the DDS end-to-end tests use.
+inline constexpr int kHandStaleMs = 500, kArmStaleMs = 500, kTactileStaleMs = 500;
 
 // An adapter on the service (the DDS adapter), made before the service starts; it gets every
 // event, plan and force solution after the rig's EventLog.
