@@ -10,10 +10,11 @@ target_compile_definitions(test_daemon_config PRIVATE GRASPD_EXECUTABLE="$<TARGE
 add_dependencies(test_daemon_config graspd)
 graspd_test(test_records test_records.cpp)
 target_link_libraries(test_records PRIVATE graspd::records)
-# One graspd and one simulated world at a time: each needs about a core (a 1 kHz loop, a 10 kHz
-# physics world), and two side by side under the sanitizers starved the world's thread past the
-# hand driver's stale time (a hand_link fault in the middle of a grasp).
-graspd_test(test_graspd_integration test_graspd_integration.cpp COST 200 LOCK simulated_world)
+# Each case runs alone: graspd and its simulated world need about both cores (a 1 kHz loop, a
+# 10 kHz physics world, the planner, all instrumented). Two side by side starved the world's
+# thread past the hand driver's stale time; one beside any other sanitized test stalled the world's
+# streams for a quarter second and more (arm_link and hand_link faults mid-goal).
+graspd_test(test_graspd_integration test_graspd_integration.cpp COST 200 SERIAL)
 target_link_libraries(test_graspd_integration PRIVATE graspd::service mock_world_lib)
 add_dependencies(test_graspd_integration graspd)
 graspd_test(test_grasp_geometry test_grasp_geometry.cpp)
