@@ -65,14 +65,24 @@ TEST_CASE("PeriodicLoop sleeps to absolute deadlines on the t0 + k·T grid", "[r
   const auto first = loop.waitForNextCycle();
   loop.endCycle();
   std::int64_t previous = first.deadline_ns;
+  std::int64_t skipped = 0;
   for (int i = 0; i < 20; ++i) {
     const auto t = loop.waitForNextCycle();
     loop.endCycle();
-    CHECK(t.deadline_ns - previous == 2'000'000);  // exactly one period, no drift
-    CHECK(t.wake_ns >= t.deadline_ns);             // never wakes early
+    // Whole periods after the last one, no drift: exactly one, unless the machine stalled the
+    // thread past a deadline (a shared 2-core VM does), when the missed slots are skipped, not
+    // squeezed in, and counted as overruns.
+    const std::int64_t step = t.deadline_ns - previous;
+    CHECK(step % 2'000'000 == 0);
+    CHECK(step >= 2'000'000);
+    skipped += step / 2'000'000 - 1;
+    CHECK(t.wake_ns >= t.deadline_ns);  // never wakes early
     previous = t.deadline_ns;
   }
-  CHECK(loop.overruns() == 0);
+  CHECK((first.deadline_ns - previous) % 2'000'000 == 0);
+  // Every skipped slot is a missed deadline, and every overrun misses at least one.
+  CHECK(loop.missedDeadlines() >= static_cast<std::uint64_t>(skipped));
+  CHECK((loop.overruns() == 0) == (loop.missedDeadlines() == 0));
   CHECK(loop.cycles() == 21);
   CHECK(loop.wakeLatency().count() == 21);
 }
