@@ -50,11 +50,6 @@ void DdsAdapter::stop() {
   if (running_.exchange(false) && thread_.joinable()) thread_.join();
 }
 
-AdapterCounters DdsAdapter::counters() const {
-  std::lock_guard<std::mutex> lock(counters_mutex_);
-  return counters_;
-}
-
 void DdsAdapter::onEvent(const service::ServiceEvent& event) {
   using Kind = service::ServiceEvent::Kind;
   if (event.kind != Kind::GoalRejected && event.kind != Kind::CommandRejected && event.kind != Kind::Record) return;
@@ -93,16 +88,10 @@ void DdsAdapter::refuse(const std::string& id, const std::string& reason) {
   refusal_.reason = reason;
   ++refusal_.count;
   logger_->warn("DDS: {} refused: {}", id.empty() ? "(no id)" : id, reason);
-  std::lock_guard<std::mutex> lock(counters_mutex_);
-  ++counters_.refusals;
 }
 
 void DdsAdapter::takeGoals() {
   while (takeNext(participant_.reader(Topic::Goal), goal_sample_)) {
-    {
-      std::lock_guard<std::mutex> lock(counters_mutex_);
-      ++counters_.goals;
-    }
     if (goal_sample_.goal_id().empty()) {
       refuse("", "goal_id: expected a non-empty id (every answer carries it)");
       continue;
@@ -120,10 +109,6 @@ void DdsAdapter::takeGoals() {
 
 void DdsAdapter::takeCommands() {
   while (takeNext(participant_.reader(Topic::Command), command_sample_)) {
-    {
-      std::lock_guard<std::mutex> lock(counters_mutex_);
-      ++counters_.commands;
-    }
     const graspd::GraspCommand& c = command_sample_;
     const service::ServiceStatus status = service_.status();
     const std::string& running = status.goal_id;
@@ -172,9 +157,6 @@ void DdsAdapter::publishOutgoing() {
   if (out.normal_forces_changed) normal_forces_ = out.normal_forces;
   for (graspd::GraspPlan& p : out.plans) (void)participant_.writer(Topic::Plan).write(&p);
   for (graspd::GraspForces& f : out.forces) (void)participant_.writer(Topic::Forces).write(&f);
-  std::lock_guard<std::mutex> lock(counters_mutex_);
-  counters_.plans_sent += out.plans.size();
-  counters_.forces_sent += out.forces.size();
 }
 
 void DdsAdapter::publishStatus() {
@@ -187,8 +169,6 @@ void DdsAdapter::publishStatus() {
   graspd::GraspStatus m = statusMessage(status, snapshot_, config_.hand.model, normal_forces_, refusal_);
   m.record(status.goal_id == record_goal_ ? record_ : std::string());
   (void)participant_.writer(Topic::Status).write(&m);
-  std::lock_guard<std::mutex> lock(counters_mutex_);
-  ++counters_.status_sent;
 }
 
 void DdsAdapter::run() {

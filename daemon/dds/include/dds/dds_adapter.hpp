@@ -34,11 +34,6 @@ class logger;
 
 namespace graspd::dds {
 
-struct AdapterCounters {
-  std::uint64_t goals = 0, commands = 0, refusals = 0;  // received, and refused of both
-  std::uint64_t status_sent = 0, plans_sent = 0, forces_sent = 0;
-};
-
 class DdsAdapter : public service::GraspListener {
  public:
   // Creates the participant, its topics, readers and writers (throws); set it as the service's
@@ -55,7 +50,6 @@ class DdsAdapter : public service::GraspListener {
   void onPlan(const std::string& goal_id, const worker::PlanAnswer& plan) override;
   void onForces(const std::string& goal_id, int task_state, const worker::ForceAnswer& forces) override;
 
-  AdapterCounters counters() const;
   int domain() const { return participant_.domain(); }
 
  private:
@@ -92,8 +86,6 @@ class DdsAdapter : public service::GraspListener {
   graspd::GraspGoal goal_sample_;
   graspd::GraspCommand command_sample_;
 
-  mutable std::mutex counters_mutex_;
-  AdapterCounters counters_;
   std::atomic<bool> running_{false};
   std::thread thread_;
 };
