@@ -65,7 +65,7 @@ struct LiveDrivers {
   std::unique_ptr<mocks::MockWorld> world;
   loader::DriverHandle hand, arm, tactile;
   LiveDrivers() {
-    mocks::WorldConfig config = mocks::loadWorldConfig(std::string(GRASPD_SOURCE_DIR) + "/config/mock_world.yaml");
+    mocks::WorldConfig config = mocks::loadWorldConfig(std::string(GRASPD_SOURCE_DIR) + "/config/sim/mock_world.yaml");
     config.endpoints.hand = "unix:/tmp/graspd-bench-hand-" + std::to_string(getpid()) + ".sock";
     world = std::make_unique<mocks::MockWorld>(config);
     world->start();

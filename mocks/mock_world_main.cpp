@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <unistd.h>
 #include <exception>
 
 #include "mocks/mock_world.hpp"
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     world.start();
+    for (int waited = 0; world.schedulingReport().empty() && waited < 1000; ++waited) usleep(1000);
+    std::printf("scheduling %s\n", world.schedulingReport().c_str());
     std::printf("hand %s\narm %s\ntactile %s\ncontrol %s\nready\n", world.handEndpoint().c_str(),
                 world.armEndpoint().c_str(), world.tactileEndpoint().c_str(), world.controlEndpoint().c_str());
     std::fflush(stdout);

@@ -19,8 +19,8 @@ cmake --build "$build" -j2 --target graspd graspctl mock_world > "$build/build.l
 out="$build/demo"
 rm -rf "$out" && mkdir -p "$out"
 
-# The simulated world on the endpoints config/graspd.yaml names; stopped however this ends.
-"$build/mocks/mock_world" --config config/mock_world.yaml > "$out/mock_world.log" 2>&1 &
+# The simulated world on the endpoints config/sim/graspd.yaml names; stopped however this ends.
+"$build/mocks/mock_world" --config config/sim/mock_world.yaml > "$out/mock_world.log" 2>&1 &
 world=$!
 trap 'kill "$world" 2>/dev/null || true; wait "$world" 2>/dev/null || true' EXIT
 for _ in $(seq 100); do
@@ -31,7 +31,7 @@ done
 grep -q '^ready' "$out/mock_world.log" || { echo "demo: mock_world did not become ready" >&2; exit 1; }
 
 # graspd as a daemon, its goals over DDS (domain 0, shared memory and loopback only).
-"$build/daemon/service/graspd" --config config/graspd.yaml --record-directory "$out" > "$out/graspd.log" 2>&1 &
+"$build/daemon/service/graspd" --config config/sim/graspd.yaml --record-directory "$out" > "$out/graspd.log" 2>&1 &
 daemon=$!
 trap 'kill "$daemon" 2>/dev/null || true; wait "$daemon" 2>/dev/null || true
       kill "$world" 2>/dev/null || true; wait "$world" 2>/dev/null || true' EXIT

@@ -27,6 +27,7 @@ packages=(
   libfastrtps-dev      # Fast DDS 2.9 (and Fast CDR): graspd's DDS interface, daemon/dds/
   libcli11-dev         # CLI11 (header-only): the command lines of graspd and graspctl, --help on each subcommand
   fastddsgen           # compiles daemon/dds/graspd.idl into C++ types at build time (needs a Java runtime, which it pulls in)
+  stress-ng            # the CPU load of scripts/soak.sh --load (streams that keep up under load)
 )
 
 missing=()

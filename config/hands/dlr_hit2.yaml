@@ -34,6 +34,14 @@ joints:
   - {name: flexion_1, lower_deg: 5, upper_deg: 85, stiffness: 2.0, torque_limit: 1.0}
   - {name: flexion_2, lower_deg: 5, upper_deg: 65, stiffness: 1.5, torque_limit: 0.5}
 
+# What the sensors and motors can do, for graspd's checks of every sample (docs/faults.md).
+# ASSUMED: the torque sensors' range (the CAN scaling carries ±3.2767 N·m), and the tracking
+# bounds: a motor follows a 60°/s command within a fraction of a degree, a free link deflects its
+# spring by about a degree under its own weight.
+sensors:
+  torque_range: 3.0          # N·m
+  tracking: {motor_error_deg: 5, link_error_deg: 20, time_s: 0.3}
+
 link_masses:   # ASSUMED
   - {row: 1, mass: 0.040, center: [0.0275, 0.0, 0.0]}
   - {row: 2, mass: 0.020, center: [0.0125, 0.0, 0.0]}

@@ -4,6 +4,8 @@
 add_library(graspd_control STATIC
   src/command_limiter.cpp
   src/control_loop.cpp
+  src/fault_description.cpp
+  src/sample_check.cpp
   src/fingertip_contacts.cpp
   src/flight_recorder.cpp
 )

@@ -2,13 +2,32 @@
 #include "dlr_hit2_driver.hpp"
 
 #include <cmath>
+#include <linux/can/error.h>
+
 #include <cstdio>
+#include <utility>
 
 #include "drivers/plugin_abi.hpp"
 #include "rt/monotonic_clock.hpp"
 #include "transport/socket_fd.hpp"
 
 namespace graspd::drivers {
+
+namespace {
+
+// The SocketCAN error classes set in an error frame's id (linux/can/error.h), by name.
+std::string canErrorClassNames(std::uint32_t error_class) {
+  static const std::pair<std::uint32_t, const char*> names_by_bit[] = {
+      {CAN_ERR_TX_TIMEOUT, "tx_timeout"}, {CAN_ERR_LOSTARB, "lost_arbitration"}, {CAN_ERR_CRTL, "controller"},
+      {CAN_ERR_PROT, "protocol_violation"}, {CAN_ERR_TRX, "transceiver"}, {CAN_ERR_ACK, "no_ack"},
+      {CAN_ERR_BUSOFF, "bus_off"}, {CAN_ERR_BUSERROR, "bus_error"}, {CAN_ERR_RESTARTED, "restarted"}};
+  std::string names;
+  for (const auto& [bit, name] : names_by_bit)
+    if ((error_class & bit) != 0) names += (names.empty() ? "" : ", ") + std::string(name);
+  return names.empty() ? "no class bit" : names;
+}
+
+}  // namespace
 
 LifecycleResult DlrHit2Driver::onConfigure(const DriverParameters& p) {
   link_ = transport::parseLinkSettings(p, 10);
@@ -38,8 +57,9 @@ LifecycleResult DlrHit2Driver::onActivate() {
   if (!probe.fd.valid() && link_.endpoint.rfind("unix:", 0) != 0)
     return LifecycleResult::failure(probe.error);  // a missing can0 will not appear by retrying
   probe.fd.close();
-  io_.start("dlr_hit2_io", [this](const std::atomic<bool>& running) { ioLoop(running); });
-  return LifecycleResult::success("streaming on " + link_.endpoint);
+  const transport::IoThread::StartResult io = io_.start("dlr_hit2_io", link_, [this](const std::atomic<bool>& running) { ioLoop(running); });
+  if (!io.ok) return LifecycleResult::failure(io.report);
+  return LifecycleResult::success("streaming on " + link_.endpoint + "; " + io.report);
 }
 
 LifecycleResult DlrHit2Driver::onDeactivate() {
@@ -59,7 +79,7 @@ LifecycleResult DlrHit2Driver::onShutdown() {
 
 CycleStatus DlrHit2Driver::read(HandSample& out) noexcept {
   if (isActive()) (void)latest_.readFromRt(out);
-  return device_.statusOf(isActive(), out.receive_time_ns, link_.stale_after_ms);
+  return device_.statusOf(isActive(), out.receive_time_ns, link_);
 }
 
 CycleStatus DlrHit2Driver::write(std::span<const double> motor_position) noexcept {
@@ -87,6 +107,7 @@ void DlrHit2Driver::publishCycle(const wire::can::HandStatusCycle& cycle) {
   ++decoded_.sequence;
   decoded_.receive_time_ns = rt::monotonicNowNs();
   latest_.writeFromNonRt(decoded_);
+  device_.sampleArrived(decoded_.receive_time_ns);
   counters_.add(kCycles);
 }
 
@@ -103,15 +124,15 @@ void DlrHit2Driver::handleFrame(const can_frame& frame, wire::can::HandStatusAss
       break;
     case HandFrameEvent::Fault: {
       const auto& fault = assembler.lastFault();
-      device_.latchFault("hand fault code " + std::to_string(fault.code) + " on " +
+      device_.latchFault("hand fault frame: code " + std::to_string(fault.code) + " on " +
                (fault.finger == 0xFF ? std::string("the hand") : "finger " + std::to_string(fault.finger)) +
                " (detail " + std::to_string(fault.detail) + ")");
       break;
     }
     case HandFrameEvent::ErrorFrame: {
       char text[64];
-      std::snprintf(text, sizeof text, "CAN error frame, class 0x%03x", assembler.lastErrorClass());
-      device_.latchFault(text);
+      std::snprintf(text, sizeof text, "CAN error frame, class 0x%03x (", assembler.lastErrorClass());
+      device_.latchFault(text + canErrorClassNames(assembler.lastErrorClass()) + ")");
       break;
     }
     default: break;
@@ -141,13 +162,17 @@ bool DlrHit2Driver::serve(int fd, const std::atomic<bool>& running, wire::can::H
   std::int64_t next_heartbeat = 0;
   while (running.load()) {
     if (transport::waitReadable(fd, 1) < 0) return received;
+    device_.ioLooked(rt::monotonicNowNs(), 1'000'000);
     can_frame frame{};
-    int got = 0;
-    while ((got = transport::readCanFrame(fd, frame)) == 1) {
+    transport::CanRead got = transport::CanRead::Nothing;
+    while ((got = transport::readCanFrame(fd, frame)) != transport::CanRead::Nothing) {
+      if (got == transport::CanRead::Gone) return received;
+      if (got == transport::CanRead::ShortRecord) counters_.add(kShortRecords);
+      if (got == transport::CanRead::LongRecord) counters_.add(kLongRecords);
+      if (got != transport::CanRead::Frame) continue;
       handleFrame(frame, assembler);
       received = true;
     }
-    if (got < 0) return received;
     if (command_.readFromNonRt(command) && command.sequence != sent_sequence && command.sequence != 0) {
       if (!sendCommand(fd, command)) return received;
       sent_sequence = command.sequence;
@@ -170,7 +195,9 @@ void DlrHit2Driver::ioLoop(const std::atomic<bool>& running) {
 DriverDiagnostics DlrHit2Driver::diagnostics() const {
   DriverDiagnostics d = device_.diagnostics(link_.endpoint);
   for (std::size_t k = 0; k < wire::can::kCanDecodeErrorKinds; ++k)
-    d.counters.emplace_back(wire::can::toString(static_cast<wire::can::CanDecodeError>(k)), counters_.get(k));
+    d.decode_errors.emplace_back(wire::can::toString(static_cast<wire::can::CanDecodeError>(k)), counters_.get(k));
+  d.decode_errors.emplace_back("short_record", counters_.get(kShortRecords));
+  d.decode_errors.emplace_back("long_record", counters_.get(kLongRecords));
   d.counters.emplace_back("frames", counters_.get(kFrames));
   d.counters.emplace_back("status_cycles", counters_.get(kCycles));
   d.counters.emplace_back("commands_sent", counters_.get(kCommandsSent));

@@ -6,9 +6,11 @@
 // The I/O thread assembles status cycles into HandSamples (latest-value buffer to the loop),
 // sends the loop's newest motor command as one command frame per finger, sends the host
 // heartbeat, and latches faults: a hand heartbeat in state fault, a fault frame, a SocketCAN
-// error frame. A lost Unix link is reconnected with back-off.
+// error frame. A lost Unix link is reconnected with back-off. A SEQPACKET record of another size
+// than struct can_frame is counted (short_record, long_record) and dropped.
 //
 // Parameters: endpoint, fingers (default 5; 3 joints each), stale_after_ms (default 10),
+// io_silent_after_ms, io_priority, io_realtime (transport/link_settings.hpp),
 // host_heartbeat_ms (default 100), command_base, joint_position_base, motor_position_base,
 // joint_torque_base, heartbeat_id, host_heartbeat_id, fault_id (the id map, defaults in
 // wire/can_protocol.hpp), connect_timeout_ms, reconnect_initial_ms, reconnect_max_ms.
@@ -51,7 +53,7 @@ class DlrHit2Driver final : public HandDriver {
     std::array<double, kMaxHandJoints> theta{};
   };
   enum Counter : std::size_t {
-    kCommandsSent = wire::can::kCanDecodeErrorKinds, kCycles, kFrames, kCounters
+    kCommandsSent = wire::can::kCanDecodeErrorKinds, kCycles, kFrames, kShortRecords, kLongRecords, kCounters
   };
   void ioLoop(const std::atomic<bool>& running);
   bool serve(int fd, const std::atomic<bool>& running, wire::can::HandStatusAssembler& assembler);  // true: frames came

@@ -41,8 +41,9 @@ LifecycleResult Pa10Driver::onActivate() {
   wire::arm::Command drained;
   while (commands_.tryPop(drained)) {
   }
-  io_.start("pa10_io", [this](const std::atomic<bool>& running) { ioLoop(running); });
-  return LifecycleResult::success("connecting to " + link_.endpoint);
+  const transport::IoThread::StartResult io = io_.start("pa10_io", link_, [this](const std::atomic<bool>& running) { ioLoop(running); });
+  if (!io.ok) return LifecycleResult::failure(io.report);
+  return LifecycleResult::success("connecting to " + link_.endpoint + "; " + io.report);
 }
 
 LifecycleResult Pa10Driver::onDeactivate() {
@@ -62,7 +63,7 @@ LifecycleResult Pa10Driver::onShutdown() {
 
 CycleStatus Pa10Driver::read(ArmSample& out) noexcept {
   if (isActive()) (void)latest_.readFromRt(out);
-  const CycleStatus status = device_.statusOf(isActive(), out.receive_time_ns, link_.stale_after_ms);
+  const CycleStatus status = device_.statusOf(isActive(), out.receive_time_ns, link_);
   return status == CycleStatus::Ok && out.mode == ArmMode::Fault ? CycleStatus::Fault : status;
 }
 
@@ -106,11 +107,12 @@ CycleStatus Pa10Driver::hold() noexcept {
   return enqueue(scratch_);
 }
 
-bool Pa10Driver::sendQueued(int fd) {
+bool Pa10Driver::sendQueued(int fd, std::uint32_t& sent_on_connection) {
   wire::arm::Command command;
   while (commands_.tryPop(command)) {
     std::vector<std::uint8_t> bytes;
-    const std::uint32_t sequence = static_cast<std::uint32_t>(counters_.get(kCommandsSent)) + 1;
+    // Numbered per connection, from 1 (docs/protocols.md): the arm acknowledges by that number.
+    const std::uint32_t sequence = sent_on_connection + 1;
     switch (command.type) {
       case wire::arm::kTypePoseCommand: bytes = wire::arm::encodePoseCommand(sequence, command.pose); break;
       case wire::arm::kTypeTrajectory: bytes = wire::arm::encodeTrajectory(sequence, command.trajectory); break;
@@ -118,6 +120,7 @@ bool Pa10Driver::sendQueued(int fd) {
       default: bytes = wire::arm::encodeHold(sequence); break;
     }
     if (!transport::sendAll(fd, bytes, link_.connect_timeout_ms)) return false;
+    sent_on_connection = sequence;
     counters_.add(kCommandsSent);
   }
   return true;
@@ -134,22 +137,26 @@ void Pa10Driver::handleState(const wire::FrameView& frame, wire::DecodeCounters&
   decoded_.sequence = state.sequence;
   decoded_.receive_time_ns = rt::monotonicNowNs();
   latest_.writeFromNonRt(decoded_);
+  device_.sampleArrived(decoded_.receive_time_ns);
   counters_.add(kStates);
   if (state.mode == wire::arm::ArmMode::Fault && !device_.faultLatched())
-    device_.latchFault("arm reports fault code " + std::to_string(state.fault_code));  // until recover()
+    device_.latchFault("PA10 in mode " + std::string(toString(decoded_.mode)) + ", fault code " +
+                       std::to_string(state.fault_code));  // until recover()
 }
 
 bool Pa10Driver::serve(int fd, const std::atomic<bool>& running, wire::FrameDecoder& decoder) {
   std::vector<std::uint8_t> chunk(8 * 1024);
   decoder.reset();
+  std::uint32_t sent_on_connection = 0;
   // A short wait: queued commands go out within ~2 ms.
   return transport::receiveStream(
-      fd, running, 2, chunk,
+      fd, running, 2, chunk, device_,
       [&](std::span<const std::uint8_t> bytes) {
         decoder.feed(bytes, [&](const wire::FrameView& frame) { handleState(frame, decoder.counters()); });
         for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k) counters_.set(k, decoder.counters().errors[k]);
+        counters_.set(kMissedFrames, decoder.counters().missed_frames);
       },
-      [&] { return sendQueued(fd); });
+      [&] { return sendQueued(fd, sent_on_connection); });
 }
 
 void Pa10Driver::ioLoop(const std::atomic<bool>& running) {
@@ -163,7 +170,8 @@ void Pa10Driver::ioLoop(const std::atomic<bool>& running) {
 DriverDiagnostics Pa10Driver::diagnostics() const {
   DriverDiagnostics d = device_.diagnostics(link_.endpoint);
   for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k)
-    d.counters.emplace_back(wire::toString(static_cast<wire::DecodeError>(k)), counters_.get(k));
+    d.decode_errors.emplace_back(wire::toString(static_cast<wire::DecodeError>(k)), counters_.get(k));
+  d.decode_errors.emplace_back("missed_frames", counters_.get(kMissedFrames));  // lost in sequence gaps
   d.counters.emplace_back("states", counters_.get(kStates));
   d.counters.emplace_back("commands_sent", counters_.get(kCommandsSent));
   d.counters.emplace_back("connects", device_.connects());

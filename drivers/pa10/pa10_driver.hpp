@@ -4,7 +4,8 @@
 // a command made while disconnected is refused with Stale).
 //
 // Parameters: endpoint (host:port), stale_after_ms (default 100), connect_timeout_ms,
-// reconnect_initial_ms, reconnect_max_ms.
+// reconnect_initial_ms, reconnect_max_ms, io_silent_after_ms, io_priority, io_realtime
+// (transport/link_settings.hpp). Commands are numbered from 1 on every new connection.
 // read(): Ok while the newest state is younger than stale_after_ms, Stale otherwise, Fault when
 // the arm's mode is fault or the driver is not active. Commands: Ok when queued, Stale when not
 // connected or the queue is full, InvalidCommand for a non-finite or non-unit pose, a speed ≤ 0
@@ -41,12 +42,12 @@ class Pa10Driver final : public ArmDriver {
   LifecycleResult onShutdown() override;
 
  private:
-  enum Counter : std::size_t { kStates = wire::kDecodeErrorKinds, kCommandsSent, kCounters };
+  enum Counter : std::size_t { kStates = wire::kDecodeErrorKinds, kCommandsSent, kMissedFrames, kCounters };
   CycleStatus enqueue(const wire::arm::Command& command) noexcept;
   void ioLoop(const std::atomic<bool>& running);
   bool serve(int fd, const std::atomic<bool>& running, wire::FrameDecoder& decoder);  // true: data came
   void handleState(const wire::FrameView& frame, wire::DecodeCounters& counters);
-  bool sendQueued(int fd);
+  bool sendQueued(int fd, std::uint32_t& sent_on_connection);
 
   transport::LinkSettings link_;
   rt::ToRtBuffer<ArmSample> latest_;

@@ -41,8 +41,9 @@ LifecycleResult TekscanDriver::onConfigure(const DriverParameters& parameters) {
 
 LifecycleResult TekscanDriver::onActivate() {
   latest_.writeFromNonRt(TactileSample{});
-  io_.start("tekscan_io", [this](const std::atomic<bool>& running) { ioLoop(running); });
-  return LifecycleResult::success("connecting to " + link_.endpoint);
+  const transport::IoThread::StartResult io = io_.start("tekscan_io", link_, [this](const std::atomic<bool>& running) { ioLoop(running); });
+  if (!io.ok) return LifecycleResult::failure(io.report);
+  return LifecycleResult::success("connecting to " + link_.endpoint + "; " + io.report);
 }
 
 LifecycleResult TekscanDriver::onDeactivate() {
@@ -62,14 +63,14 @@ LifecycleResult TekscanDriver::onShutdown() {
 
 CycleStatus TekscanDriver::read(TactileSample& out) noexcept {
   if (isActive()) (void)latest_.readFromRt(out);
-  return device_.statusOf(isActive(), out.receive_time_ns, link_.stale_after_ms);
+  return device_.statusOf(isActive(), out.receive_time_ns, link_);
 }
 
 void TekscanDriver::handleFrame(const wire::FrameView& frame, wire::DecodeCounters& counters) {
   if (frame.type == wire::tactile::kTypeBridgeStatus) {
     wire::tactile::BridgeStatus status;
     if (wire::tactile::decodeBridgeStatus(frame, status, counters) && status.state != wire::tactile::BridgeState::Ok)
-      device_.latchFault(std::string("bridge reports ") + wire::tactile::toString(status.state) + " (detail " +
+      device_.latchFault(std::string("Tekscan bridge reports ") + wire::tactile::toString(status.state) + " (detail " +
                std::to_string(status.detail) + ")");
     return;
   }
@@ -87,6 +88,7 @@ void TekscanDriver::handleFrame(const wire::FrameView& frame, wire::DecodeCounte
   decoded_.sequence = frame_.sequence;
   decoded_.receive_time_ns = rt::monotonicNowNs();
   latest_.writeFromNonRt(decoded_);
+  device_.sampleArrived(decoded_.receive_time_ns);
   counters_.add(kFrames);
 }
 
@@ -94,10 +96,11 @@ bool TekscanDriver::serve(int fd, const std::atomic<bool>& running, wire::FrameD
   std::vector<std::uint8_t> chunk(16 * 1024);
   decoder.reset();
   return transport::receiveStream(
-      fd, running, 20, chunk,
+      fd, running, 20, chunk, device_,
       [&](std::span<const std::uint8_t> bytes) {
         decoder.feed(bytes, [&](const wire::FrameView& frame) { handleFrame(frame, decoder.counters()); });
         for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k) counters_.set(k, decoder.counters().errors[k]);
+        counters_.set(kMissedFrames, decoder.counters().missed_frames);
       },
       [] { return true; });
 }
@@ -113,11 +116,12 @@ void TekscanDriver::ioLoop(const std::atomic<bool>& running) {
 DriverDiagnostics TekscanDriver::diagnostics() const {
   DriverDiagnostics d = device_.diagnostics(link_.endpoint);
   for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k)
-    d.counters.emplace_back(wire::toString(static_cast<wire::DecodeError>(k)), counters_.get(k));
+    d.decode_errors.emplace_back(wire::toString(static_cast<wire::DecodeError>(k)), counters_.get(k));
+  d.decode_errors.emplace_back("missed_frames", counters_.get(kMissedFrames));  // lost in sequence gaps
+  d.decode_errors.emplace_back("region_outside_frame", counters_.get(kRegionOutside));
   d.counters.emplace_back("frames", counters_.get(kFrames));
   d.counters.emplace_back("connects", device_.connects());
   d.counters.emplace_back("disconnects", device_.disconnects());
-  d.counters.emplace_back("region_outside_frame", counters_.get(kRegionOutside));
   return d;
 }
 

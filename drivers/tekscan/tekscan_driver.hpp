@@ -37,7 +37,7 @@ class TekscanDriver final : public TactileDriver {
   LifecycleResult onShutdown() override;
 
  private:
-  enum Counter : std::size_t { kFrames = wire::kDecodeErrorKinds, kRegionOutside, kCounters };
+  enum Counter : std::size_t { kFrames = wire::kDecodeErrorKinds, kRegionOutside, kMissedFrames, kCounters };
   void ioLoop(const std::atomic<bool>& running);
   bool serve(int fd, const std::atomic<bool>& running, wire::FrameDecoder& decoder);  // true: data came
   void handleFrame(const wire::FrameView& frame, wire::DecodeCounters& counters);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <tuple>
 #include <vector>
 
 namespace graspd::rt {
@@ -63,6 +64,46 @@ TimingStats TimingHistogram::stats() const noexcept {
       cumulative += counts[static_cast<std::size_t>(b)];
       if (cumulative >= std::max<std::uint64_t>(needed, 1))
         return std::min(binUpperEdgeNs(b), std::max(s.max_ns, s.min_ns));
+    }
+    return s.max_ns;
+  };
+  s.p50_ns = percentile(0.50);
+  s.p99_ns = percentile(0.99);
+  s.p999_ns = percentile(0.999);
+  return s;
+}
+
+void TimingHistogram::mark(TimingMark& out) const noexcept {
+  static_assert(std::tuple_size_v<decltype(TimingMark::bins)> == kBins, "TimingMark holds every bin");
+  for (int b = 0; b < kBins; ++b)
+    out.bins[static_cast<std::size_t>(b)] = bins_[static_cast<std::size_t>(b)].load(std::memory_order_relaxed);
+  out.sum_ns = sum_ns_.load(std::memory_order_relaxed);
+}
+
+TimingStats TimingHistogram::statsSince(const TimingMark& mark) const noexcept {
+  TimingStats s;
+  TimingMark now;
+  this->mark(now);
+  std::uint64_t total = 0;
+  int first = -1, last = -1;
+  for (int b = 0; b < kBins; ++b) {
+    const auto k = static_cast<std::size_t>(b);
+    now.bins[k] = now.bins[k] >= mark.bins[k] ? now.bins[k] - mark.bins[k] : 0;
+    total += now.bins[k];
+    if (now.bins[k] != 0 && first < 0) first = b;
+    if (now.bins[k] != 0) last = b;
+  }
+  s.count = total;
+  if (total == 0) return s;
+  s.min_ns = first == 0 ? 0 : binUpperEdgeNs(first - 1);
+  s.max_ns = binUpperEdgeNs(last);
+  s.mean_ns = static_cast<double>(now.sum_ns - mark.sum_ns) / static_cast<double>(total);
+  auto percentile = [&](double fraction) {
+    const auto needed = std::max<std::uint64_t>(static_cast<std::uint64_t>(fraction * static_cast<double>(total) + 0.999999), 1);
+    std::uint64_t cumulative = 0;
+    for (int b = first; b <= last; ++b) {
+      cumulative += now.bins[static_cast<std::size_t>(b)];
+      if (cumulative >= needed) return binUpperEdgeNs(b);
     }
     return s.max_ns;
   };

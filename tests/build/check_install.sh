@@ -15,7 +15,7 @@ for f in bin/graspd bin/graspctl bin/mock_world \
          etc/graspd/graspd.yaml etc/graspd/hands/dlr_hit2.yaml etc/graspd/hands/dlr_hit2_fingertip.json \
          lib/systemd/system/graspd.service lib/sysusers.d/graspd.conf \
          include/drivers/driver.hpp include/rt/periodic_loop.hpp lib/cmake/graspdDrivers/graspdDriversConfig.cmake \
-         share/graspd/mock_world.yaml share/graspd/scenarios/seed_cylinder_task.yaml share/doc/graspd/faults.md; do
+         share/graspd/sim/mock_world.yaml share/graspd/sim/graspd.yaml share/graspd/scenarios/seed_cylinder_task.yaml share/doc/graspd/faults.md; do
   if [ ! -e "$prefix/$f" ]; then echo "missing: $f"; fail=1; fi
 done
 grep -q "^record_directory: /var/lib/graspd" "$prefix/etc/graspd/graspd.yaml" || { echo "installed config does not keep records in /var/lib/graspd"; fail=1; }

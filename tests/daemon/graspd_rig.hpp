@@ -96,7 +96,7 @@ struct GraspdRig {
   explicit GraspdRig(const ListenerFactory& attach = nullptr) {
     world.start();
     config::DaemonConfig& c = config;
-    c = config::loadDaemonConfig(configPath("graspd.yaml"));
+    c = config::loadDaemonConfig(configPath("sim/graspd.yaml"));
     setParameter(c.hand_driver, "endpoint", world.handEndpoint());
     setParameter(c.arm_driver, "endpoint", world.armEndpoint());
     setParameter(c.tactile_driver, "endpoint", world.tactileEndpoint());

@@ -47,6 +47,8 @@ struct LoopRig {
     s.limits.torque_margin = 0.9;
     s.force_ramp_time = 0.0;  // forces at once; the ramp has its own test
     s.stop_kept_deflection = 1.0;  // the command frozen; the slack stop has its own test
+    // The fake hand's motors and links stay where a test puts them: tracking has its own tests.
+    s.motor_tracking_error = s.link_tracking_error = 100.0;
     return s;
   }
   void cycle(std::uint64_t missed = 0) {

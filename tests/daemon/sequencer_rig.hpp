@@ -18,7 +18,7 @@
 namespace graspd::testing {
 
 inline sequencer::SequencerSettings rigSettings() {
-  return sequencer::sequencerSettings(config::loadDaemonConfig(configPath("graspd.yaml")));
+  return sequencer::sequencerSettings(config::loadDaemonConfig(configPath("sim/graspd.yaml")));
 }
 
 // A feasible plan for the seed's task request: the wrist 12 cm from the cylinder's centre, the

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "config/daemon_config.hpp"
@@ -73,7 +74,8 @@ TEST_CASE("The default configuration loads with its documented values in SI unit
   CHECK(c.objects[0].name == "seed_cylinder");
   CHECK(c.objects[0].mass == 0.1);
   CHECK(c.dds.domain == 0);
-  CHECK(c.record_directory.find("build/records") != std::string::npos);
+  CHECK(c.record_directory == "/var/lib/graspd");
+  CHECK(c.world == graspd::config::WorldKind::Hardware);
 }
 
 TEST_CASE("An open posture left out is zero moved inside each joint's limits", "[config][daemon]") {
@@ -160,7 +162,7 @@ TEST_CASE("graspd --check-config validates without touching hardware and names w
   const auto bad = variant(dir, "plugin: pa10", "plugin: pa11");
   CHECK(run("--check-config " + bad, out) == 1);
   CHECK(out.find("drivers.arm (pa11): driver plugin 'pa11'") != std::string::npos);
-  const auto unknown_parameter = variant(dir, "stale_after_ms: 100}", "stale_after_ms: 100, speed: 3}");
+  const auto unknown_parameter = variant(dir, "stale_after_ms: 100,", "stale_after_ms: 100, speed: 3,");
   CHECK(run("--check-config " + unknown_parameter, out) == 1);
   CHECK(out.find("drivers.arm (pa10): parameter") != std::string::npos);
   CHECK(out.find("speed") != std::string::npos);
@@ -170,4 +172,59 @@ TEST_CASE("graspd --check-config validates without touching hardware and names w
   CHECK(out.find("give --config FILE or --check-config FILE") != std::string::npos);
   CHECK(run("--help", out) == 0);
   CHECK(out.find("--exit-after-goal") != std::string::npos);
+}
+
+TEST_CASE("docs/faults.md's table of the hardware file's fault bounds is what config/graspd.yaml holds", "[config][daemon]") {
+  // One source of truth: the doc's rows `| `key` | value |` read as text, the file through the reader.
+  std::ifstream doc(std::string(GRASPD_SOURCE_DIR) + "/docs/faults.md");
+  std::string line;
+  bool in_table = false;
+  std::map<std::string, std::string> rows;
+  while (std::getline(doc, line)) {
+    if (line.rfind("## The hardware file's fault bounds", 0) == 0) in_table = true;
+    else if (line.rfind("## ", 0) == 0) in_table = false;
+    if (!in_table || line.rfind("| `", 0) != 0) continue;
+    const auto key_end = line.find('`', 3);
+    const auto value_start = line.find("| ", key_end) + 2;
+    rows[line.substr(3, key_end - 3)] = line.substr(value_start, line.find(" |", value_start) - value_start);
+  }
+  REQUIRE(rows.size() == 6);
+  const auto c = loadDaemonConfig(configPath("graspd.yaml"));
+  auto parameter = [](const graspd::config::DriverChoice& d, const std::string& key) {
+    for (const auto& [k, v] : d.parameters)
+      if (k == key) return v;
+    return std::string("(absent)");
+  };
+  CHECK(rows.at("drivers.hand.parameters.stale_after_ms") == parameter(c.hand_driver, "stale_after_ms"));
+  CHECK(rows.at("drivers.arm.parameters.stale_after_ms") == parameter(c.arm_driver, "stale_after_ms"));
+  CHECK(rows.at("drivers.tactile.parameters.stale_after_ms") == parameter(c.tactile_driver, "stale_after_ms"));
+  CHECK(std::stod(rows.at("loop.overrun_budget")) == c.loop.overrun_budget);
+  CHECK(std::stod(rows.at("loop.overrun_drain")) == c.loop.overrun_drain);
+  CHECK(rows.at("loop.realtime") == (c.loop.realtime == graspd::config::RealtimeRequirement::Require ? "require" : "warn"));
+}
+
+TEST_CASE("The simulation's values in a hardware file are named by graspd --check-config, not those in the simulation's own file", "[config][daemon]") {
+  const graspd::testing::ScratchDirectory dir("check-sim");
+  const auto hardware = loadDaemonConfig(configPath("graspd.yaml"));
+  CHECK(graspd::config::simulationValuesIn(hardware).empty());
+  const auto sim = loadDaemonConfig(configPath("sim/graspd.yaml"));
+  CHECK(sim.world == graspd::config::WorldKind::Simulation);
+  CHECK(graspd::config::simulationValuesIn(sim).empty());
+  // The simulation's values put into the hardware file, one after the other: each named by its key.
+  const auto tmp_socket = variant(dir, "endpoint: \"can0\"", "endpoint: \"unix:/tmp/graspd-mock-hand.sock\"");
+  const auto w1 = graspd::config::simulationValuesIn(loadDaemonConfig(tmp_socket));
+  REQUIRE(w1.size() == 1);
+  CHECK_THAT(w1[0], Catch::StartsWith("drivers.hand.parameters.endpoint: ") && Catch::Contains("/tmp"));
+  const auto warn = variant(dir, "realtime: require ", "realtime: warn ");
+  const auto w2 = graspd::config::simulationValuesIn(loadDaemonConfig(warn));
+  REQUIRE(w2.size() == 1);
+  CHECK_THAT(w2[0], Catch::StartsWith("loop.realtime: "));
+  const auto bucket = variant(dir, "overrun_budget: 100", "overrun_budget: 2000");
+  const auto w3 = graspd::config::simulationValuesIn(loadDaemonConfig(bucket));
+  REQUIRE(w3.size() == 1);
+  CHECK_THAT(w3[0], Catch::StartsWith("loop.overrun_budget"));
+  // An I/O thread at or above the loop's priority is refused, naming the key.
+  const auto io = variant(dir, "fingers: 5, io_priority: 70", "fingers: 5, io_priority: 80");
+  CHECK_THROWS_WITH(loadDaemonConfig(io), Catch::Contains("drivers.hand.parameters.io_priority: expected 0") &&
+                                              Catch::Contains("below loop.priority"));
 }

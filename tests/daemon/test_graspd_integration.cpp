@@ -4,9 +4,11 @@
 // keeps serving, and the safe shutdown.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
 
 #include "graspd_rig.hpp"
+#include "support/allocation_guard.hpp"
 
 using graspd::sequencer::GraspState;
 using graspd::sequencer::Outcome;
@@ -122,20 +124,24 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
 
 TEST_CASE("Each device fault ends in FAULT within its bound with a flight record and a reset and a new goal follow", "[integration]") {
   graspd::testing::GraspdRig rig;
+  // The real loop thread's allocations through MoveTo, Close, fault latches, resets and Force.
+  const graspd::testing::WatchedThread loop_thread("graspd_loop");
+  REQUIRE(loop_thread.found());
   struct Case {
     const char* inject;
     const char* clear;
     const char* cause;
     double bound;  // s: the driver's stale time or the next frame, plus two supervisor ticks and CI slack
+    const char* says;  // what the cause must carry of the driver's own text
   };
   using graspd::testing::kArmStaleMs;
   using graspd::testing::kHandStaleMs;
   const Case cases[] = {
-      {"silence arm on", "silence arm off", "arm_link", kArmStaleMs * 1e-3 + 0.3},
-      {"silence hand on", "silence hand off", "hand_link", kHandStaleMs * 1e-3 + 0.3},
-      {"arm_fault 7", "clear", "arm_link", 0.3},
-      {"hand_fault 3", "clear", "hand_link", 0.3},
-      {"bridge_status sensor_lost", "bridge_status ok", "tactile_link", 0.3},
+      {"silence arm on", "silence arm off", "arm_link", kArmStaleMs * 1e-3 + 0.3, "stale, last good sample"},
+      {"silence hand on", "silence hand off", "hand_link", kHandStaleMs * 1e-3 + 0.3, "without a sample"},
+      {"arm_fault 7", "clear", "arm_link", 0.3, "PA10 in mode fault, fault code 7"},
+      {"hand_fault 3", "clear", "hand_link", 0.3, "hand fault frame: code 3"},
+      {"bridge_status sensor_lost", "bridge_status ok", "tactile_link", 0.3, "Tekscan bridge reports sensor_lost"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.inject);
@@ -159,6 +165,7 @@ TEST_CASE("Each device fault ends in FAULT within its bound with a flight record
     CHECK(secondsBetween(t0, rig.events.snapshot()[static_cast<std::size_t>(entered)].at) < c.bound);
     REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Fault; }, 1.0));
     CHECK(rig.daemon->status().cause.rfind(c.cause, 0) == 0);
+    CHECK_THAT(rig.daemon->status().cause, Catch::Contains(c.says));
     const int fault = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Fault; }, 5.0, from);
     REQUIRE(fault >= 0);
     CHECK(std::filesystem::exists(rig.events.snapshot()[static_cast<std::size_t>(fault)].event.text));  // the flight record
@@ -191,6 +198,7 @@ TEST_CASE("Each device fault ends in FAULT within its bound with a flight record
   INFO("graspd said:\n" << rig.transitionsSince(from));
   REQUIRE(end >= 0);
   CHECK(rig.events.snapshot()[static_cast<std::size_t>(end)].event.outcome == Outcome::Succeeded);
+  CHECK(loop_thread.allocations() == 0);
 }
 
 TEST_CASE("A bad goal is rejected with its reason while graspd keeps serving", "[integration]") {
@@ -213,17 +221,48 @@ TEST_CASE("A bad goal is rejected with its reason while graspd keeps serving", "
   CHECK(rig.events.snapshot()[static_cast<std::size_t>(busy)].event.text.find("is running") != std::string::npos);
 }
 
-TEST_CASE("Stopping graspd holds the hand, stops the arm and closes the drivers", "[integration]") {
+TEST_CASE("Stopping graspd while it holds the object keeps the hand's commands, stops the arm and closes every driver", "[integration]") {
   graspd::testing::GraspdRig rig;
-  REQUIRE(rig.daemon->submitGoal(seedTask()));
-  REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Reaching; }, 600.0));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the arm is moving
+  auto goal = seedTask();
+  goal.skip_task = true;
+  goal.hold_time = 600.0;  // HOLDING until the stop
+  const double start_z = rig.world.snapshot().object_pose.translation().z();
+  REQUIRE(rig.daemon->submitGoal(goal));
+  const bool holding = rig.waitStatus([](const auto& s) { return s.state == GraspState::Holding || s.state == GraspState::Idle ||
+                                                                 s.state == GraspState::Fault; }, 900.0);
+  INFO("graspd said:\n" << rig.transitionsSince(0));
+  REQUIRE(holding);
+  REQUIRE(rig.daemon->status().state == GraspState::Holding);
+  // HOLDING lifts first: the stop comes once the object is up and held still a second.
+  REQUIRE(rig.waitStatus([&](const auto&) { return rig.world.snapshot().object_pose.translation().z() > start_z + 0.02; }, 300.0));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  REQUIRE(rig.daemon->status().state == GraspState::Holding);
+  const auto before = rig.world.snapshot();
+  REQUIRE(before.hand_connected);
+  REQUIRE(before.arm_connected);
+  REQUIRE(before.tactile_connected);
+  REQUIRE(before.object_pose.translation().z() > start_z + 0.01);  // lifted
   rig.daemon->requestStop();
   rig.supervisor.join();
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const auto after = rig.world.snapshot();
-  // The arm stopped where it was (the mock halts on stop, and on a vanished client).
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  CHECK((rig.world.snapshot().wrist.translation() - after.wrist.translation()).norm() < 1e-6);
+  const auto after = rig.world.snapshot();
+  // The hand keeps the hold's commands: the last graspd sent are within 0.5° of those of the hold
+  // a second before (the law's commands settle; a release or an opening would move them by tens).
+  REQUIRE(after.motor_command.size() == before.motor_command.size());
+  for (std::size_t j = 0; j < before.motor_command.size(); ++j) {
+    CAPTURE(j);
+    CHECK(std::abs(after.motor_command[j] - before.motor_command[j]) < 0.5 * M_PI / 180.0);
+  }
+  // Every driver closed its link; nothing is commanded after the stop.
+  CHECK_FALSE(after.hand_connected);
+  CHECK_FALSE(after.arm_connected);
+  CHECK_FALSE(after.tactile_connected);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto later = rig.world.snapshot();
+  CHECK(later.hand_commands == after.hand_commands);
+  CHECK(later.arm_commands == after.arm_commands);
+  // The arm stopped where it was, and the object is still held, up (docs/faults.md "Shutdown").
+  CHECK((later.wrist.translation() - after.wrist.translation()).norm() < 1e-6);
+  CHECK(later.object_pose.translation().z() > start_z + 0.01);
   rig.world.stop();
 }

@@ -24,7 +24,7 @@ using graspd::testing::configPath;
 using Catch::Matchers::Contains;
 
 const graspd::config::DaemonConfig& daemonConfig() {
-  static const graspd::config::DaemonConfig c = graspd::config::loadDaemonConfig(configPath("graspd.yaml"));
+  static const graspd::config::DaemonConfig c = graspd::config::loadDaemonConfig(configPath("sim/graspd.yaml"));
   return c;
 }
 

@@ -9,6 +9,8 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include "config/daemon_config.hpp"
+#include "dds/goal_message.hpp"
 #include "graspdPubSubTypes.h"
 
 namespace {
@@ -176,13 +178,23 @@ TEST_CASE("Broken payloads are refused, not read past their end", "[dds]") {
   }
 }
 
-TEST_CASE("The generated code checks neither a sequence bound nor an enum range: goal validation must", "[dds]") {
+TEST_CASE("What the generated code lets through (a sequence past its bound, an enum out of range), graspd refuses by IDL field", "[dds]") {
   // fastddsgen 2.3 writes and reads a bounded sequence past its bound and casts any enum value:
-  // what a faulty writer sends arrives as sent, so graspd validates every goal it reads.
+  // such a goal arrives as a faulty writer sent it. graspd's goal intake must refuse it, naming
+  // the field of graspd.idl.
+  const auto config = graspd::config::loadDaemonConfig(std::string(GRASPD_SOURCE_DIR) + "/config/sim/graspd.yaml");
   graspd::GraspGoal goal = seedLikeGoal();
-  goal.object_spec().dimensions({0.1, 0.2, 0.3, 0.4});  // sequence<double, 3>
-  goal.object_spec().shape(static_cast<graspd::ObjectShape>(7));
-  const graspd::GraspGoal back = roundTrip<graspd::GraspGoalPubSubType>(goal);
-  CHECK(back.object_spec().dimensions().size() == 4);
-  CHECK(static_cast<int>(back.object_spec().shape()) == 7);
+  CHECK_NOTHROW(graspd::dds::goalRequest(goal, config));  // the goal as it should be is taken
+  SECTION("four dimensions in a sequence<double, 3>") {
+    goal.object_spec().dimensions({0.1, 0.2, 0.3, 0.4});
+    const graspd::GraspGoal back = roundTrip<graspd::GraspGoalPubSubType>(goal);
+    REQUIRE(back.object_spec().dimensions().size() == 4);  // it did cross the wire
+    CHECK_THROWS_WITH(graspd::dds::goalRequest(back, config), Catch::StartsWith("object_spec.dimensions"));
+  }
+  SECTION("ObjectShape 7, of four") {
+    goal.object_spec().shape(static_cast<graspd::ObjectShape>(7));
+    const graspd::GraspGoal back = roundTrip<graspd::GraspGoalPubSubType>(goal);
+    REQUIRE(static_cast<int>(back.object_spec().shape()) == 7);
+    CHECK_THROWS_WITH(graspd::dds::goalRequest(back, config), Catch::StartsWith("object_spec.shape"));
+  }
 }

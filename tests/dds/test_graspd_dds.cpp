@@ -34,18 +34,18 @@ const std::string kSeedTask = configPath("scenarios/seed_cylinder_task.yaml");
 
 void replace(std::string& text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
-  INFO("config/graspd.yaml no longer has: " << from);
+  INFO("config/sim/graspd.yaml no longer has: " << from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);
 }
 
-// graspd on config/graspd.yaml, pointed at the world's endpoints, with generous stale times and
+// graspd on config/sim/graspd.yaml, pointed at the world's endpoints, with generous stale times and
 // time-outs: in the sanitized build graspd and the world are separate instrumented processes,
 // and a stall of the world's process of a quarter second was seen (arm and tactile stale at once).
 std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockWorld& world) {
-  std::ifstream in(configPath("graspd.yaml"));
+  std::ifstream in(configPath("sim/graspd.yaml"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  replace(text, "hand: hands/dlr_hit2.yaml", "hand: " + configPath("hands/dlr_hit2.yaml"));
+  replace(text, "hand: ../hands/dlr_hit2.yaml", "hand: " + configPath("hands/dlr_hit2.yaml"));
   replace(text, "endpoint: \"unix:/tmp/graspd-mock-hand.sock\", stale_after_ms: 60",
           "endpoint: \"" + world.handEndpoint() + "\", stale_after_ms: 500");
   replace(text, "endpoint: \"127.0.0.1:47010\", stale_after_ms: 100",
@@ -302,18 +302,48 @@ TEST_CASE("Killing graspd mid-grasp leaves a record directory a restarted graspd
   REQUIRE(followed);
   CHECK(*followed == 4);
   CHECK_THAT(goal->output(), Contains("graspd stopped answering"));
+  // What a write cut short by the kill leaves: a half-written temporary beside the records.
+  const std::string records = rig.scratch.file("records");
+  std::filesystem::create_directories(records);
+  const std::string torn = records + "/grasp-killed.json.12345.tmp";
+  std::ofstream(torn) << "{\"goal\": \"killed\", \"outc";
+  REQUIRE(std::filesystem::exists(torn));
   rig.startGraspd();
   const graspd::GraspStatus fresh = rig.ready();
   CHECK(fresh.goal_id().empty());
-  // Every record is whole JSON (or CSV, for flight records); no half-written file is left.
-  int files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(rig.scratch.file("records"))) {
+  // The restarted graspd cleared the torn write; what is left is whole: the killed goal reached
+  // neither its end (a grasp record) nor a fault (a flight record), so nothing at all.
+  CHECK_FALSE(std::filesystem::exists(torn));
+  int files = 0, whole = 0;
+  for (const auto& e : std::filesystem::directory_iterator(records)) {
     ++files;
     CHECK(e.path().extension() != ".tmp");
-    if (e.path().extension() == ".json") CHECK_NOTHROW(graspd::config::readDocumentFile(e.path().string()));
+    if (e.path().extension() == ".json") {
+      CHECK_NOTHROW(graspd::config::readDocumentFile(e.path().string()));
+      ++whole;
+    }
   }
-  INFO(files << " files");
+  CHECK(files == 0);
+  CHECK(whole == files);
   auto status = rig.graspctl({"status", "--json"}, "status.log");
   REQUIRE(status->wait(60.0) == std::optional<int>(0));
   CHECK_THAT(status->output(), Contains("\"state\":\"IDLE\""));
+  // The per-device block: every device of the restarted graspd delivering, its counters there.
+  const auto json = jsonLines(status->output());
+  REQUIRE(json.size() == 1);
+  for (const char* device : {"hand", "arm", "tactile"}) {
+    CAPTURE(device);
+    const auto& d = json[0]["devices"][device];
+    CHECK(d["state"] == "ok");
+    CHECK(d["sample_age"].get<double>() >= 0.0);
+    CHECK(d["sample_age"].get<double>() < 1.0);
+    CHECK(d["decode_errors"].is_object());
+    CHECK(d["fault"] == "");
+  }
+  CHECK(json[0]["devices"]["arm"]["decode_errors"].contains("bad_crc"));
+  CHECK(json[0]["devices"]["hand"]["decode_errors"].contains("short_record"));
+  auto table = rig.graspctl({"status"}, "status-table.log");
+  REQUIRE(table->wait(60.0) == std::optional<int>(0));
+  CHECK_THAT(table->output(), Contains("device   state         last sample  reconnects  decode errors / fault\nhand     ok"));
+  CHECK_THAT(table->output(), Contains("\narm      ok") && Contains("\ntactile  ok"));
 }

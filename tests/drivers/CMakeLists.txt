@@ -3,7 +3,7 @@
 add_library(test_plugin_no_symbols MODULE bad_plugin_no_symbols.cpp)
 add_library(test_plugin_old_abi MODULE bad_plugin_old_abi.cpp)
 
-graspd_test(test_drivers test_plugin_loading.cpp test_driver_integration.cpp ../support/allocation_guard.cpp)
+graspd_test(test_drivers test_plugin_loading.cpp test_driver_integration.cpp test_device_link.cpp ../support/allocation_guard.cpp)
 target_link_libraries(test_drivers PRIVATE graspd::driver_loader graspd::transport mock_world_lib)
 target_compile_definitions(test_drivers PRIVATE
   TEST_PLUGIN_NO_SYMBOLS="$<TARGET_FILE:test_plugin_no_symbols>" TEST_PLUGIN_OLD_ABI="$<TARGET_FILE:test_plugin_old_abi>")

@@ -32,9 +32,11 @@ inline double waitFor(const std::function<bool()>& condition, int timeout_ms) {
   return -1.0;
 }
 
+// A counter by name, among the decode errors by kind or the other counters; ~0 when absent.
 inline std::uint64_t counter(const drivers::DriverDiagnostics& d, const std::string& name) {
-  for (const auto& [key, value] : d.counters)
-    if (key == name) return value;
+  for (const auto* list : {&d.decode_errors, &d.counters})
+    for (const auto& [key, value] : *list)
+      if (key == name) return value;
   return ~0ULL;
 }
 

@@ -15,7 +15,7 @@ TEST_CASE("Plugin loading fails clearly: wrong name, not a plugin, wrong ABI, mi
   CHECK_THROWS_WITH(loader::DriverPlugin::load(TEST_PLUGIN_NO_SYMBOLS, {}),
                     Catch::Contains("missing symbol graspd_driver_abi_version"));
   CHECK_THROWS_WITH(loader::DriverPlugin::load(TEST_PLUGIN_OLD_ABI, {}),
-                    Catch::Contains("built for driver ABI 0, this graspd uses 1; rebuild the plugin"));
+                    Catch::Contains("built for driver ABI 0, this graspd uses 2; rebuild the plugin"));
   const auto plugin = loader::DriverPlugin::load("tekscan", {loader::defaultPluginDirectory()});
   CHECK_THROWS_WITH(plugin.create("hand"), Catch::Contains("has no driver of kind 'hand'"));
   CHECK(plugin.create("tactile")->kind() == drivers::DeviceKind::Tactile);

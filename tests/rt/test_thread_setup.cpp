@@ -3,6 +3,8 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <cerrno>
+
 #include <algorithm>
 #include <cstring>
 #include <thread>
@@ -10,8 +12,11 @@
 #include <catch2/catch.hpp>
 
 #include "rt/thread_setup.hpp"
+#include "support/realtime_privileges.hpp"
 
 using namespace graspd::rt;
+
+using graspd::testing::fifoGrantable;
 
 TEST_CASE("Real-time settings are validated, naming the field", "[rt]") {
   RealtimeSettings s;
@@ -47,6 +52,7 @@ TEST_CASE("Set-up reports each privilege, and the thread gets what the report sa
   CHECK(std::string(name_seen) == "rt_test");
   const auto& priority = report.results.back();
   CHECK(priority.what == "SCHED_FIFO priority 10");
+  CHECK(priority.granted == fifoGrantable());
   if (priority.granted) {
     CHECK(policy_seen == SCHED_FIFO);
     CHECK(priority_seen == 10);
@@ -57,21 +63,38 @@ TEST_CASE("Set-up reports each privilege, and the thread gets what the report sa
                                      Catch::Contains("CONFIG_RT_GROUP_SCHED"));
     CHECK_THAT(priority.message, Catch::Contains(std::strerror(priority.error)));
   }
-  CHECK(report.refused == !report.allGranted());  // Require: refused exactly when not all granted
-  CHECK(report.warnings().size() == static_cast<std::size_t>(std::count_if(
-                                        report.results.begin(), report.results.end(), [](const auto& r) { return !r.granted; })));
+  CHECK(report.refused == !priority.granted);  // the other four are granted to any thread (cpu 0 exists)
   INFO(report.summary());
   CHECK_THAT(report.summary(), Catch::StartsWith("policy require"));
 }
 
 TEST_CASE("Warn runs without privileges it could not get", "[rt]") {
+  // A priority this thread is certainly refused: no CAP_SYS_NICE on it, and RLIMIT_RTPRIO 0.
+  const graspd::testing::NoRealtimePriorityLimit no_rtprio;
+  REQUIRE(no_rtprio.ok());
   RealtimeReport report;
+  int policy_seen = -1;
+  bool dropped = false;
   std::thread([&] {
+    dropped = graspd::testing::dropSysNiceOnThisThread();
     RealtimeSettings s;
     s.policy = RealtimePolicy::Warn;
+    s.priority = 10;
     s.lock_memory = false;
     s.stack_prefault_bytes = 64 * 1024;
     report = setUpRealtimeThread(s);
+    sched_param param{};
+    pthread_getschedparam(pthread_self(), &policy_seen, &param);
   }).join();
-  CHECK_FALSE(report.refused);
+  REQUIRE(dropped);
+  CHECK_FALSE(report.refused);  // Warn: it runs …
+  CHECK(policy_seen == SCHED_OTHER);  // … as an ordinary thread …
+  const auto& priority = report.results.back();
+  CHECK(priority.what == "SCHED_FIFO priority 10");
+  CHECK_FALSE(priority.granted);
+  CHECK(priority.error == EPERM);
+  // … and says so: exactly one warning, the priority's, with errno's text and the fix.
+  REQUIRE(report.warnings().size() == 1);
+  CHECK_THAT(report.warnings()[0], Catch::Contains("SCHED_FIFO priority 10") && Catch::Contains(std::strerror(EPERM)) &&
+                                       Catch::Contains("LimitRTPRIO"));
 }

@@ -14,6 +14,8 @@
 
 using graspd::rt::PeriodicLoop;
 using graspd::rt::TimingHistogram;
+using graspd::rt::TimingMark;
+using graspd::rt::TimingStats;
 
 TEST_CASE("TimingHistogram percentiles bound the sorted samples within one bin", "[rt]") {
   std::mt19937 rng(3);
@@ -122,4 +124,29 @@ TEST_CASE("PeriodicLoop's per-cycle calls do not allocate", "[rt][realtime]") {
 
 TEST_CASE("PeriodicLoop refuses a non-positive period", "[rt]") {
   CHECK_THROWS_WITH(PeriodicLoop(0), "period_ns must be > 0");
+}
+
+TEST_CASE("TimingHistogram statistics since a mark see only what was recorded after it", "[rt]") {
+  // A goal's statistics beside those since start: 100 samples of 5 µs, a mark, then 10 of
+  // 300.4 µs and 1 of 2.02 ms. Since the mark: 11 samples; 1 µs bins up to 1 ms, 50 µs beyond, so
+  // 300.4 µs falls in [300, 301) µs and 2.02 ms in [2.0, 2.05) ms.
+  TimingHistogram h;
+  for (int k = 0; k < 100; ++k) h.record(5'000);
+  TimingMark mark;
+  h.mark(mark);
+  for (int k = 0; k < 10; ++k) h.record(300'400);
+  h.record(2'020'000);
+  const TimingStats since = h.statsSince(mark);
+  CHECK(since.count == 11);
+  CHECK(since.min_ns == 300'000);   // the lower edge of the first bin used
+  CHECK(since.p50_ns == 301'000);   // the upper edge of the 6th sample's bin
+  CHECK(since.p99_ns == 2'050'000); // the 11th sample's bin, [2.0, 2.05) ms
+  CHECK(since.max_ns == 2'050'000);
+  CHECK(since.mean_ns == Approx((10 * 300'400.0 + 2'020'000.0) / 11.0));
+  const TimingStats all = h.stats();
+  CHECK(all.count == 111);
+  CHECK(all.min_ns == 5'000);
+  // Nothing since a fresh mark.
+  h.mark(mark);
+  CHECK(h.statsSince(mark).count == 0);
 }

@@ -8,6 +8,23 @@
 
 namespace graspd::testing {
 
+// WatchedThread: counts the heap allocations of ANOTHER thread, found by its name (the service's
+// "graspd_loop"), from construction on — what AllocationGuard, counting only its own thread,
+// cannot see. One watch at a time per process.
+class WatchedThread {
+ public:
+  // Finds the thread by its name in /proc/self/task/*/comm; found() is false when none has it.
+  explicit WatchedThread(const char* name);
+  ~WatchedThread();
+  WatchedThread(const WatchedThread&) = delete;
+  WatchedThread& operator=(const WatchedThread&) = delete;
+  bool found() const { return tid_ > 0; }
+  std::size_t allocations() const;
+
+ private:
+  int tid_ = 0;
+};
+
 class AllocationGuard {
  public:
   AllocationGuard();

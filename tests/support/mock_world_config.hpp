@@ -1,4 +1,4 @@
-// The default mock world (config/mock_world.yaml) with endpoints private to this test process,
+// The default mock world (config/sim/mock_world.yaml) with endpoints private to this test process,
 // so tests running in parallel never share a socket.
 #pragma once
 
@@ -14,7 +14,7 @@ namespace graspd::testing {
 
 inline mocks::WorldConfig privateWorldConfig() {
   static std::atomic<int> counter{0};
-  mocks::WorldConfig config = mocks::loadWorldConfig(std::string(GRASPD_SOURCE_DIR) + "/config/mock_world.yaml");
+  mocks::WorldConfig config = mocks::loadWorldConfig(std::string(GRASPD_SOURCE_DIR) + "/config/sim/mock_world.yaml");
   config.endpoints.hand = "unix:/tmp/graspd-test-hand-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + ".sock";
   config.endpoints.arm = config.endpoints.tactile = config.endpoints.control = "127.0.0.1:0";
   return config;

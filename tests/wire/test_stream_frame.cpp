@@ -138,3 +138,51 @@ TEST_CASE("A half frame at the end waits for its rest", "[wire]") {
   CHECK(got.sequences == std::vector<std::uint32_t>{1});
   CHECK(decoder.counters().totalErrors() == 0);
 }
+
+namespace {
+
+// A frame laid out byte by byte as docs/protocols.md gives it (not through encodeFrame): magic,
+// version 1, type, flags 0, sequence, length, payload, CRC-32 of all before, little-endian.
+std::vector<std::uint8_t> handLaidFrame(std::uint32_t sequence) {
+  std::vector<std::uint8_t> b = {'T', 'E', 'S', 'T', 1, 1, 0, 0};
+  for (int k = 0; k < 4; ++k) b.push_back(static_cast<std::uint8_t>(sequence >> (8 * k)));
+  b.insert(b.end(), {1, 0, 0, 0, 0x5A});  // length 1, one payload byte
+  const std::uint32_t crc = referenceCrc(b);
+  for (int k = 0; k < 4; ++k) b.push_back(static_cast<std::uint8_t>(crc >> (8 * k)));
+  return b;
+}
+
+std::vector<std::uint8_t> laidSequence(std::initializer_list<std::uint32_t> sequences) {
+  std::vector<std::uint8_t> bytes;
+  for (const std::uint32_t s : sequences) {
+    const auto f = handLaidFrame(s);
+    bytes.insert(bytes.end(), f.begin(), f.end());
+  }
+  return bytes;
+}
+
+}  // namespace
+
+TEST_CASE("A sequence that wraps from 2^32 - 1 to 0 is the next frame, not a gap of 4.29e9", "[wire][frame]") {
+  FrameDecoder decoder(kMagic, 64);
+  const Collected c = feedAll(decoder, laidSequence({0xFFFFFFFEu, 0xFFFFFFFFu, 0u, 1u}));
+  CHECK(c.sequences == std::vector<std::uint32_t>{0xFFFFFFFEu, 0xFFFFFFFFu, 0u, 1u});
+  CHECK(decoder.counters().of(DecodeError::SequenceGap) == 0);
+  CHECK(decoder.counters().missed_frames == 0);
+}
+
+TEST_CASE("A gap across the wrap counts the frames really skipped", "[wire][frame]") {
+  FrameDecoder decoder(kMagic, 64);
+  (void)feedAll(decoder, laidSequence({0xFFFFFFFDu, 2u}));  // skipped FFFFFFFE, FFFFFFFF, 0, 1
+  CHECK(decoder.counters().of(DecodeError::SequenceGap) == 1);
+  CHECK(decoder.counters().missed_frames == 4);
+}
+
+TEST_CASE("A repeated or older sequence number is counted as a repeat, dropped, and adds nothing to missed_frames", "[wire][frame]") {
+  FrameDecoder decoder(kMagic, 64);
+  const Collected c = feedAll(decoder, laidSequence({7u, 8u, 8u, 5u, 9u}));
+  CHECK(c.sequences == std::vector<std::uint32_t>{7u, 8u, 9u});  // the repeat and the older frame not delivered
+  CHECK(decoder.counters().of(DecodeError::SequenceRepeat) == 2);
+  CHECK(decoder.counters().of(DecodeError::SequenceGap) == 0);
+  CHECK(decoder.counters().missed_frames == 0);
+}

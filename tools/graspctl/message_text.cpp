@@ -23,7 +23,52 @@ std::string format(const char* fmt, double a, double b = 0.0) {
   return text;
 }
 
+config::Json loopJson(const graspd::LoopStatistics& l) {
+  return {{"wake_latency_p99", l.wake_latency_p99()},
+          {"wake_latency_max", l.wake_latency_max()},
+          {"execution_p99", l.execution_p99()},
+          {"overruns", l.overruns()},
+          {"cycles", l.cycles()}};
+}
+
+const char* deviceStateName(graspd::DeviceState state) {
+  switch (state) {
+    case graspd::DEVICE_OK: return "ok";
+    case graspd::DEVICE_STALE: return "stale";
+    case graspd::DEVICE_FAULT: return "fault";
+    case graspd::DEVICE_DISCONNECTED: return "disconnected";
+  }
+  return "unknown";
+}
+
+config::Json deviceJson(const graspd::DeviceHealth& d) {
+  config::Json errors = config::Json::object();
+  for (const graspd::DecodeErrorCount& e : d.decode_errors()) errors[e.kind()] = e.count();
+  return {{"state", deviceStateName(d.state())},
+          {"sample_age", d.sample_age()},
+          {"reconnects", d.reconnects()},
+          {"worst_gap", d.worst_gap()},
+          {"fault", d.fault()},
+          {"decode_errors", errors}};
+}
+
 }  // namespace
+
+std::string deviceTable(const graspd::GraspStatus& s) {
+  std::string out = "device   state         last sample  reconnects  decode errors / fault\n";
+  for (const auto& [name, d] : {std::pair<const char*, const graspd::DeviceHealth*>{"hand", &s.hand()},
+                                {"arm", &s.arm()}, {"tactile", &s.tactile()}}) {
+    char line[96];
+    const std::string age = d->sample_age() < 0.0 ? std::string("none") : format("%.1f ms", d->sample_age() * 1e3);
+    std::snprintf(line, sizeof line, "%-8s %-13s %11s  %10llu  ", name, deviceStateName(d->state()), age.c_str(),
+                  static_cast<unsigned long long>(d->reconnects()));
+    std::string errors;
+    for (const graspd::DecodeErrorCount& e : d->decode_errors())
+      if (e.count() != 0) errors += (errors.empty() ? "" : ", ") + e.kind() + " " + std::to_string(e.count());
+    out += line + (errors.empty() ? std::string("none") : errors) + (d->fault().empty() ? "" : "; " + d->fault()) + "\n";
+  }
+  return out;
+}
 
 config::Json statusJson(const graspd::GraspStatus& s) {
   config::Json fingers = config::Json::array();
@@ -48,12 +93,9 @@ config::Json statusJson(const graspd::GraspStatus& s) {
           {"joint_angles", s.joint_angles()},
           {"motor_commands", s.motor_commands()},
           {"joint_torques", s.joint_torques()},
-          {"loop",
-           {{"wake_latency_p99", l.wake_latency_p99()},
-            {"wake_latency_max", l.wake_latency_max()},
-            {"execution_p99", l.execution_p99()},
-            {"overruns", l.overruns()},
-            {"cycles", l.cycles()}}},
+          {"loop", loopJson(l)},
+          {"goal_loop", loopJson(s.goal_loop())},
+          {"devices", {{"hand", deviceJson(s.hand())}, {"arm", deviceJson(s.arm())}, {"tactile", deviceJson(s.tactile())}}},
           {"stamp_ns", s.stamp_ns()}};
 }
 

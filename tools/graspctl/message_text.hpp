@@ -12,6 +12,9 @@
 namespace graspd::graspctl {
 
 config::Json statusJson(const graspd::GraspStatus& status);
+// The per-device block as a table: device, state, age of the last sample, reconnects, decode
+// errors by kind (those not zero) and the driver's fault text.
+std::string deviceTable(const graspd::GraspStatus& status);
 config::Json planJson(const graspd::GraspPlan& plan);
 config::Json forcesJson(const graspd::GraspForces& forces);
 

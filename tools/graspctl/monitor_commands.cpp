@@ -88,7 +88,10 @@ int runStatus(const ClientOptions& client, std::ostream& out, std::ostream& err)
   out << stateLine(s) << "\n" << liveLine(s) << "\n";
   if (!s.record().empty()) out << "record: " << s.record() << "\n";
   if (s.refusals() > 0) out << "last refusal (" << s.refusals() << " so far): " << s.refused_id() << ": " << s.refusal() << "\n";
-  out << "loop: " << s.loop().cycles() << " cycles, " << s.loop().overruns() << " overruns\n";
+  out << "loop: " << s.loop().cycles() << " cycles, " << s.loop().overruns() << " overruns since start; this goal "
+      << s.goal_loop().cycles() << " cycles, " << s.goal_loop().overruns() << " overruns, wake p99 "
+      << s.goal_loop().wake_latency_p99() * 1e6 << " us\n";
+  out << deviceTable(s);
   return 0;
 }
 

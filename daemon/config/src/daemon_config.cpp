@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 #include <optional>
@@ -333,7 +334,74 @@ DdsConfig readDds(const Reader& r, const Json& doc) {
   return c;
 }
 
+PlausibilityConfig readPlausibility(const Reader& r, const Json& doc) {
+  PlausibilityConfig c;
+  // The PA10-7C's joint ranges, S1 S2 S3 E1 E2 W1 W2 (Mitsubishi's specification), degrees.
+  constexpr double kPa10[7] = {177.0, 94.0, 174.0, 137.0, 255.0, 165.0, 255.0};
+  for (const double limit : kPa10) c.arm_joint_limits.emplace_back(-limit * kDeg, limit * kDeg);
+  if (!doc.contains("plausibility")) return c;
+  const std::string p = "plausibility";
+  const Json& q = r.object(doc["plausibility"], p, {"joint_tolerance_deg", "arm_joint_limits_deg", "workspace_margin",
+                                                    "quaternion_tolerance", "tactile"});
+  c.joint_tolerance = r.number(q, p, "joint_tolerance_deg", c.joint_tolerance / kDeg, 0.0, 30.0, kDeg);
+  c.workspace_margin = r.number(q, p, "workspace_margin", c.workspace_margin, 0.0, 10.0);
+  c.quaternion_tolerance = r.number(q, p, "quaternion_tolerance", c.quaternion_tolerance, 1e-9, 0.1);
+  if (q.contains("arm_joint_limits_deg")) {
+    const std::string ap = "plausibility.arm_joint_limits_deg";
+    const Json& a = q["arm_joint_limits_deg"];
+    if (!a.is_array() || a.empty() || a.size() > 7) r.fail(ap, "expected 1 to 7 pairs [lower, upper] of degrees");
+    c.arm_joint_limits.clear();
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      const std::string item = ap + "[" + std::to_string(j) + "]";
+      if (!a[j].is_array() || a[j].size() != 2 || !a[j][0].is_number() || !a[j][1].is_number() ||
+          !(a[j][0].get<double>() < a[j][1].get<double>()))
+        r.fail(item, "expected [lower, upper] in degrees, lower < upper");
+      c.arm_joint_limits.emplace_back(a[j][0].get<double>() * kDeg, a[j][1].get<double>() * kDeg);
+    }
+  }
+  if (q.contains("tactile")) {
+    const std::string tp = "plausibility.tactile";
+    const Json& t = r.object(q["tactile"], tp, {"rows", "cols", "max_count"});
+    c.tactile_rows = r.integer(t, tp, "rows", c.tactile_rows, 0, 64);
+    c.tactile_cols = r.integer(t, tp, "cols", c.tactile_cols, 0, 64);
+    c.tactile_max_count = r.integer(t, tp, "max_count", c.tactile_max_count, 1, 255);
+  }
+  return c;
+}
+
+// Every driver's io_priority parameter (its I/O thread's SCHED_FIFO priority) below the loop's.
+void checkIoPriorities(const Reader& r, const DaemonConfig& c) {
+  for (const auto& [kind, driver] : {std::pair<const char*, const DriverChoice*>{"hand", &c.hand_driver},
+                                     {"arm", &c.arm_driver}, {"tactile", &c.tactile_driver}})
+    for (const auto& [key, value] : driver->parameters) {
+      if (key != "io_priority") continue;
+      const std::string field = "drivers." + std::string(kind) + ".parameters.io_priority";
+      char* end = nullptr;
+      const long priority = std::strtol(value.c_str(), &end, 10);
+      if (end == value.c_str() || *end != '\0' || priority < 0 || priority >= c.loop.priority)
+        r.fail(field, "expected 0 (an ordinary thread) … " + std::to_string(c.loop.priority - 1) +
+                          ": below loop.priority, so the I/O never preempts the control loop, got '" + value + "'");
+    }
+}
+
 }  // namespace
+
+std::vector<std::string> simulationValuesIn(const DaemonConfig& c) {
+  std::vector<std::string> found;
+  if (c.world != WorldKind::Hardware) return found;
+  for (const auto& [kind, driver] : {std::pair<const char*, const DriverChoice*>{"hand", &c.hand_driver},
+                                     {"arm", &c.arm_driver}, {"tactile", &c.tactile_driver}})
+    for (const auto& [key, value] : driver->parameters)
+      if (key == "endpoint" && value.find("/tmp/") != std::string::npos)
+        found.push_back("drivers." + std::string(kind) + ".parameters.endpoint: '" + value +
+                        "' is a socket under /tmp, the simulated world's (a hand on the bus is can0)");
+  if (c.loop.realtime == RealtimeRequirement::Warn)
+    found.push_back("loop.realtime: \"warn\" runs the loop without real-time privileges; on the hardware use \"require\"");
+  if (c.loop.overrun_budget > 100.0 || c.loop.overrun_drain > 0.02)
+    found.push_back("loop.overrun_budget/overrun_drain: a leaky bucket of (" + Reader::trim(c.loop.overrun_budget) + ", " +
+                    Reader::trim(c.loop.overrun_drain) + ") lets the loop miss deadlines for ever; docs/faults.md states (100, 0.02)");
+  return found;
+}
 
 DaemonConfig loadDaemonConfig(const std::string& path) {
   SourceLines lines;
@@ -344,7 +412,7 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
     throw ConfigError(path, 0, "(file)", std::string(e.what()).substr(e.field().size() + 2));
   }
   const Reader r(path, lines);
-  r.object(doc, "", {"description", "hand", "plugin_directories", "drivers", "loop", "worker", "limits", "contact", "uncertainty", "timeouts_s", "sequence", "record_directory", "flight_records_kept", "objects", "dds"});
+  r.object(doc, "", {"description", "hand", "plugin_directories", "drivers", "loop", "worker", "limits", "contact", "uncertainty", "timeouts_s", "sequence", "record_directory", "flight_records_kept", "objects", "dds", "plausibility", "world"});
   const fs::path base = fs::path(path).parent_path();
   DaemonConfig c;
   c.path = path;
@@ -380,6 +448,11 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   c.flight_records_kept = r.integer(doc, "", "flight_records_kept", c.flight_records_kept, 1, 100000);
   c.objects = readObjects(r, doc);
   c.dds = readDds(r, doc);
+  c.plausibility = readPlausibility(r, doc);
+  const std::string world = r.text(doc, "", "world", std::string("hardware"));
+  if (world != "hardware" && world != "simulation") r.fail("world", "expected \"hardware\" or \"simulation\"");
+  c.world = world == "simulation" ? WorldKind::Simulation : WorldKind::Hardware;
+  checkIoPriorities(r, c);
   return c;
 }
 

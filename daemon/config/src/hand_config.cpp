@@ -125,6 +125,28 @@ void readAbduction(const Json& value, online::HandModel& hand) {
   }
 }
 
+// `sensors`: torque_range (N·m), tracking {motor_error_deg, link_error_deg, time_s}.
+HandSensorConfig readSensors(const Json& value) {
+  requireObject(value, "sensors");
+  rejectUnknownKeys(value, "sensors", {"torque_range", "tracking"});
+  HandSensorConfig c;
+  auto positive = [](const Json& v, const std::string& p) {
+    const double x = readNumber(v, p);
+    if (!(x > 0.0)) throw InvalidInput(p, "must be > 0");
+    return x;
+  };
+  if (value.contains("torque_range")) c.torque_range = positive(value["torque_range"], "sensors.torque_range");
+  if (value.contains("tracking")) {
+    const Json& t = requireObject(value["tracking"], "sensors.tracking");
+    rejectUnknownKeys(t, "sensors.tracking", {"motor_error_deg", "link_error_deg", "time_s"});
+    constexpr double kDeg = std::numbers::pi / 180.0;
+    if (t.contains("motor_error_deg")) c.motor_tracking_error = positive(t["motor_error_deg"], "sensors.tracking.motor_error_deg") * kDeg;
+    if (t.contains("link_error_deg")) c.link_tracking_error = positive(t["link_error_deg"], "sensors.tracking.link_error_deg") * kDeg;
+    if (t.contains("time_s")) c.tracking_time = positive(t["time_s"], "sensors.tracking.time_s");
+  }
+  return c;
+}
+
 }  // namespace
 
 HandConfig loadHandConfig(const std::string& path) {
@@ -132,7 +154,7 @@ HandConfig loadHandConfig(const std::string& path) {
   requireObject(doc, path);
   rejectUnknownKeys(doc, "",
                     {"description", "units", "dh_rows", "joints", "link_masses", "tip",
-                     "fingertip_cloud", "link_capsules", "palm_plates", "abduction", "fingers"});
+                     "fingertip_cloud", "link_capsules", "palm_plates", "abduction", "fingers", "sensors"});
   online::FingerModel chain;
   const Json& rows = requireArray(field(doc, "dh_rows", ""), "dh_rows");
   int actuated = 0;
@@ -203,6 +225,7 @@ HandConfig loadHandConfig(const std::string& path) {
     hand.model.link_capsules.push_back(link_capsules);
   }
   if (doc.contains("palm_plates")) hand.model.palm_plates = readPalmPlates(doc["palm_plates"]);
+  if (doc.contains("sensors")) hand.sensors = readSensors(doc["sensors"]);
   if (doc.contains("abduction")) readAbduction(doc["abduction"], hand.model);
   online::validateHandModel(hand.model);
   if (doc.contains("fingertip_cloud")) {

@@ -37,6 +37,34 @@ CommandLimits completeLimits(CommandLimits limits, const online::HandModel& hand
   return limits;
 }
 
+SampleBounds completeBounds(SampleBounds bounds, const CommandLimits& limits, int fingers) {
+  bounds.joints = limits.joints;
+  bounds.lower = limits.lower;
+  bounds.upper = limits.upper;
+  bounds.fingers = fingers;
+  return bounds;
+}
+
+FaultDetail linkDetail(drivers::DeviceKind device, drivers::CycleStatus status, std::int64_t receive_ns,
+                       std::int64_t now_ns) noexcept {
+  FaultDetail d;
+  d.has_device = true;
+  d.device = device;
+  d.field = FaultField::LinkStatus;
+  d.status = status;
+  d.sample_age_ns = receive_ns == 0 ? -1 : now_ns - receive_ns;
+  return d;
+}
+
+FaultDetail loopDetail(FaultField field, int index, double value, double bound) noexcept {
+  FaultDetail d;
+  d.field = field;
+  d.index = index;
+  d.value = value;
+  d.bound = bound;
+  return d;
+}
+
 bool usable(drivers::CycleStatus s) noexcept { return s == drivers::CycleStatus::Ok; }
 
 Point3 toPoint(const online::Vector3& v) noexcept { return {v.x(), v.y(), v.z()}; }
@@ -64,6 +92,7 @@ std::string_view toString(LoopFault fault) noexcept {
     case LoopFault::ContactLost: return "contact_lost";
     case LoopFault::Slip: return "slip";
     case LoopFault::BadSample: return "bad_sample";
+    case LoopFault::Tracking: return "tracking";
   }
   return "unknown";
 }
@@ -78,13 +107,18 @@ ControlLoop::ControlLoop(const online::HandModel& hand, const std::vector<double
       law_(chains(hand), perFinger(hand, stiffness)),
       contact_stop_({layout_, settings.torque_residual_threshold, settings.stop_kept_deflection}),
       contacts_(hand, cloud, settings.contact),
-      limiter_(completeLimits(settings.limits, hand, stiffness, torque_limits)) {
+      limiter_(completeLimits(settings.limits, hand, stiffness, torque_limits)),
+      samples_(completeBounds(settings.samples, limiter_.limits(), hand.fingerCount())) {
   using online::InvalidInput;
   if (static_cast<int>(stiffness.size()) != layout_.jointCount())
     throw InvalidInput("stiffness", "expected one per joint (" + std::to_string(layout_.jointCount()) + ")");
   if (static_cast<int>(torque_limits.size()) != layout_.jointCount())
     throw InvalidInput("torque_limits", "expected one per joint");
   if (!(settings.period > 0.0)) throw InvalidInput("period", "expected > 0 s");
+  if (settings.write_failure_cycles < 1) throw InvalidInput("write_failure_cycles", "expected ≥ 1");
+  if (!(settings.motor_tracking_error > 0.0) || !(settings.link_tracking_error > 0.0) || !(settings.tracking_time > 0.0))
+    throw InvalidInput("tracking", "expected errors and a time > 0");
+  tracking_cycles_ = std::max(1, static_cast<int>(std::lround(settings.tracking_time / settings.period)));
   if (drivers.hand == nullptr || drivers.tactile == nullptr || drivers.arm == nullptr)
     throw InvalidInput("drivers", "the loop needs a hand, a tactile and an arm driver");
   if (channels.command == nullptr || channels.forces == nullptr || channels.to_supervisor == nullptr ||
@@ -99,8 +133,8 @@ void ControlLoop::cycle(std::int64_t now_ns, std::uint64_t missed_before,
   ++cycle_;
   snapshot_.missed_deadlines += missed_before;
   takeCommand();
-  readDevices();
-  checkFaults(missed_before);
+  readDevices(now_ns);
+  checkFaults(missed_before, now_ns);
   computeCommands(now_ns);
   publish(now_ns, wake_latency_ns);
 }
@@ -131,32 +165,46 @@ void ControlLoop::takeCommand() noexcept {
   lost_streak_.fill(0);
 }
 
-void ControlLoop::readDevices() noexcept {
+bool ControlLoop::accepted(const FaultDetail& check) noexcept {
+  if (check.field == FaultField::None) return true;
+  ++snapshot_.bad_samples;
+  latch(LoopFault::BadSample, -1, check);
+  return false;
+}
+
+void ControlLoop::readDevices(std::int64_t now_ns) noexcept {
+  (void)now_ns;
   snapshot_.hand_status = drivers_.hand->read(hand_);
   const std::uint32_t tactile_before = tactile_.sequence;
   const std::int64_t tactile_time_before = tactile_.receive_time_ns;
   snapshot_.tactile_status = drivers_.tactile->read(tactile_);
-  snapshot_.arm_status = drivers_.arm->read(snapshot_.arm);
+  snapshot_.arm_status = drivers_.arm->read(arm_read_);
+  snapshot_.hand_time_ns = hand_.receive_time_ns;
+  snapshot_.tactile_receive_ns = tactile_.receive_time_ns;
+  // Nothing is used before its checks: an implausible arm sample leaves the last good one in place.
+  if (accepted(samples_.checkArm(arm_read_))) snapshot_.arm = arm_read_;
   // Tactile first: the contact points below are carried by this cycle's centroids.
   const bool new_frame = tactile_.receive_time_ns != tactile_time_before || tactile_.sequence != tactile_before;
-  if (usable(snapshot_.tactile_status) && new_frame) {
+  if (usable(snapshot_.tactile_status) && new_frame && accepted(samples_.checkTactile(tactile_))) {
     contacts_.updateTactile(tactile_);
     snapshot_.tactile_time_ns = tactile_.receive_time_ns;
   }
   const int n = layout_.jointCount();
-  if (hand_.joint_count == n && hand_.receive_time_ns != 0) {
-    if (!snapshot_.hand_ready) {
-      std::copy_n(hand_.motor_position.begin(), n, output_.begin());  // hold where the motors are
-      snapshot_.hand_ready = true;
-    }
-    contacts_.updateKinematics(std::span<const double>(hand_.joint_position.data(), static_cast<std::size_t>(n)));
+  hand_plausible_ = hand_.receive_time_ns != 0 && accepted(samples_.checkHand(hand_));
+  if (!hand_plausible_) return;
+  if (!snapshot_.hand_ready) {
+    // Hold where the motors are (inside the limits: a plausible motor is at most the tolerance out).
+    for (int j = 0; j < n; ++j) output_[j] = limiter_.clampToLimits(j, hand_.motor_position[j]);
+    snapshot_.hand_ready = true;
   }
+  contacts_.updateKinematics(std::span<const double>(hand_.joint_position.data(), static_cast<std::size_t>(n)));
 }
 
-void ControlLoop::latch(LoopFault fault, int finger) noexcept {
+void ControlLoop::latch(LoopFault fault, int finger, const FaultDetail& detail) noexcept {
   if (snapshot_.fault != LoopFault::None) return;  // the first cause is the one reported
   snapshot_.fault = fault;
   snapshot_.fault_finger = finger;
+  snapshot_.fault_detail = detail;
   fault_generation_ = command_.generation;
   if (channels_.log != nullptr)
     (void)channels_.log->logFromRt(rt::LogLevel::Error, "control loop fault %.*s (finger %d) at cycle %llu; holding the motor commands",
@@ -175,15 +223,44 @@ bool linkFailed(drivers::CycleStatus status, bool& seen) noexcept {
 
 }  // namespace
 
-void ControlLoop::checkFaults(std::uint64_t missed_before) noexcept {
-  if (linkFailed(snapshot_.hand_status, seen_hand_)) latch(LoopFault::HandLink);
-  if (hand_.joint_count != layout_.jointCount() && snapshot_.hand_status == drivers::CycleStatus::Ok) latch(LoopFault::BadSample);
+void ControlLoop::checkLink(LoopFault fault, drivers::DeviceKind device, drivers::CycleStatus status, bool& seen,
+                            std::int64_t receive_ns, std::int64_t now_ns) noexcept {
+  if (linkFailed(status, seen)) latch(fault, -1, linkDetail(device, status, receive_ns, now_ns));
+}
+
+void ControlLoop::checkFaults(std::uint64_t missed_before, std::int64_t now_ns) noexcept {
+  using drivers::DeviceKind;
+  checkLink(LoopFault::HandLink, DeviceKind::Hand, snapshot_.hand_status, seen_hand_, hand_.receive_time_ns, now_ns);
   const bool tactile_needed = command_.mode == HandMode::Close || command_.mode == HandMode::Force;
-  if (linkFailed(snapshot_.tactile_status, seen_tactile_) && tactile_needed) latch(LoopFault::TactileLink);
-  if (linkFailed(snapshot_.arm_status, seen_arm_)) latch(LoopFault::ArmLink);
+  if (tactile_needed)
+    checkLink(LoopFault::TactileLink, DeviceKind::Tactile, snapshot_.tactile_status, seen_tactile_, tactile_.receive_time_ns, now_ns);
+  else
+    seen_tactile_ = seen_tactile_ || snapshot_.tactile_status == drivers::CycleStatus::Ok;
+  checkLink(LoopFault::ArmLink, DeviceKind::Arm, snapshot_.arm_status, seen_arm_, arm_read_.receive_time_ns, now_ns);
   overrun_bucket_ = std::max(0.0, overrun_bucket_ + static_cast<double>(missed_before) - settings_.overrun_drain);
-  if (overrun_bucket_ > settings_.overrun_budget) latch(LoopFault::Overrun);
+  if (overrun_bucket_ > settings_.overrun_budget)
+    latch(LoopFault::Overrun, -1, loopDetail(FaultField::None, -1, overrun_bucket_, settings_.overrun_budget));
+  checkTracking();
   if (command_.mode == HandMode::Force && command_.watch_contacts && holding_started_) checkHeldContacts();
+}
+
+void ControlLoop::checkTracking() noexcept {
+  if (!hand_plausible_ || !snapshot_.hand_ready || snapshot_.fault != LoopFault::None) return;
+  const bool free_motion = command_.mode != HandMode::Force;
+  for (int f = 0; f < layout_.fingerCount(); ++f) {
+    const bool free_finger = free_motion && !contacts_.contact(f) && !snapshot_.fingers[static_cast<std::size_t>(f)].stopped;
+    for (int j = layout_.offset(f); j < layout_.offset(f) + layout_.jointsOf(f); ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      const double motor_lag = std::abs(output_[k] - hand_.motor_position[k]);
+      const double link_lag = std::abs(hand_.motor_position[k] - hand_.joint_position[k]);
+      motor_lag_streak_[k] = last_write_ok_ && motor_lag > settings_.motor_tracking_error ? motor_lag_streak_[k] + 1 : 0;
+      link_lag_streak_[k] = free_finger && link_lag > settings_.link_tracking_error ? link_lag_streak_[k] + 1 : 0;
+      if (motor_lag_streak_[k] >= tracking_cycles_)
+        latch(LoopFault::Tracking, f, loopDetail(FaultField::MotorTracking, j, motor_lag, settings_.motor_tracking_error));
+      if (link_lag_streak_[k] >= tracking_cycles_)
+        latch(LoopFault::Tracking, f, loopDetail(FaultField::LinkTracking, j, link_lag, settings_.link_tracking_error));
+    }
+  }
 }
 
 void ControlLoop::checkHeldContacts() noexcept {
@@ -230,12 +307,32 @@ void ControlLoop::computeCommands(std::int64_t now_ns) noexcept {
   const LimitReport report = limiter_.apply(q, std::span<const double>(output_.data(), static_cast<std::size_t>(n)),
                                             std::span<double>(desired_.data(), static_cast<std::size_t>(n)),
                                             settings_.period);
+  if (report.invalid_input)
+    latch(LoopFault::BadSample, -1, loopDetail(FaultField::MotorCommand, report.invalid_joint, report.invalid_value, 0.0));
   torque_streak_ = (mode == HandMode::Force && report.torque_clamped) || law_clamped ? torque_streak_ + 1 : 0;
-  if (torque_streak_ >= settings_.torque_fault_cycles) latch(LoopFault::TorqueLimit, report.worst_joint);
+  if (torque_streak_ >= settings_.torque_fault_cycles)
+    latch(LoopFault::TorqueLimit, -1, loopDetail(FaultField::Torque, report.worst_joint, 0.0, settings_.limits.torque_margin));
   std::copy_n(desired_.begin(), n, output_.begin());
-  if (usable(snapshot_.hand_status) &&
-      drivers_.hand->write(std::span<const double>(output_.data(), static_cast<std::size_t>(n))) != drivers::CycleStatus::Ok)
-    ++snapshot_.hand_write_failures;
+  writeCommands();
+}
+
+void ControlLoop::writeCommands() noexcept {
+  last_write_ok_ = false;
+  if (!usable(snapshot_.hand_status)) return;  // not while the link is down
+  const drivers::CycleStatus s =
+      drivers_.hand->write(std::span<const double>(output_.data(), static_cast<std::size_t>(layout_.jointCount())));
+  last_write_ok_ = s == drivers::CycleStatus::Ok;
+  if (last_write_ok_) {
+    write_failure_streak_ = 0;
+    return;
+  }
+  ++snapshot_.hand_write_failures;
+  if (++write_failure_streak_ < settings_.write_failure_cycles) return;
+  FaultDetail d = loopDetail(FaultField::HandWrite, -1, write_failure_streak_, settings_.write_failure_cycles);
+  d.has_device = true;
+  d.device = drivers::DeviceKind::Hand;
+  d.status = s;
+  latch(LoopFault::HandLink, -1, d);
 }
 
 void ControlLoop::moveToward() noexcept {
@@ -296,7 +393,7 @@ bool ControlLoop::applyForceLaw(std::int64_t now_ns) noexcept {
                                              std::span<const online::Vector3>(law_forces_.data(), static_cast<std::size_t>(layout_.fingerCount())),
                                              gravity, std::span<double>(desired_.data(), static_cast<std::size_t>(n)));
   if (s != online::CycleStatus::Ok) {
-    latch(LoopFault::BadSample);
+    latch(LoopFault::BadSample, -1, loopDetail(FaultField::ForceLaw, -1, 0.0, 0.0));
     std::copy_n(output_.begin(), n, desired_.begin());
     return false;
   }

@@ -14,14 +14,32 @@ std::vector<double> joints(const control::JointArray& a, int count) {
   return std::vector<double>(a.begin(), a.begin() + count);
 }
 
-graspd::LoopStatistics loopStatistics(const service::ServiceStatus& s) {
+graspd::LoopStatistics loopStatistics(const rt::TimingStats& wake, const rt::TimingStats& execution,
+                                      std::uint64_t overruns, std::uint64_t cycles) {
   graspd::LoopStatistics l;
-  l.wake_latency_p99(static_cast<double>(s.wake_latency.p99_ns) * 1e-9);
-  l.wake_latency_max(static_cast<double>(s.wake_latency.max_ns) * 1e-9);
-  l.execution_p99(static_cast<double>(s.execution.p99_ns) * 1e-9);
-  l.overruns(s.overruns);
-  l.cycles(s.cycles);
+  l.wake_latency_p99(static_cast<double>(wake.p99_ns) * 1e-9);
+  l.wake_latency_max(static_cast<double>(wake.max_ns) * 1e-9);
+  l.execution_p99(static_cast<double>(execution.p99_ns) * 1e-9);
+  l.overruns(overruns);
+  l.cycles(cycles);
   return l;
+}
+
+// Bounded as the IDL says: the fault text cut at 256 bytes, at most 16 decode-error kinds.
+graspd::DeviceHealth deviceHealth(const service::DeviceHealth& h) {
+  graspd::DeviceHealth m;
+  m.state(static_cast<graspd::DeviceState>(static_cast<int>(h.state)));
+  m.sample_age(h.sample_age);
+  m.reconnects(h.reconnects);
+  m.worst_gap(h.worst_gap);
+  m.fault(h.fault.substr(0, 256));
+  for (std::size_t k = 0; k < h.decode_errors.size() && k < 16; ++k) {
+    graspd::DecodeErrorCount e;
+    e.kind(h.decode_errors[k].first.substr(0, 32));
+    e.count(h.decode_errors[k].second);
+    m.decode_errors().push_back(e);
+  }
+  return m;
 }
 
 }  // namespace
@@ -54,8 +72,12 @@ graspd::GraspStatus statusMessage(const service::ServiceStatus& s, const control
   m.joint_angles(joints(loop.joint_position, loop.joint_count));
   m.motor_commands(joints(loop.motor_command, loop.joint_count));
   m.joint_torques(joints(loop.joint_torque, loop.joint_count));
-  m.loop(loopStatistics(s));
+  m.loop(loopStatistics(s.wake_latency, s.execution, s.overruns, s.cycles));
   m.stamp_ns(loop.time_ns);
+  m.goal_loop(loopStatistics(s.goal_loop.wake_latency, s.goal_loop.execution, s.goal_loop.overruns, s.goal_loop.cycles));
+  m.hand(deviceHealth(s.devices[0]));
+  m.arm(deviceHealth(s.devices[1]));
+  m.tactile(deviceHealth(s.devices[2]));
   return m;
 }
 

@@ -74,9 +74,13 @@ std::string RecordDirectory::flightCsv(const std::vector<control::CycleRecord>& 
 
 std::string RecordDirectory::writeFlightRecord(const std::vector<control::CycleRecord>& cycles,
                                                const std::string& cause,
-                                               const std::vector<std::string>& state_names) {
-  const std::string name = "flight-" + utcStamp() + "-" + fileSafe(cause) + ".csv";
-  writeFileAtomically(directory_, name, flightCsv(cycles, state_names));
+                                               const std::vector<std::string>& state_names,
+                                               const std::vector<std::string>& notes) {
+  const std::string short_cause = cause.substr(0, std::min<std::size_t>(cause.find(':'), 48));
+  const std::string name = "flight-" + utcStamp() + "-" + fileSafe(short_cause) + ".csv";
+  std::string text = "# cause: " + cause + "\n";
+  for (const std::string& note : notes) text += "# " + note + "\n";
+  writeFileAtomically(directory_, name, text + flightCsv(cycles, state_names));
   prune();
   return directory_ + "/" + name;
 }

@@ -202,6 +202,8 @@ SequencerActions GraspSequencer::step(const SequencerInputs& in) {
     if (s.fault_finger >= 0 && s.fault_finger < hand_.fingerCount() &&
         (s.fault == control::LoopFault::ContactLost || s.fault == control::LoopFault::Slip))
       cause += " (" + hand_.finger_names[static_cast<std::size_t>(s.fault_finger)] + ")";
+    else if (in.fault_description != nullptr && !in.fault_description->empty())
+      cause = *in.fault_description;
     fault(cause, in.now_ns, out);
     return out;
   }

@@ -60,6 +60,7 @@ DeviceSet::~DeviceSet() { shutdown(); }
 
 std::string DeviceSet::activate() {
   std::vector<drivers::Driver*> done;
+  activation_notes_.clear();
   for (auto [driver, name] : {std::pair<drivers::Driver*, const char*>{hand_.get(), "hand"},
                               {arm_.get(), "arm"}, {tactile_.get(), "tactile"}}) {
     const drivers::LifecycleResult r = driver->activate();
@@ -68,6 +69,7 @@ std::string DeviceSet::activate() {
       return std::string("drivers.") + name + ": " + r.message;
     }
     done.push_back(driver);
+    if (!r.message.empty()) activation_notes_.push_back(std::string("drivers.") + name + ": " + r.message);
   }
   return "";
 }

@@ -2,9 +2,11 @@
 #include "service/grasp_service.hpp"
 
 #include <chrono>
+#include <cstdio>
 
 #include <spdlog/spdlog.h>
 
+#include "control/fault_description.hpp"
 #include "logging/rt_log_drain.hpp"
 #include "records/record_directory.hpp"
 #include "rt/monotonic_clock.hpp"
@@ -26,9 +28,35 @@ std::vector<std::string> stateNames() {
   return names;
 }
 
+constexpr std::int64_t kHealthPeriodNs = 50'000'000;   // device health refreshed at 20 Hz
+
 void sleepNs(std::int64_t ns) { std::this_thread::sleep_for(std::chrono::nanoseconds(ns)); }
 
+std::vector<std::string> jointNames(const config::HandConfig& hand) {
+  std::vector<std::string> names;
+  for (int f = 0; f < hand.model.fingerCount(); ++f)
+    for (int k = 0; k < hand.model.fingers[f].actuated_count; ++k)
+      names.push_back(hand.model.finger_names[static_cast<std::size_t>(f)] + "." + hand.joints[static_cast<std::size_t>(k)].name);
+  return names;
+}
+
+DeviceState stateOf(const drivers::DriverDiagnostics& d, drivers::CycleStatus status) {
+  if (!d.connected) return DeviceState::Disconnected;
+  if (status == drivers::CycleStatus::Fault || !d.fault.empty()) return DeviceState::Fault;
+  return status == drivers::CycleStatus::Ok ? DeviceState::Ok : DeviceState::Stale;
+}
+
 }  // namespace
+
+const char* toString(DeviceState state) noexcept {
+  switch (state) {
+    case DeviceState::Ok: return "ok";
+    case DeviceState::Stale: return "stale";
+    case DeviceState::Fault: return "fault";
+    case DeviceState::Disconnected: return "disconnected";
+  }
+  return "unknown";
+}
 
 GraspService::GraspService(config::DaemonConfig config, ServiceOptions options, std::shared_ptr<spdlog::logger> logger)
     : config_(std::move(config)), options_(options), logger_(std::move(logger)) {
@@ -46,6 +74,7 @@ GraspService::GraspService(config::DaemonConfig config, ServiceOptions options, 
   sequencer_ = std::make_unique<sequencer::GraspSequencer>(sequencer::sequencerSettings(config_), config_.hand);
   records_ = std::make_unique<records::RecordDirectory>(config_.record_directory, config_.flight_records_kept);
   notifier_ = std::make_unique<SystemdNotifier>();
+  joint_names_ = jointNames(config_.hand);
 }
 
 GraspService::~GraspService() {
@@ -70,6 +99,7 @@ void GraspService::loopThread() {
 
 void GraspService::start() {
   if (const std::string error = devices_->activate(); !error.empty()) throw std::runtime_error(error);
+  for (const std::string& note : devices_->activationNotes()) logger_->info("{}", note);
   worker_->start();
   loop_running_.store(true);
   loop_thread_ = std::thread([this] { loopThread(); });
@@ -87,6 +117,12 @@ void GraspService::start() {
                          snapshot_.arm_status == drivers::CycleStatus::Ok &&
                          snapshot_.tactile_status == drivers::CycleStatus::Ok && snapshot_.hand_ready;
     if (flowing && snapshot_.cycle > 0) break;
+    // A device that delivers samples outside its model: graspd starts, in FAULT naming the
+    // sample (the sequencer's first step), so the operator sees why over DDS; no command is sent.
+    if (snapshot_.fault == control::LoopFault::BadSample) {
+      logger_->error("start-up: {}", control::describeFault(snapshot_.fault, snapshot_.fault_detail, joint_names_));
+      break;
+    }
     if (rt::monotonicNowNs() > deadline) {
       const std::string why = std::string("hand ") + drivers::toString(snapshot_.hand_status) + ", arm " +
                               drivers::toString(snapshot_.arm_status) + ", tactile " +
@@ -173,6 +209,7 @@ void GraspService::takeInbox(std::int64_t now_ns) {
     }
     if (refused.empty()) {
       ++goal_counter_;
+      markGoalStart();
       logger_->info("goal {} accepted", request.id);
       publish({ServiceEvent::Kind::GoalAccepted, request.id, sequencer_->state(), sequencer::Outcome::None, ""});
     } else {
@@ -257,7 +294,18 @@ void GraspService::apply(const sequencer::SequencerActions& a) {
   }
   if (a.dump_flight_recorder) {
     try {
-      const std::string path = records_->writeFlightRecord(recorder_->copyFromNonRt(), sequencer_->cause(), stateNames());
+      std::vector<std::string> notes;
+      for (const DeviceHealth& h : devices_health_) {
+        std::string note = "device " + h.device + ": " + toString(h.state) + ", last sample " +
+                           std::to_string(static_cast<long long>(h.sample_age * 1e3)) + " ms ago, " +
+                           std::to_string(h.reconnects) + " reconnects, worst gap " +
+                           std::to_string(static_cast<long long>(h.worst_gap * 1e3)) + " ms";
+        for (const auto& [kind, count] : h.decode_errors)
+          if (count != 0) note += ", " + kind + " " + std::to_string(count);
+        if (!h.fault.empty()) note += ", fault: " + h.fault;
+        notes.push_back(note);
+      }
+      const std::string path = records_->writeFlightRecord(recorder_->copyFromNonRt(), sequencer_->cause(), stateNames(), notes);
       logger_->error("fault: {}; flight record {}", sequencer_->cause(), path);
       publish({ServiceEvent::Kind::Fault, sequencer_->goalId(), sequencer_->state(), sequencer_->outcome(), path});
     } catch (const std::exception& e) {
@@ -270,6 +318,21 @@ void GraspService::apply(const sequencer::SequencerActions& a) {
       record["loop"] = config::Json{{"wake_latency", rt::toString(clock_->wakeLatency().stats())},
                                     {"execution", rt::toString(clock_->execution().stats())},
                                     {"overruns", clock_->overruns()}};
+      const LoopSpanStats goal = goalLoopStats();
+      record["loop_goal"] = config::Json{{"wake_latency", rt::toString(goal.wake_latency)},
+                                         {"execution", rt::toString(goal.execution)},
+                                         {"overruns", goal.overruns},
+                                         {"missed_deadlines", goal.missed_deadlines},
+                                         {"cycles", goal.cycles}};
+      config::Json devices = config::Json::array();
+      for (const DeviceHealth& h : devices_health_) {
+        config::Json errors = config::Json::object();
+        for (const auto& [kind, count] : h.decode_errors) errors[kind] = count;
+        devices.push_back({{"device", h.device}, {"state", toString(h.state)}, {"sample_age_s", h.sample_age},
+                           {"reconnects", h.reconnects}, {"worst_gap_s", h.worst_gap}, {"fault", h.fault},
+                           {"decode_errors", errors}});
+      }
+      record["devices"] = devices;
       const std::string path = records_->writeGraspRecord(record, sequencer_->goalId());
       publish({ServiceEvent::Kind::Record, sequencer_->goalId(), sequencer_->state(), sequencer_->outcome(), path});
     } catch (const std::exception& e) {
@@ -313,7 +376,14 @@ void GraspService::superviseOnce(std::int64_t now_ns) {
     if (result.plan) listener_->onPlan(sequencer_->goalId(), *result.plan);
     if (result.forces) listener_->onForces(sequencer_->goalId(), sequencer_->taskState(), *result.forces);
   }
-  sequencer::SequencerInputs in{now_ns, &snapshot_, nullptr, nullptr};
+  if (snapshot_.fault == control::LoopFault::None) {
+    fault_description_.clear();
+  } else if (fault_description_.empty()) {
+    fault_description_ = faultDescription();
+    refreshDeviceHealth(now_ns);  // the status shows the devices as they were at the fault
+  }
+  if (now_ns >= next_health_ns_) refreshDeviceHealth(now_ns);
+  sequencer::SequencerInputs in{now_ns, &snapshot_, nullptr, nullptr, &fault_description_};
   std::size_t next = 0;
   do {  // one step per worker answer, so none is lost
     in.plan = nullptr;
@@ -338,6 +408,62 @@ void GraspService::superviseOnce(std::int64_t now_ns) {
   status_.overruns = clock_->overruns();
   status_.missed_deadlines = clock_->missedDeadlines();
   status_.cycles = clock_->cycles();
+  status_.devices = devices_health_;
+  status_.goal_loop = goalLoopStats();
+}
+
+void GraspService::markGoalStart() {
+  clock_->wakeLatency().mark(goal_wake_mark_);
+  clock_->execution().mark(goal_execution_mark_);
+  goal_overruns_mark_ = clock_->overruns();
+  goal_missed_mark_ = clock_->missedDeadlines();
+  goal_cycles_mark_ = clock_->cycles();
+}
+
+LoopSpanStats GraspService::goalLoopStats() const {
+  LoopSpanStats g;
+  g.wake_latency = clock_->wakeLatency().statsSince(goal_wake_mark_);
+  g.execution = clock_->execution().statsSince(goal_execution_mark_);
+  g.overruns = clock_->overruns() - goal_overruns_mark_;
+  g.missed_deadlines = clock_->missedDeadlines() - goal_missed_mark_;
+  g.cycles = clock_->cycles() - goal_cycles_mark_;
+  return g;
+}
+
+void GraspService::refreshDeviceHealth(std::int64_t now_ns) {
+  next_health_ns_ = now_ns + kHealthPeriodNs;
+  const auto all = devices_->diagnostics();
+  const drivers::CycleStatus statuses[3] = {snapshot_.hand_status, snapshot_.arm_status, snapshot_.tactile_status};
+  for (std::size_t k = 0; k < all.size() && k < devices_health_.size(); ++k) {
+    const drivers::DriverDiagnostics& d = all[k].second;
+    DeviceHealth& h = devices_health_[k];
+    h.device = all[k].first;
+    h.state = stateOf(d, statuses[k]);
+    h.sample_age = d.last_sample_ns == 0 ? -1.0 : static_cast<double>(now_ns - d.last_sample_ns) * 1e-9;
+    h.reconnects = d.reconnects;
+    h.worst_gap = static_cast<double>(d.worst_gap_ns) * 1e-9;
+    h.fault = d.fault;
+    h.endpoint = d.endpoint;
+    h.decode_errors = d.decode_errors;
+  }
+}
+
+// The loop's fault in words, with the driver's own text for a link fault (its fault code, the
+// CAN error class, the bridge's status; for a silent link how long it listened in vain).
+std::string GraspService::faultDescription() const {
+  std::string text = control::describeFault(snapshot_.fault, snapshot_.fault_detail, joint_names_);
+  const control::FaultDetail& d = snapshot_.fault_detail;
+  if (!d.has_device || (d.field != control::FaultField::LinkStatus && d.field != control::FaultField::HandWrite)) return text;
+  for (const auto& [name, diagnostics] : devices_->diagnostics()) {
+    if (name != drivers::toString(d.device)) continue;
+    if (!diagnostics.fault.empty()) text += "; the driver says: " + diagnostics.fault;
+    if (!diagnostics.connected) text += "; not connected to " + diagnostics.endpoint;
+    char silent[96];
+    std::snprintf(silent, sizeof silent, "; listened %.1f ms without a sample, %llu reconnects",
+                  static_cast<double>(diagnostics.silent_ns) * 1e-6, static_cast<unsigned long long>(diagnostics.reconnects));
+    if (d.status == drivers::CycleStatus::Stale) text += silent;
+  }
+  return text;
 }
 
 void GraspService::run() {

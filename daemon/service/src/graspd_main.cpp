@@ -74,6 +74,8 @@ int checkConfig(const std::string& path) {
             << c.hand_driver.plugin << ", " << c.arm_driver.plugin << ", " << c.tactile_driver.plugin << "; loop "
             << c.loop.rate_hz << " Hz)\n";
   for (const std::string& path : devices.pluginPaths()) std::cout << "  plugin " << path << "\n";
+  // A hardware file (world: hardware, the default) holding the simulated world's values: said, not refused.
+  for (const std::string& warning : config::simulationValuesIn(c)) std::cout << "  warning: " << warning << "\n";
   return 0;
 }
 

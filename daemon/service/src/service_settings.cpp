@@ -21,6 +21,22 @@ control::ControlLoopSettings loopSettings(const config::DaemonConfig& c) {
   s.slip_distance = c.contact.slip_distance;
   s.lost_cycles = c.contact.lost_cycles;
   s.lost_torque_fraction = c.contact.lost_torque_fraction;
+  s.samples.angle_tolerance = c.plausibility.joint_tolerance;
+  s.samples.torque_range = c.hand.sensors.torque_range;
+  s.samples.arm_joints = static_cast<int>(c.plausibility.arm_joint_limits.size());
+  for (std::size_t j = 0; j < c.plausibility.arm_joint_limits.size(); ++j) {
+    s.samples.arm_lower[j] = c.plausibility.arm_joint_limits[j].first;
+    s.samples.arm_upper[j] = c.plausibility.arm_joint_limits[j].second;
+  }
+  for (int i = 0; i < 3; ++i) s.samples.workspace_center[static_cast<std::size_t>(i)] = c.limits.workspace_center[i];
+  s.samples.workspace_reach = c.limits.workspace_radius + c.plausibility.workspace_margin;
+  s.samples.quaternion_tolerance = c.plausibility.quaternion_tolerance;
+  s.samples.tactile_rows = c.plausibility.tactile_rows;
+  s.samples.tactile_cols = c.plausibility.tactile_cols;
+  s.samples.tactile_max_count = c.plausibility.tactile_max_count;
+  s.motor_tracking_error = c.hand.sensors.motor_tracking_error;
+  s.link_tracking_error = c.hand.sensors.link_tracking_error;
+  s.tracking_time = c.hand.sensors.tracking_time;
   return s;
 }
 

@@ -166,12 +166,25 @@ int waitReadable(int fd, int timeout_ms) noexcept {
   return -1;  // POLLHUP / POLLERR without data
 }
 
-int readCanFrame(int fd, can_frame& out) noexcept {
-  const ssize_t n = ::recv(fd, &out, sizeof out, MSG_DONTWAIT);
-  if (n == static_cast<ssize_t>(sizeof out)) return 1;
-  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) return 0;
-  if (n > 0) return 0;  // a short record: not a can_frame; dropped (the caller counts nothing arrived)
-  return -1;
+const char* toString(CanRead read) noexcept {
+  switch (read) {
+    case CanRead::Frame: return "frame";
+    case CanRead::Nothing: return "nothing";
+    case CanRead::ShortRecord: return "short_record";
+    case CanRead::LongRecord: return "long_record";
+    case CanRead::Gone: return "gone";
+  }
+  return "unknown";
+}
+
+CanRead readCanFrame(int fd, can_frame& out) noexcept {
+  // MSG_TRUNC: recv returns the record's real length even when it was longer than the buffer.
+  const ssize_t n = ::recv(fd, &out, sizeof out, MSG_DONTWAIT | MSG_TRUNC);
+  if (n == static_cast<ssize_t>(sizeof out)) return CanRead::Frame;
+  if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) return CanRead::Nothing;
+  if (n > static_cast<ssize_t>(sizeof out)) return CanRead::LongRecord;
+  if (n > 0) return CanRead::ShortRecord;
+  return CanRead::Gone;  // 0: the peer closed (an empty record cannot be told from it); < 0: an error
 }
 
 bool writeCanFrame(int fd, const can_frame& frame) noexcept {

@@ -17,6 +17,7 @@ const char* toString(DecodeError error) noexcept {
     case DecodeError::SequenceGap: return "sequence_gap";
     case DecodeError::UnknownType: return "unknown_type";
     case DecodeError::BadPayload: return "bad_payload";
+    case DecodeError::SequenceRepeat: return "sequence_repeat";
   }
   return "unknown";
 }
@@ -105,9 +106,18 @@ bool FrameDecoder::nextFrame(FrameView& frame) noexcept {
     frame.flags = getLe<std::uint16_t>(p + 6);
     frame.sequence = getLe<std::uint32_t>(p + 8);
     frame.payload = std::span<const std::uint8_t>(p + kFrameHeaderBytes, length);
-    if (have_sequence_ && frame.sequence != last_sequence_ + 1) {
-      counters_.count(DecodeError::SequenceGap);
-      counters_.missed_frames += frame.sequence - last_sequence_ - 1;
+    if (have_sequence_ && frame.sequence != static_cast<std::uint32_t>(last_sequence_ + 1)) {
+      // Unsigned 32-bit arithmetic: 0xFFFFFFFF → 0 is the next frame, not a gap of 2³² − 1.
+      const std::uint32_t skipped = frame.sequence - last_sequence_ - 1u;
+      if (frame.sequence == last_sequence_ || skipped >= 0x8000'0000u) {
+        // Not newer than what was delivered: dropped, and the sequence stays where it was.
+        counters_.count(DecodeError::SequenceRepeat);
+        dropFront(total);
+        continue;
+      } else {
+        counters_.count(DecodeError::SequenceGap);
+        counters_.missed_frames += skipped;
+      }
     }
     have_sequence_ = true;
     last_sequence_ = frame.sequence;

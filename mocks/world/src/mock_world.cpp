@@ -1,5 +1,6 @@
 // MockWorld: the world's thread, its endpoints and fault injection (see the header).
 #include "mocks/mock_world.hpp"
+#include "rt/thread_setup.hpp"
 
 #include <linux/can/error.h>
 #include <sys/socket.h>
@@ -57,8 +58,28 @@ void MockWorld::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
+std::string MockWorld::schedulingReport() const {
+  std::lock_guard lock(report_mutex_);
+  return scheduling_report_;
+}
+
 void MockWorld::run() {
   pthread_setname_np(pthread_self(), "mock_world");
+  if (config_.priority > 0) {
+    rt::RealtimeSettings s;
+    s.policy = rt::RealtimePolicy::Warn;  // "when permitted": the world runs either way, and says so
+    s.priority = config_.priority;
+    s.lock_memory = false;
+    s.stack_prefault_bytes = 0;
+    s.thread_name = "mock_world";
+    const rt::RealtimeReport report = rt::setUpRealtimeThread(s);
+    std::lock_guard lock(report_mutex_);
+    scheduling_report_ = report.summary();
+    for (const std::string& w : report.warnings()) scheduling_report_ += "; " + w;
+  } else {
+    std::lock_guard lock(report_mutex_);
+    scheduling_report_ = "ordinary thread (priority 0)";
+  }
   rt::PeriodicLoop loop(kTickNs);
   loop.start();
   while (running_.load()) {
@@ -316,6 +337,9 @@ void MockWorld::publishSnapshot() {
   s.arm_bad_commands = arm_command_errors_.totalErrors() + arm_.counters().totalErrors();
   s.arm_clients = arm_.clientsAccepted();
   s.tactile_clients = tactile_.clientsAccepted();
+  s.hand_connected = hand_.connected();
+  s.arm_connected = arm_.connected();
+  s.tactile_connected = tactile_.connected();
   std::lock_guard lock(mutex_);
   snapshot_ = std::move(s);
 }

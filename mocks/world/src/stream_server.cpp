@@ -126,9 +126,12 @@ void CanHandServer::send(const can_frame& frame) {
 void CanHandServer::receive(const std::function<void(const can_frame&)>& on_frame) {
   if (!peer_.valid()) return;
   can_frame frame{};
-  int got = 0;
-  while ((got = transport::readCanFrame(peer_.get(), frame)) == 1) on_frame(frame);
-  if (got < 0 && !unix_path_.empty()) peer_.close();
+  transport::CanRead got = transport::CanRead::Nothing;
+  while ((got = transport::readCanFrame(peer_.get(), frame)) != transport::CanRead::Nothing) {
+    if (got == transport::CanRead::Frame) on_frame(frame);
+    else if (got == transport::CanRead::Gone) break;
+  }
+  if (got == transport::CanRead::Gone && !unix_path_.empty()) peer_.close();
 }
 
 }  // namespace graspd::mocks

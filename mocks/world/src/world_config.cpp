@@ -86,7 +86,7 @@ void readTactile(const Json& t, WorldConfig& c) {
 WorldConfig parseWorldConfig(const Json& d, const std::string& base_dir) {
   config::requireObject(d, "mock world");
   config::rejectUnknownKeys(d, "", {"description", "hand", "object", "table_height", "wrist", "endpoints", "rates_hz",
-                                    "physics", "tactile", "faults"});
+                                    "physics", "tactile", "faults", "priority"});
   WorldConfig c;
   const std::string hand_path = config::readString(d.at("hand"), "hand");
   c.hand = config::loadHandConfig((std::filesystem::path(base_dir) / hand_path).string());
@@ -102,6 +102,10 @@ WorldConfig parseWorldConfig(const Json& d, const std::string& base_dir) {
   c.object.friction = positive(object, "friction", c.object.friction, "object");
   if (d.contains("table_height")) c.object.table_height = readNumber(d.at("table_height"), "table_height");
   if (d.contains("wrist")) c.wrist = readPose(d.at("wrist"), "wrist");
+  if (d.contains("priority")) {
+    c.priority = config::readInteger(d.at("priority"), "priority");
+    if (c.priority < 0 || c.priority > 98) throw online::InvalidInput("priority", "0 (an ordinary thread) … 98");
+  }
 
   if (d.contains("endpoints")) {
     const Json& e = config::requireObject(d.at("endpoints"), "endpoints");

@@ -32,6 +32,13 @@ struct TimingStats {
 // "n=… min=…µs p50=… p99=… p99.9=… max=… mean=…" (allocates: not for the loop).
 std::string toString(const TimingStats& stats);
 
+// A copy of a histogram's counts at one moment, so that the durations recorded since can be
+// told apart (a goal's, beside those since start). About 16 KB: for the supervisor, not the loop.
+struct TimingMark {
+  std::array<std::uint64_t, 2001> bins{};
+  std::int64_t sum_ns = 0;
+};
+
 class TimingHistogram {
  public:
   static constexpr int kFineBins = 1000;           // 1 µs each, 0–1 ms
@@ -47,6 +54,10 @@ class TimingHistogram {
 
   // Any thread.
   TimingStats stats() const noexcept;
+  // Any thread: the counts now, and the statistics of what was recorded since such a mark. min
+  // and max since a mark are bin edges (lower and upper), not exact.
+  void mark(TimingMark& out) const noexcept;
+  TimingStats statsSince(const TimingMark& mark) const noexcept;
   std::uint64_t count() const noexcept { return count_.load(std::memory_order_relaxed); }
   // Upper edge of bin b, ns (the overflow bin reports the largest sample seen).
   std::int64_t binUpperEdgeNs(int bin) const noexcept;

@@ -141,6 +141,22 @@ struct ObjectEntry {  // an entry of the object library, in the plan request's t
   double friction = 0.0;   // μ
 };
 
+// The bounds every driver sample is checked against before use (control/sample_check.hpp); the
+// hand's joint limits come from the hand file, its torque range from the hand file's sensors.
+struct PlausibilityConfig {
+  double joint_tolerance = 3.0 * 3.14159265358979323846 / 180.0;  // rad past a joint limit
+  // The arm's joint limits, rad (the PA10-7C's ranges by default; check your unit's manual).
+  std::vector<std::pair<double, double>> arm_joint_limits;
+  double workspace_margin = 0.2;      // m beyond limits.workspace's radius a wrist may report
+  double quaternion_tolerance = 1e-3; // |‖q‖ − 1| of the reported orientation
+  int tactile_rows = 0, tactile_cols = 0;  // the sheet's size; 0: not checked
+  int tactile_max_count = 255;        // raw counts a sensel can report
+};
+
+// Whether the file is for the real hardware (the default; what the unit installs) or for the
+// simulated world. --check-config names simulation-only values in a hardware file.
+enum class WorldKind { Hardware, Simulation };
+
 struct DdsConfig {
   int domain = 0;
   std::vector<std::string> interfaces;  // empty: shared memory and loopback only
@@ -164,7 +180,13 @@ struct DaemonConfig {
   int flight_records_kept = 20;
   std::vector<ObjectEntry> objects;
   DdsConfig dds;
+  PlausibilityConfig plausibility;
+  WorldKind world = WorldKind::Hardware;
 };
+
+// What a hardware configuration holds that only suits the simulated world, each naming its key
+// ("drivers.hand.parameters.endpoint: a socket under /tmp …"). Empty for a simulation file.
+std::vector<std::string> simulationValuesIn(const DaemonConfig& config);
 
 // Reads and validates a configuration file (YAML). Relative paths in it (the hand, the record
 // directory, plugin directories) are resolved against the file's folder. Throws ConfigError.

@@ -25,9 +25,18 @@ struct JointConfig {
   double torque_limit = 0.0;  // N·m
 };
 
+// What the hand's sensors and motors can do, for the loop's checks (`sensors` in the hand file).
+struct HandSensorConfig {
+  double torque_range = 3.0;          // N·m: |τ| the joint torque sensors measure (beyond: bad_sample)
+  double motor_tracking_error = 0.0873;  // rad (5°): a motor this far from its command …
+  double link_tracking_error = 0.349;    // rad (20°): … or a free link this far from its motor …
+  double tracking_time = 0.3;            // s: … for this long is a tracking fault naming the joint
+};
+
 struct HandConfig {
   online::HandModel model;          // fingers (same chain, each with its base), limits, points
   std::vector<JointConfig> joints;  // per actuated joint of one finger
+  HandSensorConfig sensors;
   // The fingertip's surface point cloud (`fingertip_cloud`, a path relative to the hand file),
   // shared by the tactile mapping; its contact centroid is the chain's `tip`.
   std::optional<online::FingertipCloud> fingertip_cloud;

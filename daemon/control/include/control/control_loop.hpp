@@ -5,11 +5,15 @@
 //   2. read the newest sample of the hand, the tactile sheet and the arm;
 //   3. per finger: centre of force of its 4 × 4 region, debounced contact, the contact point
 //      on the fingertip cloud (eq. 6.1), contact stop while closing (seed §6.1 step 3);
+//   3a. every sample checked against the device's model before anything uses it
+//      (sample_check.hpp): a sample outside is a bad_sample fault and is not used;
 //   4. faults: a driver fault or stale data, sustained overruns, torque beyond limits, contact
-//      lost or slipping while holding — latched, and the commands held where they are;
+//      lost or slipping while holding, repeated hand write failures, a motor or link that does
+//      not follow — latched with what they are about (FaultDetail), the commands held;
 //   5. the commands of the mode: hold, move, close, or the flexible-joint law
 //      θ = q + K⁻¹(g(q) + J_iᵀ f) toward the worker's forces (docs/online-control.md);
-//   6. limits on every command: joint limits, motor speed, |K(θ − q)| ≤ margin · τ_max;
+//   6. limits on every command: |K(θ − q)| ≤ margin · τ_max, motor speed, and the joint limits
+//      last (command_limiter.hpp); a NaN anywhere in its inputs is a bad_sample, never a command;
 //   7. write the commands, publish a LoopSnapshot, record the cycle in the flight recorder.
 //
 // Real-time: cycle() is noexcept, allocates nothing, takes no lock, does no I/O and runs in
@@ -26,6 +30,7 @@
 #include "control/fingertip_contacts.hpp"
 #include "control/flight_recorder.hpp"
 #include "control/loop_interface.hpp"
+#include "control/sample_check.hpp"
 #include "drivers/arm_driver.hpp"
 #include "drivers/hand_driver.hpp"
 #include "drivers/tactile_driver.hpp"
@@ -55,6 +60,18 @@ struct ControlLoopSettings {
   double slip_distance = 0.008;         // m on the fingertip from where holding began → Slip
   int lost_cycles = 50;                 // cycles without tactile contact and torque → ContactLost
   double lost_torque_fraction = 0.3;    // of the contact torque the forces ask for
+  // The plausibility bounds of every sample (sample_check.hpp). The hand's joint count and limits
+  // are filled in from the hand model; the rest comes from the configuration's plausibility.
+  SampleBounds samples;
+  // Hand write() failures in a row before hand_link latches (a bus that takes no commands): 10
+  // cycles, 10 ms at 1 kHz — longer than a queue that is full for a moment.
+  int write_failure_cycles = 10;
+  // Tracking (the hand file's `tracking`): a motor farther than motor_tracking_error from its
+  // command, or a free finger's link farther than link_tracking_error from its motor, for
+  // tracking_time in a row, is a Tracking fault naming the joint.
+  double motor_tracking_error = 0.0873;  // rad (5°): the motor lags a 60°/s command by ~0.1°
+  double link_tracking_error = 0.349;    // rad (20°): a free link deflects its spring by ~1°
+  double tracking_time = 0.3;            // s
 };
 
 // The buffers the loop reads and writes (owned by the daemon, shared with the other threads).
@@ -91,10 +108,15 @@ class ControlLoop {
 
  private:
   void takeCommand() noexcept;
-  void readDevices() noexcept;
-  void checkFaults(std::uint64_t missed_before) noexcept;
+  void readDevices(std::int64_t now_ns) noexcept;
+  void checkFaults(std::uint64_t missed_before, std::int64_t now_ns) noexcept;
   void checkHeldContacts() noexcept;
-  void latch(LoopFault fault, int finger = -1) noexcept;
+  void latch(LoopFault fault, int finger = -1, const FaultDetail& detail = {}) noexcept;
+  bool accepted(const FaultDetail& check) noexcept;  // false (and bad_sample) when it failed
+  void checkLink(LoopFault fault, drivers::DeviceKind device, drivers::CycleStatus status, bool& seen,
+                 std::int64_t receive_ns, std::int64_t now_ns) noexcept;
+  void checkTracking() noexcept;
+  void writeCommands() noexcept;
   void computeCommands(std::int64_t now_ns) noexcept;
   void closeFingers(std::int64_t now_ns) noexcept;
   void moveToward() noexcept;
@@ -109,6 +131,7 @@ class ControlLoop {
   online::ContactStopDetector contact_stop_;
   FingertipContacts contacts_;
   CommandLimiter limiter_;
+  SampleCheck samples_;
 
   LoopCommand command_;
   ForceSetpoint forces_;
@@ -126,6 +149,12 @@ class ControlLoop {
   bool seen_hand_ = false, seen_tactile_ = false, seen_arm_ = false;  // each has delivered once
   double overrun_bucket_ = 0.0;
   int torque_streak_ = 0;
+  int write_failure_streak_ = 0;
+  bool hand_plausible_ = false;  // this cycle's hand sample passed its checks
+  bool last_write_ok_ = false;   // the commands in output_ reached the driver last cycle
+  int tracking_cycles_ = 1;
+  std::array<int, kMaxJoints> motor_lag_streak_{}, link_lag_streak_{};
+  drivers::ArmSample arm_read_{};  // the newest arm sample, before its checks
   std::uint64_t cycle_ = 0;
   std::uint64_t fault_generation_ = 0;  // the command in force when the fault latched
 };

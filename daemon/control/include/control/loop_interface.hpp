@@ -71,9 +71,50 @@ enum class LoopFault : std::uint8_t {
   TorqueLimit,   // the law asked for more than the torque limit for torque_fault_cycles
   ContactLost,   // a held finger lost tactile contact and its contact torque
   Slip,          // a held contact moved across the fingertip beyond slip_distance
-  BadSample,     // a driver sample the law could not use (size, NaN)
+  BadSample,     // a driver sample outside the device's model (sample_check.hpp), or a NaN
+                 // reaching the law or the limiter
+  Tracking,      // a motor that does not follow its command, or a link that does not follow
+                 // its free motor, beyond the hand file's tracking bounds for their time
 };
 std::string_view toString(LoopFault fault) noexcept;
+
+// Which value of which sample (or which stage of the loop) a fault is about.
+enum class FaultField : std::uint8_t {
+  None,
+  JointCount,       // hand: a sample with another joint count than the hand model's
+  LinkAngle,        // hand: q, rad
+  MotorAngle,       // hand: θ, rad
+  JointTorque,      // hand: τ, N·m
+  ArmJointAngle,    // arm: joint angle, rad
+  ArmPosition,      // arm: wrist position, m (the distance from limits.workspace's centre)
+  ArmOrientation,   // arm: the quaternion's norm
+  TactileCount,     // tactile: a fingertip sensel, raw counts
+  TactileRows,      // tactile: the frame's rows
+  TactileCols,      // tactile: the frame's columns
+  TactileRegions,   // tactile: the fingertip count
+  LinkStatus,       // a driver's read() said fault or stale (the driver's text says why)
+  HandWrite,        // hand: write() failed for write_failure_cycles cycles in a row
+  MotorCommand,     // the limiter's input: a measured angle, previous or desired command
+  ForceLaw,         // the flexible-joint law's input (a NaN force, gravity or posture)
+  MotorTracking,    // |θ_cmd − θ|, rad
+  LinkTracking,     // |θ − q| of a free finger, rad
+  Torque,           // the law's torque window, joint
+};
+std::string_view toString(FaultField field) noexcept;
+
+// What a latched fault is about, beyond its kind: the device, field, index and value of a bad
+// sample, the joint of a tracking or torque fault, a link's status and how long its last good
+// sample was ago. Plain data, written by the loop when it latches.
+struct FaultDetail {
+  bool has_device = false;
+  drivers::DeviceKind device = drivers::DeviceKind::Hand;
+  FaultField field = FaultField::None;
+  int index = -1;                 // the joint, fingertip or sensel; −1 if none
+  double value = 0.0;             // the value that failed (SI, as the field says)
+  double bound = 0.0;             // the bound it broke (same unit)
+  drivers::CycleStatus status = drivers::CycleStatus::Ok;  // LinkStatus, HandWrite: the driver's
+  std::int64_t sample_age_ns = -1;  // LinkStatus: now − the last good sample's receive time
+};
 
 struct FingerState {
   bool contact = false;          // debounced tactile contact
@@ -95,11 +136,14 @@ struct LoopSnapshot {
   HandMode mode = HandMode::Hold;
   LoopFault fault = LoopFault::None;
   int fault_finger = -1;         // the finger a contact fault is about, −1 if none
+  FaultDetail fault_detail;      // what the fault is about (device, field, value)
   bool hand_ready = false;       // a hand sample has been seen and the commands initialised
   int joint_count = 0, finger_count = 0;
   JointArray joint_position{}, motor_position{}, joint_torque{}, motor_command{};
   std::array<FingerState, kMaxFingers> fingers{};
   std::int64_t tactile_time_ns = 0;  // receive time of the tactile frame used
+  std::int64_t tactile_receive_ns = 0;  // receive time of the newest tactile frame read
+  std::int64_t hand_time_ns = 0;     // receive time of the newest hand sample read
   drivers::CycleStatus hand_status = drivers::CycleStatus::Stale;
   drivers::CycleStatus tactile_status = drivers::CycleStatus::Stale;
   drivers::CycleStatus arm_status = drivers::CycleStatus::Stale;
@@ -107,6 +151,7 @@ struct LoopSnapshot {
   std::uint64_t missed_deadlines = 0;     // total, as the loop saw them
   std::int64_t contact_to_force_ns = -1;  // contact snapshot → the setpoint taken, last one
   std::uint64_t hand_write_failures = 0;
+  std::uint64_t bad_samples = 0;          // samples refused (each device, every cycle it failed)
 };
 
 }  // namespace graspd::control

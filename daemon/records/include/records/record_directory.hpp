@@ -22,8 +22,10 @@ class RecordDirectory {
   const std::string& path() const { return directory_; }
   // Each returns the file's path.
   std::string writeGraspRecord(const config::Json& record, const std::string& goal_id);
+  // The file opens with '#' lines: the cause in full, then each of notes (the devices' health);
+  // its name carries the cause's first word (up to ':' or 48 characters).
   std::string writeFlightRecord(const std::vector<control::CycleRecord>& cycles, const std::string& cause,
-                                const std::vector<std::string>& state_names);
+                                const std::vector<std::string>& state_names, const std::vector<std::string>& notes = {});
 
   // The CSV of a flight record (header + one row per cycle), for tests and tools.
   static std::string flightCsv(const std::vector<control::CycleRecord>& cycles,

@@ -65,6 +65,9 @@ struct SequencerInputs {
   const control::LoopSnapshot* loop = nullptr;    // the newest (null until the first)
   const worker::PlanAnswer* plan = nullptr;       // arrived since the last step
   const worker::ForceAnswer* forces = nullptr;
+  // The loop's latched fault in words (control/fault_description.hpp with the driver's own text),
+  // when the supervisor has it: the fault's cause. Null: the fault's name alone.
+  const std::string* fault_description = nullptr;
 };
 
 struct SequencerSettings {

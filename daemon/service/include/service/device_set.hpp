@@ -27,6 +27,8 @@ class DeviceSet {
 
   // "" when all three are active; otherwise the first failure (those activated are deactivated).
   std::string activate();
+  // What each driver's activation said (its endpoint, its I/O thread's scheduling), for the log.
+  const std::vector<std::string>& activationNotes() const { return activation_notes_; }
   // Clears a device fault latched in a driver (enterFault → recover → activate); "" on success.
   std::string recover(drivers::DeviceKind kind);
   void shutdown();
@@ -40,6 +42,7 @@ class DeviceSet {
 
  private:
   std::vector<std::string> plugin_paths_;  // before the handles: filled while they are made
+  std::vector<std::string> activation_notes_;
   loader::DriverHandle hand_, arm_, tactile_;
   drivers::HandDriver* hand_driver_ = nullptr;
   drivers::ArmDriver* arm_driver_ = nullptr;

@@ -15,6 +15,7 @@
 // the setting or driver.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -73,6 +74,27 @@ class GraspListener {
   }
 };
 
+// One device's health, as graspd sees it (GraspStatus's per-device block, docs/dds.md).
+enum class DeviceState : std::uint8_t { Ok, Stale, Fault, Disconnected };
+const char* toString(DeviceState state) noexcept;
+
+struct DeviceHealth {
+  std::string device;                  // hand, arm, tactile
+  DeviceState state = DeviceState::Disconnected;
+  double sample_age = -1.0;            // s since the last good sample, −1: none yet
+  std::uint64_t reconnects = 0;
+  double worst_gap = 0.0;              // s, the longest time between two good samples
+  std::string fault;                   // the driver's own text of its latched fault
+  std::string endpoint;
+  std::vector<std::pair<std::string, std::uint64_t>> decode_errors;  // by kind
+};
+
+// The loop's timing over some span (since start, or the current goal's).
+struct LoopSpanStats {
+  rt::TimingStats wake_latency, execution;  // ns
+  std::uint64_t overruns = 0, missed_deadlines = 0, cycles = 0;
+};
+
 struct ServiceStatus {
   sequencer::GraspState state = sequencer::GraspState::Idle;
   sequencer::Outcome outcome = sequencer::Outcome::None;
@@ -83,6 +105,8 @@ struct ServiceStatus {
   std::uint64_t overruns = 0, missed_deadlines = 0, cycles = 0;
   std::string realtime;  // the real-time set-up's summary
   bool ready = false;
+  std::array<DeviceHealth, 3> devices;  // hand, arm, tactile
+  LoopSpanStats goal_loop;              // since the current (or last) goal was accepted
 };
 
 struct ServiceOptions {
@@ -134,6 +158,10 @@ class GraspService {
   void finishReset(std::int64_t now_ns);
   void publish(const ServiceEvent& event);
   void notifySystemd(std::int64_t now_ns);
+  void refreshDeviceHealth(std::int64_t now_ns);
+  std::string faultDescription() const;
+  void markGoalStart();
+  LoopSpanStats goalLoopStats() const;
   void safeShutdown();
   void stopThreads();
 
@@ -170,6 +198,12 @@ class GraspService {
   sequencer::GraspState last_state_ = sequencer::GraspState::Idle;
   std::uint64_t last_heartbeat_ = 0;
   std::int64_t last_watchdog_ns_ = 0, last_snapshot_ns_ = 0;
+  std::vector<std::string> joint_names_;  // "index.flexion_1", for fault texts
+  std::string fault_description_;         // the latched loop fault in words, once per fault
+  std::int64_t next_health_ns_ = 0;
+  std::array<DeviceHealth, 3> devices_health_;
+  rt::TimingMark goal_wake_mark_, goal_execution_mark_;
+  std::uint64_t goal_overruns_mark_ = 0, goal_missed_mark_ = 0, goal_cycles_mark_ = 0;
   mutable std::mutex status_mutex_;  // status_ between the supervisor and readers (not the loop)
   ServiceStatus status_;
 };

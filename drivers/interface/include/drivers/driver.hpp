@@ -59,8 +59,13 @@ struct LifecycleResult {
 struct DriverDiagnostics {
   bool connected = false;
   std::string endpoint;
-  std::string fault;  // the device's last fault, empty if none
-  std::vector<std::pair<std::string, std::uint64_t>> counters;
+  std::string fault;  // the device's last fault in its own terms, empty if none
+  std::uint64_t reconnects = 0;       // connections after the first
+  std::int64_t last_sample_ns = 0;    // CLOCK_MONOTONIC of the last good sample, 0: never
+  std::int64_t silent_ns = 0;         // how long the I/O thread has listened without one
+  std::int64_t worst_gap_ns = 0;      // the longest time between two good samples
+  std::vector<std::pair<std::string, std::uint64_t>> decode_errors;  // by kind, since activation
+  std::vector<std::pair<std::string, std::uint64_t>> counters;       // everything else
 };
 
 class Driver {

@@ -18,7 +18,7 @@
 #include "drivers/driver.hpp"
 
 namespace graspd::drivers {
-inline constexpr int kDriverAbiVersion = 1;
+inline constexpr int kDriverAbiVersion = 2;  // 2: DriverDiagnostics gained reconnects, sample times, decode_errors
 }
 
 #define GRASPD_DRIVER_PLUGIN(factory)                                                              \

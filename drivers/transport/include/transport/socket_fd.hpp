@@ -53,8 +53,13 @@ ConnectResult listenUnixSeqpacket(const std::string& path);
 // Waits until fd is readable or timeout_ms passes. 1 readable, 0 timeout, −1 error or hang-up.
 int waitReadable(int fd, int timeout_ms) noexcept;
 
-// Reads one CAN frame (a whole record). 1 read, 0 nothing available, −1 the link is gone.
-int readCanFrame(int fd, can_frame& out) noexcept;
+// What one read of a CAN record brought. A record of another size than struct can_frame is
+// never a frame: ShortRecord and LongRecord (seen through MSG_TRUNC, its tail discarded by the
+// kernel) are for the caller to count; the link goes on.
+enum class CanRead { Frame, Nothing, ShortRecord, LongRecord, Gone };
+const char* toString(CanRead read) noexcept;
+// Reads one CAN record.
+CanRead readCanFrame(int fd, can_frame& out) noexcept;
 // Writes one CAN frame. false when the link is gone or the queue is full.
 bool writeCanFrame(int fd, const can_frame& frame) noexcept;
 

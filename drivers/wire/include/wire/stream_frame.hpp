@@ -45,11 +45,15 @@ enum class DecodeError : std::uint8_t {
   BadVersion,      // a frame of another protocol version
   OversizeLength,  // length beyond the protocol's maximum
   BadCrc,          // checksum mismatch
-  SequenceGap,     // a frame's sequence is not the previous + 1 (counted once per gap)
+  SequenceGap,     // a frame's sequence is ahead of the previous + 1 (counted once per gap;
+                   //   the frames skipped are added to missed_frames, modulo 2³²)
   UnknownType,     // a type this side does not know
   BadPayload,      // a payload whose length or contents do not fit its type
+  SequenceRepeat,  // a frame whose sequence is the previous one's or older (more than 2³¹
+                   //   behind, modulo 2³²): a repeat or a reordering, never a gap; the frame
+                   //   is dropped (its data is not newer than what was delivered)
 };
-inline constexpr int kDecodeErrorKinds = 7;
+inline constexpr int kDecodeErrorKinds = 8;
 const char* toString(DecodeError error) noexcept;
 
 struct DecodeCounters {

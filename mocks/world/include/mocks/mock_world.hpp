@@ -48,6 +48,7 @@ struct WorldSnapshot {
   std::uint64_t arm_bad_commands = 0;  // command bytes that failed framing or payload checks
   std::uint64_t arm_clients = 0;
   std::uint64_t tactile_clients = 0;
+  bool hand_connected = false, arm_connected = false, tactile_connected = false;  // a client now
 };
 
 class MockWorld {
@@ -76,6 +77,10 @@ class MockWorld {
 
  private:
   void run();
+ public:
+  // What the world thread got of its priority (config `priority`), once it has started.
+  std::string schedulingReport() const;
+ private:
   void tick(std::int64_t now_ns, std::uint64_t tick_index);
   void serviceHand(std::uint64_t tick_index);
   void serviceArm(std::int64_t now_ns, std::uint64_t tick_index);
@@ -115,6 +120,8 @@ class MockWorld {
   std::uint64_t next_request_ = 1;
   WorldSnapshot snapshot_;
   std::atomic<bool> running_{false};
+  mutable std::mutex report_mutex_;
+  std::string scheduling_report_;
   std::thread thread_;
 };
 

@@ -1,4 +1,4 @@
-// WorldConfig: mock_world's scene and endpoints, read from YAML (config/mock_world.yaml is the
+// WorldConfig: mock_world's scene and endpoints, read from YAML (config/sim/mock_world.yaml is the
 // default; keys below). Unknown keys and bad values are errors naming the key path.
 //
 //   hand: ../hands/dlr_hit2.yaml          # relative to the config file
@@ -12,6 +12,8 @@
 //             link_damping, motor_speed, contact_radius}
 //   tactile: {rows: 8, cols: 20, regions: "r,c;…", counts_per_newton, spread, noise, seed}
 //   faults: ["corrupt tactile 0.01", …]   # fault-injection commands run at start
+//   priority: 60                          # the world thread's SCHED_FIFO priority when
+//                                         #   permitted (0: an ordinary thread); it says so if not
 // Units SI; poses in {W} (z up).
 #pragma once
 
@@ -52,6 +54,10 @@ struct WorldConfig {
   HandSimulationSettings hand_settings;
   TactileSimulationSettings tactile;
   std::vector<std::string> faults;
+  // The world thread (physics and every stream server) runs SCHED_FIFO at this priority when the
+  // process may (root, CAP_SYS_NICE, RLIMIT_RTPRIO), below graspd's I/O threads and loop, so a
+  // busy machine does not stall the devices graspd listens to; 0: an ordinary thread.
+  int priority = 0;
 };
 
 // Throws online::InvalidInput naming the file and key path.

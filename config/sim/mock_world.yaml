@@ -3,7 +3,7 @@
 # the DLR/HIT II on the PA10 starting clear of it. Keys: mocks/world/include/mocks/world_config.hpp.
 # Units SI; poses in the world frame {W}, z up; orientation [w, x, y, z].
 description: seed cylinder on a table, DLR/HIT II on the PA10, Tekscan sheet with five 4x4 regions
-hand: hands/dlr_hit2.yaml
+hand: ../hands/dlr_hit2.yaml
 object:
   shape: cylinder
   dimensions: {radius: 0.0225, height: 0.13}
@@ -18,7 +18,7 @@ wrist:
   orientation: [1, 0, 0, 0]
 endpoints:
   hand: unix:/tmp/graspd-mock-hand.sock   # or a (v)can interface name, e.g. vcan0
-  arm: 127.0.0.1:47010                    # the ports config/graspd.yaml connects to (0: the
+  arm: 127.0.0.1:47010                    # the ports config/sim/graspd.yaml connects to (0: the
   tactile: 127.0.0.1:47011                #   kernel picks one; mock_world prints what it got)
   control: 127.0.0.1:47012
 rates_hz: {physics: 10000, hand_status: 1000, tactile: 200, arm_state: 200}
@@ -39,3 +39,4 @@ tactile:
   noise: 1.0
   seed: 1
 faults: []
+priority: 60   # SCHED_FIFO for the world's thread where permitted (below graspd's I/O 70 and loop 80)
