@@ -4,6 +4,7 @@
 #include <cmath>
 #include <linux/can/error.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <utility>
 
@@ -140,13 +141,24 @@ void DlrHit2Driver::handleFrame(const can_frame& frame, wire::can::HandStatusAss
   for (std::size_t k = 0; k < wire::can::kCanDecodeErrorKinds; ++k) counters_.set(k, assembler.counters().errors[k]);
 }
 
+bool DlrHit2Driver::sendFrame(int fd, const can_frame& frame) {
+  if (transport::writeCanFrame(fd, frame)) return true;
+  // A full send queue (EAGAIN on a Unix socket, ENOBUFS on a CAN interface) is not a lost link:
+  // the frame is counted and dropped, and the next command replaces it.
+  if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS) {
+    counters_.add(kFramesDropped);
+    return true;
+  }
+  return false;
+}
+
 bool DlrHit2Driver::sendCommand(int fd, const MotorCommand& command) {
   for (int f = 0; f < id_map_.fingers; ++f) {
     can_frame frame{};
     const std::span<const double, 3> theta(command.theta.data() + 3 * f, 3);
     if (!wire::can::encodeCommand(id_map_, f, theta, static_cast<std::uint8_t>(command.sequence),
                                   wire::can::kCommandEnable, frame) ||
-        !transport::writeCanFrame(fd, frame))
+        !sendFrame(fd, frame))
       return false;
   }
   counters_.add(kCommandsSent);
@@ -179,7 +191,7 @@ bool DlrHit2Driver::serve(int fd, const std::atomic<bool>& running, wire::can::H
     }
     const std::int64_t now = rt::monotonicNowNs();
     if (now >= next_heartbeat) {
-      if (!transport::writeCanFrame(fd, wire::can::encodeHostHeartbeat(id_map_, heartbeat_counter++))) return received;
+      if (!sendFrame(fd, wire::can::encodeHostHeartbeat(id_map_, heartbeat_counter++))) return received;
       next_heartbeat = now + static_cast<std::int64_t>(host_heartbeat_ms_) * 1'000'000;
     }
   }
@@ -201,6 +213,7 @@ DriverDiagnostics DlrHit2Driver::diagnostics() const {
   d.counters.emplace_back("frames", counters_.get(kFrames));
   d.counters.emplace_back("status_cycles", counters_.get(kCycles));
   d.counters.emplace_back("commands_sent", counters_.get(kCommandsSent));
+  d.counters.emplace_back("frames_dropped", counters_.get(kFramesDropped));  // the send queue was full
   d.counters.emplace_back("connects", device_.connects());
   d.counters.emplace_back("disconnects", device_.disconnects());
   return d;

@@ -53,13 +53,14 @@ class DlrHit2Driver final : public HandDriver {
     std::array<double, kMaxHandJoints> theta{};
   };
   enum Counter : std::size_t {
-    kCommandsSent = wire::can::kCanDecodeErrorKinds, kCycles, kFrames, kShortRecords, kLongRecords, kCounters
+    kCommandsSent = wire::can::kCanDecodeErrorKinds, kCycles, kFrames, kShortRecords, kLongRecords, kFramesDropped, kCounters
   };
   void ioLoop(const std::atomic<bool>& running);
   bool serve(int fd, const std::atomic<bool>& running, wire::can::HandStatusAssembler& assembler);  // true: frames came
   void handleFrame(const can_frame& frame, wire::can::HandStatusAssembler& assembler);
   void publishCycle(const wire::can::HandStatusCycle& cycle);
   bool sendCommand(int fd, const MotorCommand& command);
+  bool sendFrame(int fd, const can_frame& frame);  // false: the link is gone (a full queue is not)
 
   transport::LinkSettings link_;
   wire::can::CanIdMap id_map_;

@@ -228,8 +228,11 @@ TEST_CASE("Stopping graspd while it holds the object keeps the hand's commands, 
   goal.hold_time = 600.0;  // HOLDING until the stop
   const double start_z = rig.world.snapshot().object_pose.translation().z();
   REQUIRE(rig.daemon->submitGoal(goal));
-  const bool holding = rig.waitStatus([](const auto& s) { return s.state == GraspState::Holding || s.state == GraspState::Idle ||
-                                                                 s.state == GraspState::Fault; }, 900.0);
+  REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0) >= 0);
+  const auto ended = [&] {
+    return rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 0.0) >= 0;
+  };
+  const bool holding = rig.waitStatus([&](const auto& s) { return s.state == GraspState::Holding || ended(); }, 900.0);
   INFO("graspd said:\n" << rig.transitionsSince(0));
   REQUIRE(holding);
   REQUIRE(rig.daemon->status().state == GraspState::Holding);

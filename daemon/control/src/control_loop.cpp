@@ -133,7 +133,7 @@ void ControlLoop::cycle(std::int64_t now_ns, std::uint64_t missed_before,
   ++cycle_;
   snapshot_.missed_deadlines += missed_before;
   takeCommand();
-  readDevices(now_ns);
+  readDevices();
   checkFaults(missed_before, now_ns);
   computeCommands(now_ns);
   publish(now_ns, wake_latency_ns);
@@ -172,8 +172,7 @@ bool ControlLoop::accepted(const FaultDetail& check) noexcept {
   return false;
 }
 
-void ControlLoop::readDevices(std::int64_t now_ns) noexcept {
-  (void)now_ns;
+void ControlLoop::readDevices() noexcept {
   snapshot_.hand_status = drivers_.hand->read(hand_);
   const std::uint32_t tactile_before = tactile_.sequence;
   const std::int64_t tactile_time_before = tactile_.receive_time_ns;
@@ -322,7 +321,8 @@ void ControlLoop::writeCommands() noexcept {
   const drivers::CycleStatus s =
       drivers_.hand->write(std::span<const double>(output_.data(), static_cast<std::size_t>(layout_.jointCount())));
   last_write_ok_ = s == drivers::CycleStatus::Ok;
-  if (last_write_ok_) {
+  // Stale: the link is down, which the read side judges with the driver's stale time.
+  if (last_write_ok_ || s == drivers::CycleStatus::Stale) {
     write_failure_streak_ = 0;
     return;
   }

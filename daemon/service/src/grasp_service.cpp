@@ -432,6 +432,7 @@ LoopSpanStats GraspService::goalLoopStats() const {
 
 void GraspService::refreshDeviceHealth(std::int64_t now_ns) {
   next_health_ns_ = now_ns + kHealthPeriodNs;
+  const std::int64_t read_ns = rt::monotonicNowNs();  // the samples' ages as of now, never negative
   const auto all = devices_->diagnostics();
   const drivers::CycleStatus statuses[3] = {snapshot_.hand_status, snapshot_.arm_status, snapshot_.tactile_status};
   for (std::size_t k = 0; k < all.size() && k < devices_health_.size(); ++k) {
@@ -439,7 +440,7 @@ void GraspService::refreshDeviceHealth(std::int64_t now_ns) {
     DeviceHealth& h = devices_health_[k];
     h.device = all[k].first;
     h.state = stateOf(d, statuses[k]);
-    h.sample_age = d.last_sample_ns == 0 ? -1.0 : static_cast<double>(now_ns - d.last_sample_ns) * 1e-9;
+    h.sample_age = d.last_sample_ns == 0 ? -1.0 : static_cast<double>(std::max<std::int64_t>(0, read_ns - d.last_sample_ns)) * 1e-9;
     h.reconnects = d.reconnects;
     h.worst_gap = static_cast<double>(d.worst_gap_ns) * 1e-9;
     h.fault = d.fault;

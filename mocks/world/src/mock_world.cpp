@@ -338,6 +338,7 @@ void MockWorld::publishSnapshot() {
   s.arm_clients = arm_.clientsAccepted();
   s.tactile_clients = tactile_.clientsAccepted();
   s.hand_connected = hand_.connected();
+  s.hand_frames_dropped = hand_.droppedFrames();
   s.arm_connected = arm_.connected();
   s.tactile_connected = tactile_.connected();
   std::lock_guard lock(mutex_);

@@ -120,7 +120,9 @@ void CanHandServer::service() {
 
 void CanHandServer::send(const can_frame& frame) {
   if (!peer_.valid() || silent) return;
-  if (!transport::writeCanFrame(peer_.get(), frame) && errno != EAGAIN && !unix_path_.empty()) peer_.close();
+  if (transport::writeCanFrame(peer_.get(), frame)) return;
+  if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS) ++dropped_;  // graspd did not read in time
+  else if (!unix_path_.empty()) peer_.close();
 }
 
 void CanHandServer::receive(const std::function<void(const can_frame&)>& on_frame) {

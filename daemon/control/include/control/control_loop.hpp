@@ -63,8 +63,9 @@ struct ControlLoopSettings {
   // The plausibility bounds of every sample (sample_check.hpp). The hand's joint count and limits
   // are filled in from the hand model; the rest comes from the configuration's plausibility.
   SampleBounds samples;
-  // Hand write() failures in a row before hand_link latches (a bus that takes no commands): 10
-  // cycles, 10 ms at 1 kHz — longer than a queue that is full for a moment.
+  // Hand write() refusals (InvalidCommand, Fault) in a row before hand_link latches (a hand that
+  // takes no commands while it still reports): 10 cycles, 10 ms at 1 kHz. A Stale write (the
+  // link is down) is the read side's to judge, with the driver's stale time.
   int write_failure_cycles = 10;
   // Tracking (the hand file's `tracking`): a motor farther than motor_tracking_error from its
   // command, or a free finger's link farther than link_tracking_error from its motor, for
@@ -108,7 +109,7 @@ class ControlLoop {
 
  private:
   void takeCommand() noexcept;
-  void readDevices(std::int64_t now_ns) noexcept;
+  void readDevices() noexcept;
   void checkFaults(std::uint64_t missed_before, std::int64_t now_ns) noexcept;
   void checkHeldContacts() noexcept;
   void latch(LoopFault fault, int finger = -1, const FaultDetail& detail = {}) noexcept;

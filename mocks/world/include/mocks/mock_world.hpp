@@ -49,6 +49,7 @@ struct WorldSnapshot {
   std::uint64_t arm_clients = 0;
   std::uint64_t tactile_clients = 0;
   bool hand_connected = false, arm_connected = false, tactile_connected = false;  // a client now
+  std::uint64_t hand_frames_dropped = 0;  // status frames graspd's full receive queue refused
 };
 
 class MockWorld {

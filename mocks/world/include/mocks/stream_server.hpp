@@ -74,9 +74,12 @@ class CanHandServer {
   void send(const can_frame& frame);
   void receive(const std::function<void(const can_frame&)>& on_frame);
   bool connected() const { return peer_.valid(); }
+  // Frames the world could not send because graspd's receive queue was full (world thread only).
+  std::uint64_t droppedFrames() const { return dropped_; }
   bool silent = false;
 
  private:
+  std::uint64_t dropped_ = 0;
   std::string endpoint_;
   std::string unix_path_;
   transport::SocketFd listener_;
