@@ -35,7 +35,7 @@ loop:
   overrun_budget: 100
   overrun_drain: 0.02
   flight_recorder_cycles: 4000
-worker: {nice: 5, planner_threads: 2, poll_ms: 0.5}
+worker: {nice: 5, planner_threads: 2, poll_ms: 0.5}   # planner threads: cores beside the loop's (set to your PC's)
 limits:
   motor_speed_deg_s: 60
   closing_speed_deg_s: 25

@@ -7,6 +7,7 @@
 // and every command the hand server received — decoded by the server from the document — is
 // inside the hand file's joint limits (abduction ±15°, flexion 5…85° and 5…65°).
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <catch2/catch.hpp>
@@ -207,6 +208,8 @@ TEST_CASE("Tactile frames of another size, or with counts beyond the sheet's, ar
     rig.tactile.setFrame(64, 64, 0);
     REQUIRE(rig.secondsToFault(5.0) >= 0.0);
     CHECK_THAT(rig.daemon->status().cause, Catch::StartsWith("bad_sample: tactile rows = 64, expected 8"));
+    int received = 0;
+    CHECK(rig.commandsOutsideLimits(received) == 0);
   }
   SECTION("counts of 255 from a sheet that reports at most 250") {
     HostileRig rig;
@@ -218,6 +221,8 @@ TEST_CASE("Tactile frames of another size, or with counts beyond the sheet's, ar
     REQUIRE(after >= 0.0);
     CHECK(after < kOneCycleBound);
     CHECK_THAT(rig.daemon->status().cause, Catch::StartsWith("bad_sample: tactile sensel[0] = 255 counts, beyond the sheet's 250"));
+    int received = 0;
+    CHECK(rig.commandsOutsideLimits(received) == 0);
   }
 }
 
@@ -261,4 +266,35 @@ TEST_CASE("Repeated TCP sequence numbers are counted as repeats, never as 4.29e9
       CHECK(rig.decodeErrors(device, "sequence_repeat") == 0);
     }
   }
+}
+
+TEST_CASE("The PA10 driver numbers its commands from 1 on every new connection", "[hostile]") {
+  // docs/protocols.md §1 and §3: the sequence is per sender and connection, and the arm echoes it.
+  graspd::testing::DocArmServer arm;
+  auto driver = graspd::loader::DriverPlugin::load("pa10", {graspd::loader::defaultPluginDirectory()}).create("arm");
+  REQUIRE(driver->configure({{"endpoint", arm.endpoint()}, {"reconnect_initial_ms", "10"}}).ok);
+  REQUIRE(driver->activate().ok);
+  auto& pa10 = dynamic_cast<graspd::drivers::ArmDriver&>(*driver);
+  graspd::drivers::ArmSample sample;
+  auto connected_and_fresh = [&] { return pa10.read(sample) == graspd::drivers::CycleStatus::Ok; };
+  auto wait = [](const std::function<bool()>& condition) {
+    for (int k = 0; k < 3000 && !condition(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return condition();
+  };
+  REQUIRE(wait(connected_and_fresh));
+  graspd::drivers::WristPose pose;
+  pose.position = {0.3, 0.0, 0.45};
+  REQUIRE(pa10.commandPose(pose, 0.1, 0.5) == graspd::drivers::CycleStatus::Ok);
+  REQUIRE(pa10.stop() == graspd::drivers::CycleStatus::Ok);
+  REQUIRE(wait([&] { const auto r = arm.received(); return !r.empty() && r.back().size() == 2; }));
+  arm.dropClient();
+  REQUIRE(wait([&] { return arm.received().size() == 2; }));  // graspd reconnected
+  REQUIRE(wait(connected_and_fresh));
+  REQUIRE(pa10.hold() == graspd::drivers::CycleStatus::Ok);
+  REQUIRE(wait([&] { const auto r = arm.received(); return r.size() == 2 && r.back().size() == 1; }));
+  const auto r = arm.received();
+  // First connection: PoseCommand (type 1) as 1, Stop (3) as 2; second: Hold (4) as 1 again.
+  CHECK(r[0] == std::vector<std::pair<std::uint8_t, std::uint32_t>>{{1, 1u}, {3, 2u}});
+  CHECK(r[1] == std::vector<std::pair<std::uint8_t, std::uint32_t>>{{4, 1u}});
+  CHECK(driver->shutdown().ok);
 }

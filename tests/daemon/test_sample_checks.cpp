@@ -267,3 +267,30 @@ TEST_CASE("Checking samples and latching a bad_sample allocate nothing", "[contr
   REQUIRE(rig.snap().fault == LoopFault::BadSample);
   CHECK(guard.allocations() == 0);
 }
+
+TEST_CASE("After a late wake the loop gives stale links as long to catch up, then a link still stale is a fault", "[control][samples]") {
+  LoopRig rig;
+  rig.cycles(5);
+  REQUIRE(rig.snap().fault == LoopFault::None);
+  // The machine stalls 100 ms: the loop wakes 100 ms late, having missed 99 deadlines, and the
+  // hand's stream has not caught up yet in that cycle.
+  rig.now += 100'000'000;
+  rig.fake_hand.status = graspd::drivers::CycleStatus::Stale;
+  rig.loop->cycle(rig.now, 99, 100'000'000);
+  rig.now += 1'000'000;
+  CHECK(rig.snap().fault == LoopFault::None);  // the loop's lateness is not blamed on the hand
+  rig.cycles(98);                               // still inside the 100 ms of grace
+  CHECK(rig.snap().fault == LoopFault::None);
+  rig.cycles(3);                                // past it, the hand still stale: hand_link
+  REQUIRE(rig.snap().fault == LoopFault::HandLink);
+  CHECK(rig.snap().fault_detail.status == graspd::drivers::CycleStatus::Stale);
+  SECTION("a device fault is never deferred") {
+    LoopRig other;
+    other.cycles(5);
+    other.now += 100'000'000;
+    other.fake_hand.status = graspd::drivers::CycleStatus::Fault;
+    other.loop->cycle(other.now, 99, 100'000'000);
+    CHECK(other.snap().fault == LoopFault::HandLink);
+    CHECK(other.snap().fault_detail.status == graspd::drivers::CycleStatus::Fault);
+  }
+}

@@ -189,6 +189,16 @@ void DocStreamServer::setFirstSequence(std::uint32_t first) {
   first_sequence_ = first;
 }
 
+std::vector<std::vector<std::pair<std::uint8_t, std::uint32_t>>> DocStreamServer::received() const {
+  std::lock_guard lock(mutex_);
+  return received_;
+}
+
+void DocStreamServer::dropClient() {
+  std::lock_guard lock(mutex_);
+  drop_ = true;
+}
+
 void DocStreamServer::setRepeatSequence(bool repeat) {
   std::lock_guard lock(mutex_);
   repeat_ = repeat;
@@ -214,10 +224,29 @@ void DocStreamServer::run() {
     {
       std::lock_guard lock(mutex_);
       next_sequence_ = first_sequence_;  // §1: 1 on a new connection (a hostile server may start elsewhere)
+      received_.emplace_back();
+      drop_ = false;
     }
+    std::vector<std::uint8_t> inbox;
     while (running_.load()) {
-      std::uint8_t discard[512];
-      if (::recv(fd, discard, sizeof discard, MSG_DONTWAIT) == 0) break;  // graspd's commands: not acted on
+      std::uint8_t bytes_in[512];
+      const ssize_t got = ::recv(fd, bytes_in, sizeof bytes_in, MSG_DONTWAIT);
+      if (got == 0) break;
+      if (got > 0) inbox.insert(inbox.end(), bytes_in, bytes_in + got);
+      // graspd's frames, header by hand (§1): type at 5, sequence at 8, length at 12; not acted on.
+      while (inbox.size() >= 16) {
+        std::uint32_t sequence = 0, length = 0;
+        std::memcpy(&sequence, inbox.data() + 8, 4);
+        std::memcpy(&length, inbox.data() + 12, 4);
+        if (inbox.size() < 20 + static_cast<std::size_t>(length)) break;
+        std::lock_guard lock(mutex_);
+        received_.back().emplace_back(inbox[5], sequence);
+        inbox.erase(inbox.begin(), inbox.begin() + 20 + static_cast<std::ptrdiff_t>(length));
+      }
+      {
+        std::lock_guard lock(mutex_);
+        if (drop_) break;
+      }
       std::vector<std::uint8_t> bytes;
       {
         std::lock_guard lock(mutex_);

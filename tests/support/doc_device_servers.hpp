@@ -66,6 +66,10 @@ class DocStreamServer {
   // start near 2³² to wrap), and whether each frame repeats its predecessor's.
   void setFirstSequence(std::uint32_t first);
   void setRepeatSequence(bool repeat);
+  // The frames graspd sent (commands), by connection: each (type, sequence), read by hand from
+  // the §1 header; and closing the connection graspd holds (it must reconnect).
+  std::vector<std::vector<std::pair<std::uint8_t, std::uint32_t>>> received() const;
+  void dropClient();
 
  protected:
   // One frame's type and payload, under the mutex.
@@ -83,6 +87,8 @@ class DocStreamServer {
   int port_ = 0;
   std::uint32_t first_sequence_ = 1, next_sequence_ = 1;
   bool repeat_ = false;
+  bool drop_ = false;
+  std::vector<std::vector<std::pair<std::uint8_t, std::uint32_t>>> received_;
   std::atomic<bool> running_{true};
   std::thread thread_;
 };

@@ -132,6 +132,10 @@ void ControlLoop::cycle(std::int64_t now_ns, std::uint64_t missed_before,
                         std::int64_t wake_latency_ns) noexcept {
   ++cycle_;
   snapshot_.missed_deadlines += missed_before;
+  // A loop that woke late by L gives the streams L to catch up before a stale link is a fault: what
+  // stalled the loop (a shared VM's CPU) may have stalled what feeds the links. The late wake
+  // itself is an overrun, counted as such.
+  if (missed_before > 0) stale_grace_until_ns_ = std::max(stale_grace_until_ns_, now_ns + std::max<std::int64_t>(0, wake_latency_ns));
   takeCommand();
   readDevices();
   checkFaults(missed_before, now_ns);
@@ -224,7 +228,9 @@ bool linkFailed(drivers::CycleStatus status, bool& seen) noexcept {
 
 void ControlLoop::checkLink(LoopFault fault, drivers::DeviceKind device, drivers::CycleStatus status, bool& seen,
                             std::int64_t receive_ns, std::int64_t now_ns) noexcept {
-  if (linkFailed(status, seen)) latch(fault, -1, linkDetail(device, status, receive_ns, now_ns));
+  if (!linkFailed(status, seen)) return;
+  if (status == drivers::CycleStatus::Stale && now_ns < stale_grace_until_ns_) return;  // catching up after a late wake
+  latch(fault, -1, linkDetail(device, status, receive_ns, now_ns));
 }
 
 void ControlLoop::checkFaults(std::uint64_t missed_before, std::int64_t now_ns) noexcept {

@@ -1,6 +1,9 @@
 // The mock's TCP and CAN endpoints with fault injection (see the header).
 #include "mocks/stream_server.hpp"
 
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -40,6 +43,11 @@ void TcpStreamServer::service(std::int64_t now_ns) {
       ::close(fd);  // refused: the link is "down", or a client is already served
     } else {
       client_ = transport::SocketFd(fd);
+      // Each frame goes out at once: with Nagle's algorithm a small state frame waits for the
+      // ACK of the one before, which the client may delay 40 ms (seen: 44 ms gaps in the arm's
+      // stream whenever graspd sent a command).
+      const int one = 1;
+      setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
       decoder_.reset();
       ++accepted_;
     }

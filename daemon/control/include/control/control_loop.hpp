@@ -7,7 +7,8 @@
 //      on the fingertip cloud (eq. 6.1), contact stop while closing (seed §6.1 step 3);
 //   3a. every sample checked against the device's model before anything uses it
 //      (sample_check.hpp): a sample outside is a bad_sample fault and is not used;
-//   4. faults: a driver fault or stale data, sustained overruns, torque beyond limits, contact
+//   4. faults: a driver fault or stale data (a loop that woke late by L first gives the links L
+//      to catch up), sustained overruns, torque beyond limits, contact
 //      lost or slipping while holding, repeated hand write failures, a motor or link that does
 //      not follow — latched with what they are about (FaultDetail), the commands held;
 //   5. the commands of the mode: hold, move, close, or the flexible-joint law
@@ -149,6 +150,7 @@ class ControlLoop {
   std::uint64_t force_ramp_cycles_ = 0;  // cycles of forces applied since Force mode began
   bool seen_hand_ = false, seen_tactile_ = false, seen_arm_ = false;  // each has delivered once
   double overrun_bucket_ = 0.0;
+  std::int64_t stale_grace_until_ns_ = 0;  // no stale-link fault before this (after a late wake)
   int torque_streak_ = 0;
   int write_failure_streak_ = 0;
   bool hand_plausible_ = false;  // this cycle's hand sample passed its checks
