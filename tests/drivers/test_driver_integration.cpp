@@ -211,7 +211,11 @@ TEST_CASE("DLR/HIT II driver over SOCK_SEQPACKET: status cycles, motor commands,
     CHECK(hand(driver).write(command) == CycleStatus::InvalidCommand);
   }
   SECTION("a frozen joint stops following its motor: the spring torque K(θ − q) grows") {
-    REQUIRE(world->inject("freeze 4 on") == "ok");
+    REQUIRE(world->inject("freeze 4 on") == "ok");  // in effect once answered
+    // The link where it froze: a sample taken after the freeze (before it, the link was still
+    // settling by a few 1e-4 rad).
+    const std::uint32_t before = sample.sequence;
+    REQUIRE(waitFor([&] { return status() == CycleStatus::Ok && sample.sequence > before + 2; }, 1000) >= 0);
     std::vector<double> command(sample.motor_position.begin(), sample.motor_position.begin() + 15);
     const double q_frozen = sample.joint_position[4];
     command[4] += 0.3;
