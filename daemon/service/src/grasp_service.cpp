@@ -294,18 +294,7 @@ void GraspService::apply(const sequencer::SequencerActions& a) {
   }
   if (a.dump_flight_recorder) {
     try {
-      std::vector<std::string> notes;
-      for (const DeviceHealth& h : devices_health_) {
-        std::string note = "device " + h.device + ": " + toString(h.state) + ", last sample " +
-                           std::to_string(static_cast<long long>(h.sample_age * 1e3)) + " ms ago, " +
-                           std::to_string(h.reconnects) + " reconnects, worst gap " +
-                           std::to_string(static_cast<long long>(h.worst_gap * 1e3)) + " ms";
-        for (const auto& [kind, count] : h.decode_errors)
-          if (count != 0) note += ", " + kind + " " + std::to_string(count);
-        if (!h.fault.empty()) note += ", fault: " + h.fault;
-        notes.push_back(note);
-      }
-      const std::string path = records_->writeFlightRecord(recorder_->copyFromNonRt(), sequencer_->cause(), stateNames(), notes);
+      const std::string path = records_->writeFlightRecord(recorder_->copyFromNonRt(), sequencer_->cause(), stateNames(), deviceNotes());
       logger_->error("fault: {}; flight record {}", sequencer_->cause(), path);
       publish({ServiceEvent::Kind::Fault, sequencer_->goalId(), sequencer_->state(), sequencer_->outcome(), path});
     } catch (const std::exception& e) {
@@ -315,24 +304,7 @@ void GraspService::apply(const sequencer::SequencerActions& a) {
   if (a.record) {
     try {
       config::Json record = *a.record;
-      record["loop"] = config::Json{{"wake_latency", rt::toString(clock_->wakeLatency().stats())},
-                                    {"execution", rt::toString(clock_->execution().stats())},
-                                    {"overruns", clock_->overruns()}};
-      const LoopSpanStats goal = goalLoopStats();
-      record["loop_goal"] = config::Json{{"wake_latency", rt::toString(goal.wake_latency)},
-                                         {"execution", rt::toString(goal.execution)},
-                                         {"overruns", goal.overruns},
-                                         {"missed_deadlines", goal.missed_deadlines},
-                                         {"cycles", goal.cycles}};
-      config::Json devices = config::Json::array();
-      for (const DeviceHealth& h : devices_health_) {
-        config::Json errors = config::Json::object();
-        for (const auto& [kind, count] : h.decode_errors) errors[kind] = count;
-        devices.push_back({{"device", h.device}, {"state", toString(h.state)}, {"sample_age_s", h.sample_age},
-                           {"reconnects", h.reconnects}, {"worst_gap_s", h.worst_gap}, {"fault", h.fault},
-                           {"decode_errors", errors}});
-      }
-      record["devices"] = devices;
+      addLoopAndDevices(record);
       const std::string path = records_->writeGraspRecord(record, sequencer_->goalId());
       publish({ServiceEvent::Kind::Record, sequencer_->goalId(), sequencer_->state(), sequencer_->outcome(), path});
     } catch (const std::exception& e) {
@@ -428,6 +400,44 @@ LoopSpanStats GraspService::goalLoopStats() const {
   g.missed_deadlines = clock_->missedDeadlines() - goal_missed_mark_;
   g.cycles = clock_->cycles() - goal_cycles_mark_;
   return g;
+}
+
+// The devices' health, one line each, for the flight record's head.
+std::vector<std::string> GraspService::deviceNotes() const {
+  std::vector<std::string> notes;
+  for (const DeviceHealth& h : devices_health_) {
+    std::string note = "device " + h.device + ": " + toString(h.state) + ", last sample " +
+                       std::to_string(static_cast<long long>(h.sample_age * 1e3)) + " ms ago, " +
+                       std::to_string(h.reconnects) + " reconnects, worst gap " +
+                       std::to_string(static_cast<long long>(h.worst_gap * 1e3)) + " ms";
+    for (const auto& [kind, count] : h.decode_errors)
+      if (count != 0) note += ", " + kind + " " + std::to_string(count);
+    if (!h.fault.empty()) note += ", fault: " + h.fault;
+    notes.push_back(note);
+  }
+  return notes;
+}
+
+// The grasp record's `loop` (since start), `loop_goal` and `devices` (docs/grasp-records.md).
+void GraspService::addLoopAndDevices(config::Json& record) const {
+  record["loop"] = config::Json{{"wake_latency", rt::toString(clock_->wakeLatency().stats())},
+                                {"execution", rt::toString(clock_->execution().stats())},
+                                {"overruns", clock_->overruns()}};
+  const LoopSpanStats goal = goalLoopStats();
+  record["loop_goal"] = config::Json{{"wake_latency", rt::toString(goal.wake_latency)},
+                                     {"execution", rt::toString(goal.execution)},
+                                     {"overruns", goal.overruns},
+                                     {"missed_deadlines", goal.missed_deadlines},
+                                     {"cycles", goal.cycles}};
+  config::Json devices = config::Json::array();
+  for (const DeviceHealth& h : devices_health_) {
+    config::Json errors = config::Json::object();
+    for (const auto& [kind, count] : h.decode_errors) errors[kind] = count;
+    devices.push_back({{"device", h.device}, {"state", toString(h.state)}, {"sample_age_s", h.sample_age},
+                       {"reconnects", h.reconnects}, {"worst_gap_s", h.worst_gap}, {"fault", h.fault},
+                       {"decode_errors", errors}});
+  }
+  record["devices"] = devices;
 }
 
 void GraspService::refreshDeviceHealth(std::int64_t now_ns) {

@@ -160,6 +160,8 @@ class GraspService {
   void notifySystemd(std::int64_t now_ns);
   void refreshDeviceHealth(std::int64_t now_ns);
   std::string faultDescription() const;
+  std::vector<std::string> deviceNotes() const;
+  void addLoopAndDevices(config::Json& record) const;
   void markGoalStart();
   LoopSpanStats goalLoopStats() const;
   void safeShutdown();
