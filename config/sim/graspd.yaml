@@ -64,7 +64,7 @@ uncertainty:
   contact_uncertainty: 0.001   # m, δp_max of the force LP: the tactile contact's own uncertainty
   center_of_mass_uncertainty: 0.01
   joint_error_deg: 1.5
-timeouts_s: {planning: 30, reaching: 20, closing: 8, contact: 1, force: 2, holding: 10, task_state: 15, release: 20}
+timeouts_s: {planning: 30, reaching: 20, closing: 8, contact: 1, force: 2, holding: 10, task_state: 15, release: 20, shutdown: 20}
 sequence:
   open_posture_deg: [0, 5, 5]   # per finger: abduction, flexion 1, flexion 2 (all fingers alike)
   approach_distance: 0.08      # m: the pre-grasp pose, back along a collision-free approach line
@@ -77,6 +77,7 @@ sequence:
   hold_time: 0.5
   overshoot_deg: 12
 record_directory: ../../build/records   # under systemd: /var/lib/graspd (the unit passes --record-directory)
+state_directory: ../../build/state      # whether an object may be in the hand, across restarts (systemd: /var/lib/graspd)
 flight_records_kept: 20
 objects:
   seed_cylinder: {shape: cylinder, dimensions: {radius: 0.0225, height: 0.13}, mass: 0.1, friction: 0.3}

@@ -7,6 +7,7 @@ add_library(graspd_sequencer STATIC
   src/grasp_motion.cpp
   src/grasp_sequencer.cpp
   src/grasp_state.cpp
+  src/sequencer_put_down.cpp
   src/sequencer_states.cpp
 )
 add_library(graspd::sequencer ALIAS graspd_sequencer)

@@ -5,9 +5,14 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_library(graspd_service STATIC
   src/device_set.cpp
   src/goal_intake.cpp
+  src/goal_intake_thread.cpp
   src/grasp_service.cpp
+  src/grasp_state_file.cpp
+  src/record_writer.cpp
+  src/service_health.cpp
   src/service_settings.cpp
   src/signal_watcher.cpp
+  src/supervisor_step.cpp
   src/systemd_notifier.cpp
 )
 add_library(graspd::service ALIAS graspd_service)

@@ -27,3 +27,5 @@ target_link_libraries(test_hostile_devices PRIVATE graspd::service mock_world_li
 add_dependencies(test_hostile_devices graspd)
 graspd_test(test_grasp_geometry test_grasp_geometry.cpp)
 target_link_libraries(test_grasp_geometry PRIVATE graspd::sequencer)
+graspd_test(test_held_object test_held_object.cpp)
+target_link_libraries(test_held_object PRIVATE graspd::sequencer)

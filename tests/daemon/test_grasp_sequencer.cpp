@@ -9,6 +9,7 @@ using graspd::control::LoopFault;
 using graspd::sequencer::GraspState;
 using graspd::sequencer::Outcome;
 using graspd::testing::SequencerRig;
+using graspd::testing::rigSettings;
 
 namespace {
 
@@ -176,14 +177,28 @@ TEST_CASE("An arm that stops following while holding or in a task state times ou
   SECTION("task") { REQUIRE(rig.runUntilState(GraspState::Task)); }
   rig.arm_follows = false;
   // The arm no longer moves: the waiting state times out, ABORT cannot put the object down
-  // either, and its own time-out ends in FAULT with the arm stopped.
+  // either, and its own time-out ends in FAULT with the arm stopped and the hand held (the
+  // loop was forcing: a fault the sequencer raises itself sends Hold too).
   REQUIRE(rig.runUntilState(GraspState::Fault, 200.0));
   CHECK(rig.arm_stops >= 1);
   CHECK(rig.flight_dumps == 1);
   CHECK(rig.seq.cause().find("ABORT did not complete") != std::string::npos);
+  REQUIRE(rig.actions.back().loop);
+  CHECK(rig.actions.back().loop->mode == graspd::control::HandMode::Hold);
+  // The object is still in the hand: the reset leads to HELD, which refuses goals until a
+  // release puts it down where it was taken.
   rig.arm_follows = true;
   REQUIRE(rig.seq.reset(rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Held));
+  CHECK_THAT(rig.seq.submit(rig.goal(), rig.now), Catch::Contains("an object may be in the hand"));
+  const std::size_t before = rig.arm_targets.size();
+  REQUIRE(rig.seq.release(rig.now).empty());
   REQUIRE(rig.runUntilState(GraspState::Idle));
+  CHECK(rig.seq.outcome() == Outcome::Aborted);
+  REQUIRE(rig.arm_targets.size() == before + 3);  // down to where it was taken, the pre-grasp, up
+  const Eigen::Vector3d down = rig.arm_targets[before].translation() - rig.plan->wrist_in_world.translation();
+  CHECK(down.head<2>().norm() < 1e-4);
+  CHECK(std::abs(down.z() - rigSettings().sequence.put_down_clearance) < 1e-3);
   requireNewGoalSucceeds(rig);
 }
 
@@ -265,9 +280,9 @@ TEST_CASE("The force problem takes the tactile contact uncertainty and the locat
   CHECK(rig.force_tasks[0]->friction == 0.3);
 }
 
-TEST_CASE("Every loop fault ends in FAULT naming it, with the arm stopped and a flight record", "[sequencer]") {
-  for (LoopFault fault : {LoopFault::HandLink, LoopFault::TactileLink, LoopFault::ArmLink, LoopFault::Overrun,
-                          LoopFault::TorqueLimit, LoopFault::ContactLost, LoopFault::Slip, LoopFault::BadSample}) {
+TEST_CASE("Every loop fault but torque_limit ends in FAULT naming it, holding, and a reset leads to HELD", "[sequencer]") {
+  for (const LoopFault fault : {LoopFault::HandLink, LoopFault::TactileLink, LoopFault::ArmLink, LoopFault::Overrun,
+                                LoopFault::ContactLost, LoopFault::Slip, LoopFault::BadSample, LoopFault::Tracking}) {
     CAPTURE(graspd::control::toString(fault));
     SequencerRig rig;
     REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
@@ -279,13 +294,35 @@ TEST_CASE("Every loop fault ends in FAULT naming it, with the arm stopped and a 
     CHECK(rig.seq.outcome() == Outcome::Fault);
     CHECK(rig.seq.cause().rfind(std::string(graspd::control::toString(fault)), 0) == 0);
     CHECK(rig.actions.back().arm.kind == graspd::sequencer::ArmRequest::Kind::Stop);
+    REQUIRE(rig.actions.back().loop);
+    CHECK(rig.actions.back().loop->mode == graspd::control::HandMode::Hold);
     CHECK(rig.flight_dumps == 1);
     CHECK(rig.records.size() == 1);
-    // Torque beyond its limit is relieved by opening slowly; the others hold.
-    const bool opens = rig.actions.back().loop && rig.actions.back().loop->mode == graspd::control::HandMode::MoveTo;
-    CHECK(opens == (fault == LoopFault::TorqueLimit));
     if (fault == LoopFault::ContactLost || fault == LoopFault::Slip) CHECK(rig.seq.cause().find("(index)") != std::string::npos);
     CHECK_FALSE(rig.seq.submit(rig.goal(), rig.now).empty());  // a goal waits for the reset
+    REQUIRE(rig.seq.heldObject());
+    REQUIRE(rig.seq.reset(rig.now).empty());
+    REQUIRE(rig.runUntilState(GraspState::Held, 1.0));
+    CHECK(rig.seq.submit(rig.goal(), rig.now).find(std::string(graspd::control::toString(fault))) != std::string::npos);
+    REQUIRE(rig.seq.release(rig.now).empty());
+    REQUIRE(rig.runUntilState(GraspState::Idle, 60.0));
+    CHECK_FALSE(rig.seq.heldObject());
+    requireNewGoalSucceeds(rig);
+  }
+}
+
+TEST_CASE("A fault with nothing in the hand resets to IDLE; torque_limit there opens slowly", "[sequencer]") {
+  for (const LoopFault fault : {LoopFault::HandLink, LoopFault::TorqueLimit}) {
+    CAPTURE(graspd::control::toString(fault));
+    SequencerRig rig;
+    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+    REQUIRE(rig.runUntilState(GraspState::Closing));
+    rig.snap.fault = fault;
+    rig.step();
+    REQUIRE(rig.seq.state() == GraspState::Fault);
+    REQUIRE(rig.actions.back().loop);
+    CHECK((rig.actions.back().loop->mode == graspd::control::HandMode::MoveTo) == (fault == LoopFault::TorqueLimit));
+    CHECK_FALSE(rig.seq.heldObject());
     REQUIRE(rig.seq.reset(rig.now).empty());
     REQUIRE(rig.runUntilState(GraspState::Idle, 1.0));
     requireNewGoalSucceeds(rig);
@@ -327,10 +364,26 @@ TEST_CASE("An abort while closing opens the hand and retreats and while holding 
     REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Holding && rig.arm_targets.size() == 5; }));
     rig.step();
     rig.seq.abort(rig.now);
+    const std::size_t aborted_at = rig.actions.size();
     REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle; }));
     CHECK(rig.seq.outcome() == Outcome::Aborted);
-    REQUIRE(rig.arm_targets.size() == 8);  // … lift, then down to the grasp pose, the pre-grasp, up
-    CHECK(rig.arm_targets[5].isApprox(rig.plan->wrist_in_world, 1e-12));
+    // … lift, then down to where the object was taken (as RELEASE puts it down: the grasp pose
+    // raised by the put-down clearance), the pre-grasp, up.
+    REQUIRE(rig.arm_targets.size() == 8);
+    const Eigen::Vector3d down = rig.arm_targets[5].translation() - rig.plan->wrist_in_world.translation();
+    CHECK(down.head<2>().norm() < 1e-4);
+    CHECK(std::abs(down.z() - rigSettings().sequence.put_down_clearance) < 1e-3);
+    // After the abort: contact watching off as it comes down, and the hand opens only after the
+    // arm was sent to the put-down pose (the first arm target after the abort).
+    bool watched = false, sent_down = false, opened_in_air = false;
+    for (std::size_t k = aborted_at; k < rig.actions.size(); ++k) {
+      const auto& a = rig.actions[k];
+      if (a.loop && a.loop->watch_contacts) watched = true;
+      if (a.loop && a.loop->mode == graspd::control::HandMode::MoveTo && !sent_down) opened_in_air = true;
+      if (a.arm.kind == graspd::sequencer::ArmRequest::Kind::MoveTo) sent_down = true;
+    }
+    CHECK_FALSE(watched);
+    CHECK_FALSE(opened_in_air);
   }
   requireNewGoalSucceeds(rig);
 }

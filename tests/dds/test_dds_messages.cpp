@@ -140,9 +140,13 @@ TEST_CASE("graspd's intake bounds a goal by the configured limits and by what an
   // 5 fingertips × 0.1 N × √(1 + 0.3²) = 0.522 N < 0.1 kg · 9.81 m/s² = 0.981 N: no force holds it.
   c.limits.fingertip_force = 0.1;
   CHECK_THAT(refusal([&] { intake(seed); }), Contains("task.mass") && Contains("0.981 N"));
-  // At 0.2 N the bound is 1.044 N ≥ 0.981 N: the intake lets the planner decide.
+  // At 0.2 N the bound is 1.044 N ≥ 0.981 N: the intake lets the planner decide — once F_G is
+  // within what the five fingertips can give together (5 × 0.2 N = 1 N; the seed asks 20 N).
   c.limits.fingertip_force = 0.2;
-  CHECK(intake(seed).mass == 0.1);
+  CHECK_THAT(refusal([&] { intake(seed); }), Contains("task.grasp_force") && Contains("5 fingertips × 0.2 N"));
+  g = seed;
+  g.task().grasp_force(1.0);
+  CHECK(intake(g).mass == 0.1);
   // F_G = 0.9 N: 0.9 × 1.044 = 0.940 N < 0.981 N.
   c.limits.fingertip_force = 10.0;
   g = seed;

@@ -41,13 +41,15 @@ TEST_CASE("Each topic's writer and reader carry the QoS of graspd's interface ta
     fdds::ReliabilityQosPolicyKind reliability;
     fdds::DurabilityQosPolicyKind durability;
     int depth;
+    fdds::HistoryQosPolicyKind history;
   };
   const Row table[] = {
-      {Topic::Goal, "graspd/goal", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 8},
-      {Topic::Command, "graspd/command", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 8},
-      {Topic::Status, "graspd/status", fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1},
-      {Topic::Plan, "graspd/plan", fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
-      {Topic::Forces, "graspd/forces", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 4},
+      {Topic::Goal, "graspd/goal", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 64, fdds::KEEP_ALL_HISTORY_QOS},
+      {Topic::Command, "graspd/command", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 64, fdds::KEEP_ALL_HISTORY_QOS},
+      {Topic::Status, "graspd/status", fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1, fdds::KEEP_LAST_HISTORY_QOS},
+      {Topic::Plan, "graspd/plan", fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1, fdds::KEEP_LAST_HISTORY_QOS},
+      {Topic::Forces, "graspd/forces", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 4, fdds::KEEP_LAST_HISTORY_QOS},
+      {Topic::Refusal, "graspd/refusal", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 64, fdds::KEEP_LAST_HISTORY_QOS},
   };
   for (const Row& row : table) {
     INFO(row.name);
@@ -58,9 +60,15 @@ TEST_CASE("Each topic's writer and reader carry the QoS of graspd's interface ta
     CHECK(r.reliability().kind == row.reliability);
     CHECK(w.durability().kind == row.durability);
     CHECK(r.durability().kind == row.durability);
-    CHECK(w.history().kind == fdds::KEEP_LAST_HISTORY_QOS);
-    CHECK(w.history().depth == row.depth);
-    CHECK(r.history().depth == row.depth);
+    CHECK(w.history().kind == row.history);
+    CHECK(r.history().kind == row.history);
+    if (row.history == fdds::KEEP_LAST_HISTORY_QOS) {
+      CHECK(w.history().depth == row.depth);
+      CHECK(r.history().depth == row.depth);
+    } else {  // keep-all: the resource limits bound it
+      CHECK(w.resource_limits().max_samples == row.depth);
+      CHECK(r.resource_limits().max_samples == row.depth);
+    }
     CHECK(p.writer(row.topic).get_topic()->get_type_name() == graspd::dds::typeName(row.topic));
   }
 }

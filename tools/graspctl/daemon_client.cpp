@@ -34,6 +34,7 @@ DaemonClient::DaemonClient(const ClientOptions& options)
   (void)participant_.reader(dds::Topic::Status);
   (void)participant_.reader(dds::Topic::Plan);
   (void)participant_.reader(dds::Topic::Forces);
+  (void)participant_.reader(dds::Topic::Refusal);
 }
 
 bool DaemonClient::waitForGraspd(dds::Topic topic, double seconds) {
@@ -79,6 +80,10 @@ bool DaemonClient::nextStatus(graspd::GraspStatus& out, double seconds) {
 }
 
 bool DaemonClient::takePlan(graspd::GraspPlan& out) { return dds::takeNext(participant_.reader(dds::Topic::Plan), out); }
+
+bool DaemonClient::takeRefusal(graspd::GraspRefusal& out) {
+  return dds::takeNext(participant_.reader(dds::Topic::Refusal), out);
+}
 
 bool DaemonClient::takeForces(graspd::GraspForces& out) {
   return dds::takeNext(participant_.reader(dds::Topic::Forces), out);

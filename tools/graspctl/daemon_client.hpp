@@ -1,7 +1,7 @@
 // DaemonClient: graspctl's end of graspd's DDS interface (docs/dds.md) — a participant on the
 // chosen domain with writers of graspd/goal and graspd/command and readers of graspd/status,
-// graspd/plan and graspd/forces, the QoS of dds_participant.hpp. Used by `graspctl goal`,
-// `watch`, `status`, `abort`, `release`, `reset`.
+// graspd/plan, graspd/forces and graspd/refusal, the QoS of dds_participant.hpp. Used by
+// `graspctl goal`, `watch`, `status`, `abort`, `release`, `reset`, `confirm-empty`.
 //
 // Goals and commands are volatile: a sample written before graspd's reader has matched is
 // lost, so every send first waits for graspd (waitForGraspd) and a client says plainly when
@@ -42,6 +42,7 @@ class DaemonClient {
   bool nextStatus(graspd::GraspStatus& out, double seconds);
   bool takePlan(graspd::GraspPlan& out);
   bool takeForces(graspd::GraspForces& out);
+  bool takeRefusal(graspd::GraspRefusal& out);
 
  private:
   ClientOptions options_;

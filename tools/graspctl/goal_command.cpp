@@ -92,6 +92,12 @@ class GoalFollower {
     out_ << "  " << forcesLine(f) << "\n" << std::flush;
   }
 
+  // graspd/refusal named this goal: the end, with graspd's reason.
+  int refused(const std::string& reason, std::ostream& err) {
+    refused_ = true;
+    reason_ = reason;
+    return result(err);
+  }
   // True once the goal has ended (or was refused); then result() says how.
   bool status(const graspd::GraspStatus& s, std::uint32_t refusals_before) {
     if (s.refusals() > refusals_before && s.refused_id() == id_) {
@@ -242,6 +248,9 @@ int follow(DaemonClient& daemon, GoalFollower& follower, const std::string& id, 
     while (daemon.takePlan(plan)) follower.plan(plan);
     graspd::GraspForces forces;
     while (daemon.takeForces(forces)) follower.forces(forces);
+    graspd::GraspRefusal refusal;
+    while (daemon.takeRefusal(refusal))
+      if (refusal.message() == graspd::REFUSED_GOAL && refusal.goal_id() == id) return follower.refused(refusal.reason(), err);
     graspd::GraspStatus status;
     if (daemon.nextStatus(status, 0.05)) {
       heard = Clock::now();

@@ -123,11 +123,13 @@ std::function<int()> defineClient(CLI::App& app, Client& c) {
 
   std::vector<std::pair<CLI::App*, graspd::CommandKind>> commands;
   const std::pair<const char*, graspd::CommandKind> kinds[] = {
-      {"abort", graspd::COMMAND_ABORT}, {"release", graspd::COMMAND_RELEASE}, {"reset", graspd::COMMAND_RESET}};
-  const char* help[] = {"stop the goal that runs: open the hand and back out",
-                        "skip the rest of the task: put the object down and back out",
-                        "after a fault whose cause has cleared: back to IDLE"};
-  for (std::size_t i = 0; i < 3; ++i) {
+      {"abort", graspd::COMMAND_ABORT}, {"release", graspd::COMMAND_RELEASE}, {"reset", graspd::COMMAND_RESET},
+      {"confirm-empty", graspd::COMMAND_CONFIRM_EMPTY}};
+  const char* help[] = {"stop the goal that runs: put a held object down, open the hand and back out",
+                        "skip the rest of the task (or, in HELD, the held object): put it down where it was taken and back out",
+                        "after a fault whose cause has cleared: back to IDLE (HELD if an object stayed in the hand)",
+                        "in HELD: the hand is seen empty (the object was taken out by hand); back to IDLE"};
+  for (std::size_t i = 0; i < 4; ++i) {
     auto* sub = app.add_subcommand(kinds[i].first, help[i]);
     sub->add_option("--goal", c.command.goal_id, "the goal it is meant for (default: whatever runs)");
     sub->add_option("--timeout", c.command.timeout, "s for graspd to act on it")->check(CLI::PositiveNumber)->capture_default_str();

@@ -31,6 +31,7 @@ const char* commandName(graspd::CommandKind kind) {
     case graspd::COMMAND_ABORT: return "abort";
     case graspd::COMMAND_RELEASE: return "release";
     case graspd::COMMAND_RESET: return "reset";
+    case graspd::COMMAND_CONFIRM_EMPTY: return "confirm-empty";
   }
   return "command";
 }

@@ -239,7 +239,7 @@ TimeoutConfig readTimeouts(const Reader& r, const Json& doc) {
   TimeoutConfig c;
   if (!doc.contains("timeouts_s")) return c;
   const std::string p = "timeouts_s";
-  const Json& t = r.object(doc["timeouts_s"], p, {"planning", "reaching", "closing", "contact", "force", "holding", "task_state", "release"});
+  const Json& t = r.object(doc["timeouts_s"], p, {"planning", "reaching", "closing", "contact", "force", "holding", "task_state", "release", "shutdown"});
   c.planning = r.number(t, p, "planning", c.planning, 0.1, 3600.0);
   c.reaching = r.number(t, p, "reaching", c.reaching, 0.1, 3600.0);
   c.closing = r.number(t, p, "closing", c.closing, 0.1, 3600.0);
@@ -248,6 +248,7 @@ TimeoutConfig readTimeouts(const Reader& r, const Json& doc) {
   c.holding = r.number(t, p, "holding", c.holding, 0.1, 3600.0);
   c.task_state = r.number(t, p, "task_state", c.task_state, 0.1, 3600.0);
   c.release = r.number(t, p, "release", c.release, 0.1, 3600.0);
+  c.shutdown = r.number(t, p, "shutdown", c.shutdown, 0.1, 25.0);  // systemd's TimeoutStopSec is 30 s
   return c;
 }
 
@@ -412,7 +413,7 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
     throw ConfigError(path, 0, "(file)", std::string(e.what()).substr(e.field().size() + 2));
   }
   const Reader r(path, lines);
-  r.object(doc, "", {"description", "hand", "plugin_directories", "drivers", "loop", "worker", "limits", "contact", "uncertainty", "timeouts_s", "sequence", "record_directory", "flight_records_kept", "objects", "dds", "plausibility", "world"});
+  r.object(doc, "", {"description", "hand", "plugin_directories", "drivers", "loop", "worker", "limits", "contact", "uncertainty", "timeouts_s", "sequence", "record_directory", "state_directory", "flight_records_kept", "objects", "dds", "plausibility", "world"});
   const fs::path base = fs::path(path).parent_path();
   DaemonConfig c;
   c.path = path;
@@ -445,6 +446,7 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   c.timeouts = readTimeouts(r, doc);
   c.sequence = readSequence(r, doc, c.hand);
   c.record_directory = resolve(base, r.text(doc, "", "record_directory", std::string("/var/lib/graspd")));
+  c.state_directory = resolve(base, r.text(doc, "", "state_directory", std::string("/var/lib/graspd")));
   c.flight_records_kept = r.integer(doc, "", "flight_records_kept", c.flight_records_kept, 1, 100000);
   c.objects = readObjects(r, doc);
   c.dds = readDds(r, doc);

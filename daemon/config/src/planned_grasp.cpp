@@ -9,10 +9,12 @@ namespace graspd::config {
 
 using namespace graspd::planner;
 
-PlannedGrasp planRequest(const PlanRequest& request) {
+PlannedGrasp planRequest(const PlanRequest& request, const CancelToken& cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   PlannedGrasp plan;
-  plan.result = planGrasp(request.hand.model, *request.object.model, request.settings);
+  PlannerSettings settings = request.settings;
+  settings.cancel = cancel;
+  plan.result = planGrasp(request.hand.model, *request.object.model, settings);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Re-evaluate the final posture for the world-frame picture.
   PostureProblemSettings problem = request.settings.problem;

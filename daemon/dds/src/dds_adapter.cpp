@@ -2,23 +2,61 @@
 #include "dds/dds_adapter.hpp"
 
 #include <chrono>
+#include <tuple>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <spdlog/spdlog.h>
 
 #include "dds/goal_message.hpp"
+#include "dds/message_bounds.hpp"
 #include "dds/plan_message.hpp"
+#include "logging/printable_text.hpp"
+#include "planner_online/invalid_input.hpp"
 #include "rt/monotonic_clock.hpp"
 
 namespace graspd::dds {
 
 namespace {
 
-constexpr std::int64_t kIdleNs = 2'000'000;  // the longest the thread sleeps: goals wait ≤ 2 ms
+constexpr std::int64_t kIdleNs = 2'000'000;  // the longest the thread sleeps without a wake-up
+constexpr int kSamplesPerPass = 256;         // goals or commands taken per pass (then the writers run)
 
 std::string outcomeText(const service::ServiceEvent& e) { return e.text.empty() ? "refused" : e.text; }
 
+// The refusal of a request document's field, under the goal's IDL name for it.
+std::pair<std::string, std::string> idlRefusal(const online::InvalidInput& e) {
+  const std::string field = idlField(e.field());
+  const std::string what = e.what();
+  const std::string rest = what.rfind(e.field(), 0) == 0 ? what.substr(e.field().size()) : ": " + what;
+  return {field, field + rest};
+}
+
+graspd::CommandKind idlCommand(service::CommandKind k) {
+  switch (k) {
+    case service::CommandKind::Abort: return graspd::COMMAND_ABORT;
+    case service::CommandKind::Release: return graspd::COMMAND_RELEASE;
+    case service::CommandKind::Reset: return graspd::COMMAND_RESET;
+    case service::CommandKind::ConfirmEmpty: return graspd::COMMAND_CONFIRM_EMPTY;
+  }
+  return graspd::COMMAND_ABORT;
+}
+
 }  // namespace
+
+// Fast DDS's thread: only a flag and a wake-up, so the publisher thread takes new samples at once.
+class DdsAdapter::ReaderWakeup : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit ReaderWakeup(DdsAdapter& adapter) : adapter_(adapter) {}
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    (void)reader;
+    adapter_.incoming_.store(true);
+    adapter_.outgoing_ready_.notify_one();
+  }
+
+ private:
+  DdsAdapter& adapter_;
+};
 
 DdsAdapter::DdsAdapter(service::GraspService& service, const config::DaemonConfig& config,
                        std::shared_ptr<spdlog::logger> logger)
@@ -29,14 +67,20 @@ DdsAdapter::DdsAdapter(service::GraspService& service, const config::DaemonConfi
       status_period_ns_(static_cast<std::int64_t>(1e9 / config.dds.status_rate_hz)),
       normal_forces_(static_cast<std::size_t>(config.hand.model.fingerCount()), 0.0) {
   // Every endpoint now, so that clients match before the first goal.
-  (void)participant_.reader(Topic::Goal);
-  (void)participant_.reader(Topic::Command);
+  wakeup_ = std::make_unique<ReaderWakeup>(*this);
+  (void)participant_.reader(Topic::Goal).set_listener(wakeup_.get(), eprosima::fastdds::dds::StatusMask::data_available());
+  (void)participant_.reader(Topic::Command).set_listener(wakeup_.get(), eprosima::fastdds::dds::StatusMask::data_available());
   (void)participant_.writer(Topic::Status);
   (void)participant_.writer(Topic::Plan);
   (void)participant_.writer(Topic::Forces);
+  (void)participant_.writer(Topic::Refusal);
 }
 
-DdsAdapter::~DdsAdapter() { stop(); }
+DdsAdapter::~DdsAdapter() {
+  stop();
+  (void)participant_.reader(Topic::Goal).set_listener(nullptr);
+  (void)participant_.reader(Topic::Command).set_listener(nullptr);
+}
 
 void DdsAdapter::start() {
   if (running_.exchange(true)) return;
@@ -83,60 +127,78 @@ void DdsAdapter::onForces(const std::string& goal_id, int task_state, const work
   outgoing_ready_.notify_one();
 }
 
-void DdsAdapter::refuse(const std::string& id, const std::string& reason) {
-  refusal_.id = id;
-  refusal_.reason = reason;
+void DdsAdapter::refuse(const RefusalNote& note) {
+  refusal_.id = note.id.size() <= MessageBounds::kIdBytes ? note.id : logging::printable(note.id);
+  refusal_.reason = note.reason.size() <= MessageBounds::kFailureBytes ? note.reason
+                                                                        : logging::printable(note.reason, MessageBounds::kFailureBytes);
   ++refusal_.count;
-  logger_->warn("DDS: {} refused: {}", id.empty() ? "(no id)" : id, reason);
+  graspd::GraspRefusal m;
+  m.goal_id(refusal_.id);
+  m.message(note.message);
+  m.command(note.command);
+  m.field(note.field);
+  m.reason(refusal_.reason);
+  m.refusals(refusal_.count);
+  (void)participant_.writer(Topic::Refusal).write(&m);
+  logger_->warn("DDS: {} {} refused: {}", note.message == graspd::REFUSED_GOAL ? "goal" : "command",
+                note.id.empty() ? "(no id)" : logging::printable(note.id), logging::printable(note.reason, 1024));
 }
 
 void DdsAdapter::takeGoals() {
-  while (takeNext(participant_.reader(Topic::Goal), goal_sample_)) {
-    if (goal_sample_.goal_id().empty()) {
-      refuse("", "goal_id: expected a non-empty id (every answer carries it)");
-      continue;
-    }
+  for (int k = 0; k < kSamplesPerPass && takeNext(participant_.reader(Topic::Goal), goal_sample_); ++k) {
+    RefusalNote note{graspd::REFUSED_GOAL, graspd::COMMAND_ABORT, goal_sample_.goal_id(), {}, {}};
     try {
+      checkGoalBounds(goal_sample_, config_.limits);  // first: a few comparisons, whatever was sent
       service::GoalRequest request = goalRequest(goal_sample_, config_);
-      logger_->debug("DDS goal {}: {}", request.id, request.document);
-      if (!service_.submitGoal(std::move(request)))
-        refuse(goal_sample_.goal_id(), "graspd's goal inbox is full; send it again");
+      if (service_.submitGoal(std::move(request))) continue;
+      note.reason = "graspd's goal intake is full (16 goals wait to be checked); send it again";
+    } catch (const online::InvalidInput& e) {
+      std::tie(note.field, note.reason) = idlRefusal(e);
     } catch (const std::exception& e) {
-      refuse(goal_sample_.goal_id(), e.what());
+      note.reason = e.what();
     }
+    refuse(note);
   }
 }
 
 void DdsAdapter::takeCommands() {
-  while (takeNext(participant_.reader(Topic::Command), command_sample_)) {
+  for (int k = 0; k < kSamplesPerPass && takeNext(participant_.reader(Topic::Command), command_sample_); ++k) {
     const graspd::GraspCommand& c = command_sample_;
-    const service::ServiceStatus status = service_.status();
-    const std::string& running = status.goal_id;
-    const std::string id = c.goal_id().empty() ? running : c.goal_id();
+    RefusalNote note{graspd::REFUSED_COMMAND, c.kind(), c.goal_id(), {}, {}};
+    try {
+      checkCommandBounds(c);
+    } catch (const online::InvalidInput& e) {
+      note.field = e.field();
+      note.reason = e.what();
+      refuse(note);
+      continue;
+    }
     service::CommandKind kind{};
     switch (c.kind()) {
       case graspd::COMMAND_ABORT: kind = service::CommandKind::Abort; break;
       case graspd::COMMAND_RELEASE: kind = service::CommandKind::Release; break;
       case graspd::COMMAND_RESET: kind = service::CommandKind::Reset; break;
+      case graspd::COMMAND_CONFIRM_EMPTY: kind = service::CommandKind::ConfirmEmpty; break;
       default:
-        refuse(id, "kind: unknown command " + std::to_string(static_cast<int>(c.kind())) +
-                       "; expected COMMAND_ABORT, COMMAND_RELEASE or COMMAND_RESET");
+        note.field = "kind";
+        note.reason = "kind: unknown command " + std::to_string(static_cast<int>(c.kind())) +
+                      "; expected COMMAND_ABORT, COMMAND_RELEASE, COMMAND_RESET or COMMAND_CONFIRM_EMPTY";
+        refuse(note);
         continue;
     }
-    if (kind != service::CommandKind::Reset && status.state == sequencer::GraspState::Idle) {
-      refuse(id, "kind: no goal runs (graspd is IDLE)");
-      continue;
-    }
-    if (kind != service::CommandKind::Reset && status.state == sequencer::GraspState::Fault) {
-      refuse(id, "kind: graspd is in FAULT (" + status.cause + "); reset it once the cause has cleared");
-      continue;
-    }
+    const std::string running = service_.status().goal_id;
     if (!c.goal_id().empty() && c.goal_id() != running) {
-      refuse(c.goal_id(), "goal_id: the command is for goal \"" + c.goal_id() + "\", but graspd's goal is \"" +
-                              running + "\"");
+      note.field = "goal_id";
+      note.reason = "goal_id: the command is for goal \"" + logging::printable(c.goal_id()) + "\", but graspd's goal is \"" +
+                    logging::printable(running) + "\"";
+      refuse(note);
       continue;
     }
-    if (!service_.command(kind)) refuse(id, "graspd's command inbox is full; send it again");
+    // The sequencer says whether the command fits graspd's state; a refusal comes back as an event.
+    command_ids_[static_cast<std::size_t>(kind)] = c.goal_id();
+    if (service_.command(kind)) continue;
+    note.reason = "graspd's command inbox is full; send it again";
+    refuse(note);
   }
 }
 
@@ -150,8 +212,11 @@ void DdsAdapter::publishOutgoing() {
     if (e.kind == service::ServiceEvent::Kind::Record) {
       record_goal_ = e.goal_id;
       record_ = e.text;
+    } else if (e.kind == service::ServiceEvent::Kind::CommandRejected) {
+      refuse({graspd::REFUSED_COMMAND, idlCommand(e.command), command_ids_[static_cast<std::size_t>(e.command)], e.field,
+              outcomeText(e)});
     } else {
-      refuse(e.goal_id, outcomeText(e));
+      refuse({graspd::REFUSED_GOAL, graspd::COMMAND_ABORT, e.goal_id, idlField(e.field), outcomeText(e)});
     }
   }
   if (out.normal_forces_changed) normal_forces_ = out.normal_forces;
@@ -164,16 +229,21 @@ void DdsAdapter::publishStatus() {
   const service::ServiceStatus status = service_.status();
   if (status.goal_id != record_goal_) record_.clear();
   // Forces belong to the grasp that is held: none outside one.
-  const bool holding = status.state != sequencer::GraspState::Idle && status.state != sequencer::GraspState::Fault;
+  const bool holding = status.state != sequencer::GraspState::Idle && status.state != sequencer::GraspState::Fault &&
+                       status.state != sequencer::GraspState::Held;
   if (!holding) std::fill(normal_forces_.begin(), normal_forces_.end(), 0.0);
   graspd::GraspStatus m = statusMessage(status, snapshot_, config_.hand.model, normal_forces_, refusal_);
   m.record(status.goal_id == record_goal_ ? record_ : std::string());
+  m.goals_lost(participant_.samplesLost(Topic::Goal));
+  m.goals_deferred(participant_.samplesRejected(Topic::Goal));
+  m.commands_lost(participant_.samplesLost(Topic::Command));
   (void)participant_.writer(Topic::Status).write(&m);
 }
 
 void DdsAdapter::run() {
   std::int64_t next_status = rt::monotonicNowNs();
   while (running_.load()) {
+    incoming_.store(false);  // before the takes: a sample arriving during them wakes the next wait
     takeGoals();
     takeCommands();
     publishOutgoing();
@@ -187,7 +257,8 @@ void DdsAdapter::run() {
     const std::int64_t wait = std::min(next_status - rt::monotonicNowNs(), kIdleNs);
     std::unique_lock<std::mutex> lock(outgoing_mutex_);
     if (wait > 0)
-      outgoing_ready_.wait_for(lock, std::chrono::nanoseconds(wait), [this] { return !outgoing_.empty(); });
+      outgoing_ready_.wait_for(lock, std::chrono::nanoseconds(wait),
+                               [this] { return !outgoing_.empty() || incoming_.load(); });
   }
 }
 

@@ -27,7 +27,7 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-constexpr std::size_t kTopics = 5;
+constexpr std::size_t kTopics = 6;
 // Participants on one machine find each other by unicast to 127.0.0.1 on the ports of these
 // many participant ids (graspd, its clients and tests at once).
 constexpr std::uint32_t kLocalParticipants = 32;
@@ -41,6 +41,7 @@ fdds::TypeSupport typeSupport(Topic t) {
     case Topic::Status: return fdds::TypeSupport(new graspd::GraspStatusPubSubType());
     case Topic::Plan: return fdds::TypeSupport(new graspd::GraspPlanPubSubType());
     case Topic::Forces: return fdds::TypeSupport(new graspd::GraspForcesPubSubType());
+    case Topic::Refusal: return fdds::TypeSupport(new graspd::GraspRefusalPubSubType());
   }
   return fdds::TypeSupport(new graspd::GraspStatusPubSubType());
 }
@@ -73,32 +74,39 @@ void applyQos(Qos& q, Topic t) {
   const TopicQos tq = topicQos(t);
   q.reliability().kind = tq.reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
   q.durability().kind = tq.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
-  q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.history().kind = tq.keep_all ? fdds::KEEP_ALL_HISTORY_QOS : fdds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = tq.depth;
+  if (tq.keep_all) {
+    q.resource_limits().max_samples = tq.depth;
+    q.resource_limits().max_instances = 1;
+    q.resource_limits().max_samples_per_instance = tq.depth;
+    q.resource_limits().allocated_samples = tq.depth;
+  }
 }
 
 }  // namespace
 
 const char* topicName(Topic t) {
   static constexpr std::array<const char*, kTopics> kNames{"graspd/goal", "graspd/command", "graspd/status",
-                                                          "graspd/plan", "graspd/forces"};
+                                                          "graspd/plan", "graspd/forces", "graspd/refusal"};
   return kNames[index(t)];
 }
 
 const char* typeName(Topic t) {
   static constexpr std::array<const char*, kTopics> kNames{"graspd::GraspGoal", "graspd::GraspCommand",
                                                           "graspd::GraspStatus", "graspd::GraspPlan",
-                                                          "graspd::GraspForces"};
+                                                          "graspd::GraspForces", "graspd::GraspRefusal"};
   return kNames[index(t)];
 }
 
 TopicQos topicQos(Topic t) {
   switch (t) {
     case Topic::Goal:
-    case Topic::Command: return {true, false, 8};
+    case Topic::Command: return {true, false, 64, true};
     case Topic::Status: return {false, false, 1};
     case Topic::Plan: return {true, true, 1};
     case Topic::Forces: return {true, false, 4};
+    case Topic::Refusal: return {true, false, 64};
   }
   return {};
 }
@@ -190,6 +198,22 @@ int DdsParticipant::matchedWriters(Topic t) {
                                            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
     return 0;
   return s.current_count;
+}
+
+std::uint64_t DdsParticipant::samplesLost(Topic t) {
+  fdds::SampleLostStatus s;
+  if (readers_[index(t)] == nullptr ||
+      readers_[index(t)]->get_sample_lost_status(s) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    return 0;
+  return static_cast<std::uint64_t>(s.total_count);
+}
+
+std::uint64_t DdsParticipant::samplesRejected(Topic t) {
+  fdds::SampleRejectedStatus s;
+  if (readers_[index(t)] == nullptr ||
+      readers_[index(t)]->get_sample_rejected_status(s) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    return 0;
+  return static_cast<std::uint64_t>(s.total_count);
 }
 
 bool waitForData(fdds::DataReader& reader, double seconds) {

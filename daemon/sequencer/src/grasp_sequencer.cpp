@@ -3,6 +3,7 @@
 #include "sequencer/grasp_sequencer.hpp"
 
 #include <cstdio>
+#include <utility>
 
 #include "sequencer/grasp_motion.hpp"
 #include "sequencer/object_position_fit.hpp"
@@ -27,6 +28,9 @@ GraspSequencer::GraspSequencer(SequencerSettings settings, const config::HandCon
 
 std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   if (state_ == GraspState::Fault) return "graspd is in FAULT (" + cause_ + "): send a reset first";
+  if (state_ == GraspState::Held)
+    return "an object may be in the hand (goal \"" + held_object_->goal_id + "\": " + held_object_->since +
+           "): graspctl release puts it down where it was taken, graspctl confirm-empty once the hand is seen empty";
   if (state_ != GraspState::Idle || pending_start_)
     return "goal \"" + goal_.id + "\" is running (state " + std::string(toString(pending_start_ ? GraspState::Planning : state_)) + ")";
   if (!goal.request) return "the goal has no request";
@@ -37,7 +41,9 @@ std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   plan_.reset();
   forces_.reset();
   task_.reset();
-  held_ = reached_grasp_ = false;
+  held_ = reached_grasp_ = put_down_on_abort_ = releasing_held_ = false;
+  relief_generation_ = 0;
+  held_object_.reset();
   preshape_.resize(0);
   approach_.clear();
   task_index_ = 0;
@@ -54,15 +60,30 @@ std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   return "";
 }
 
-void GraspSequencer::abort(std::int64_t now_ns) {
+std::string GraspSequencer::abort(std::int64_t now_ns) {
   (void)now_ns;
-  if (state_ == GraspState::Idle || state_ == GraspState::Fault || state_ == GraspState::Abort) return;
+  if (state_ == GraspState::Abort) return "";  // already backing out
+  if (state_ == GraspState::Release && !releasing_held_) return "";  // already putting it down
+  if ((state_ == GraspState::Idle && !pending_start_) || state_ == GraspState::Fault || state_ == GraspState::Held)
+    return "nothing to abort: graspd is in " + std::string(toString(state_));
   abort_requested_ = true;
+  return "";
 }
 
-void GraspSequencer::release(std::int64_t now_ns) {
+std::string GraspSequencer::release(std::int64_t now_ns) {
   (void)now_ns;
-  if (state_ == GraspState::Holding || state_ == GraspState::Task) release_requested_ = true;
+  if (state_ == GraspState::Held) {
+    if (!held_object_->poses_known)
+      return "release refused: graspd does not know where this object was taken (" + held_object_->since +
+             "); put it down by hand, then graspctl confirm-empty";
+    release_requested_ = true;
+    return "";
+  }
+  if (state_ == GraspState::Holding || state_ == GraspState::Task) {
+    release_requested_ = true;
+    return "";
+  }
+  return "nothing to release: graspd is in " + std::string(toString(state_));
 }
 
 std::string GraspSequencer::reset(std::int64_t now_ns) {
@@ -70,6 +91,77 @@ std::string GraspSequencer::reset(std::int64_t now_ns) {
   if (state_ != GraspState::Fault) return "nothing to reset: graspd is in " + std::string(toString(state_));
   reset_pending_ = true;
   return "";
+}
+
+std::string GraspSequencer::confirmEmpty(std::int64_t now_ns) {
+  if (state_ != GraspState::Held) return "nothing to confirm: graspd is in " + std::string(toString(state_)) + ", not HELD";
+  SequencerActions ignored;  // the transition is reported by the next step's state
+  enter(GraspState::Idle, now_ns, ignored);
+  held_object_.reset();
+  held_ = false;
+  outcome_ = Outcome::None;
+  cause_ = "the operator confirmed the hand is empty";
+  return "";
+}
+
+void GraspSequencer::enterHeld(HeldObject held, std::int64_t now_ns) {
+  if (state_ != GraspState::Idle) return;
+  goal_.id = held.goal_id;
+  cause_ = "an object may be in the hand: " + held.since;
+  held_object_ = std::move(held);
+  state_ = GraspState::Held;
+  entered_ns_ = now_ns;
+}
+
+std::string GraspSequencer::reconfigure(SequencerSettings settings) {
+  if (state_ != GraspState::Idle || pending_start_)
+    return "reload refused: graspd is in " + std::string(toString(state_)) + "; a reload applies in IDLE only";
+  settings_ = std::move(settings);
+  open_ = settings_.sequence.open_posture;
+  if (open_.size() != hand_.jointCount()) open_ = Eigen::VectorXd::Zero(hand_.jointCount());
+  return "";
+}
+
+bool GraspSequencer::shutdown(std::int64_t now_ns) {
+  (void)now_ns;
+  if (state_ == GraspState::Fault || state_ == GraspState::Held || state_ == GraspState::Idle) return false;
+  if (state_ == GraspState::Abort || (state_ == GraspState::Release && !releasing_held_)) return held_;
+  if (!held_) return false;
+  abort_requested_ = true;
+  shutdown_requested_ = true;
+  return true;
+}
+
+std::optional<config::Json> GraspSequencer::shutdownRecord(std::int64_t now_ns) {
+  if ((state_ == GraspState::Idle && !pending_start_) || state_ == GraspState::Held) return std::nullopt;
+  if (state_ != GraspState::Fault) {
+    outcome_ = Outcome::Aborted;
+    cause_ = "graspd stopped (SIGTERM) in " + std::string(toString(state_)) + (held_ ? " with the object held" : "");
+  }
+  return recordJson(now_ns);
+}
+
+HeldObject GraspSequencer::heldHere() const {
+  HeldObject h;
+  h.goal_id = goal_.id;
+  h.poses_known = true;
+  // Where it rested, plus the put-down clearance (RELEASE also corrects for a slip in the hand;
+  // without the contacts of a later snapshot this is where the wrist took it).
+  h.put_down = grasp_;
+  h.put_down.translation().z() += settings_.sequence.put_down_clearance;
+  h.pregrasp = pregrasp_;
+  h.above = above_;
+  h.opening = preshape_.size() ? preshape_ : open_;
+  h.since = "held since " + std::string(toString(state_));
+  return h;
+}
+
+std::optional<HeldObject> GraspSequencer::heldObject() const {
+  if (state_ == GraspState::Held || (state_ == GraspState::Release && releasing_held_) ||
+      (state_ == GraspState::Fault && held_object_))
+    return held_object_;
+  if (held_) return heldHere();
+  return std::nullopt;
 }
 
 void GraspSequencer::enter(GraspState next, std::int64_t now_ns, SequencerActions& out) {
@@ -102,22 +194,43 @@ void GraspSequencer::fail(Outcome outcome, const std::string& cause, std::int64_
   }
   outcome_ = outcome;
   cause_ = cause;
+  put_down_on_abort_ = held_;  // an object in the hand goes back down before the hand opens
   enter(GraspState::Abort, now_ns, out);
 }
 
+void GraspSequencer::reactToFault(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  std::string cause(control::toString(s.fault));
+  if (s.fault_finger >= 0 && s.fault_finger < hand_.fingerCount() &&
+      (s.fault == control::LoopFault::ContactLost || s.fault == control::LoopFault::Slip))
+    cause += " (" + hand_.finger_names[static_cast<std::size_t>(s.fault_finger)] + ")";
+  else if (in.fault_description != nullptr && !in.fault_description->empty())
+    cause = *in.fault_description;
+  if (relief_generation_ != 0 && s.fault == control::LoopFault::TorqueLimit) cause += " again, while putting the object down";
+  fault(cause, in.now_ns, out);
+}
+
 void GraspSequencer::fault(const std::string& cause, std::int64_t now_ns, SequencerActions& out) {
+  const bool torque = cause.rfind("torque_limit", 0) == 0;
+  // With the object in the hand, too much torque is relieved by putting it down, not by opening.
+  if (torque && held_ && relief_generation_ == 0 && state_ != GraspState::Held) return relieveTorque(cause, now_ns, out);
   // A goal submitted but not started ends here too: it is reported with the fault.
-  const bool running = state_ != GraspState::Idle || pending_start_;
+  const bool running = (state_ != GraspState::Idle && state_ != GraspState::Held) || pending_start_;
   pending_start_ = false;
+  if (held_ && !held_object_) held_object_ = heldHere();
+  if (held_object_) held_object_->since = "a fault (" + cause + ") in " + std::string(toString(state_));
   out.events.push_back("fault: " + cause);
   outcome_ = Outcome::Fault;
   cause_ = cause;
   enter(GraspState::Fault, now_ns, out);
   out.arm.kind = ArmRequest::Kind::Stop;
   out.dump_flight_recorder = true;
-  if (cause.rfind("torque_limit", 0) == 0) {
-    // Too much torque: relieve it by opening slowly (docs/faults.md).
+  if (torque && !held_ && !held_object_) {
+    // Too much torque with nothing in the hand: relieve it by opening slowly (docs/faults.md).
     commandLoop(control::HandMode::MoveTo, open_, settings_.limits.opening_speed, out);
+  } else {
+    // Whatever the loop was doing (forcing, opening, closing) stops: it holds where it is.
+    commandLoop(control::HandMode::Hold, Eigen::VectorXd(), 0.0, out);
   }
   if (task_) {
     out.set_force_task = true;
@@ -197,15 +310,17 @@ SequencerActions GraspSequencer::step(const SequencerInputs& in) {
   SequencerActions out;
   if (in.loop == nullptr) return out;
   const control::LoopSnapshot& s = *in.loop;
-  if (state_ != GraspState::Fault && s.fault != control::LoopFault::None) {
-    std::string cause(control::toString(s.fault));
-    if (s.fault_finger >= 0 && s.fault_finger < hand_.fingerCount() &&
-        (s.fault == control::LoopFault::ContactLost || s.fault == control::LoopFault::Slip))
-      cause += " (" + hand_.finger_names[static_cast<std::size_t>(s.fault_finger)] + ")";
-    else if (in.fault_description != nullptr && !in.fault_description->empty())
-      cause = *in.fault_description;
-    fault(cause, in.now_ns, out);
-    return out;
+  if (state_ != GraspState::Fault) {
+    if (in.supervisor_fault != nullptr) {
+      fault(*in.supervisor_fault, in.now_ns, out);
+      return out;
+    }
+    // The torque relief's own fault stays latched until the loop takes the relief's command.
+    const bool relief_pending = relief_generation_ != 0 && s.command_generation < relief_generation_;
+    if (s.fault != control::LoopFault::None && !relief_pending) {
+      reactToFault(in, out);
+      return out;
+    }
   }
   if (pending_start_) {
     pending_start_ = false;
@@ -222,12 +337,26 @@ SequencerActions GraspSequencer::step(const SequencerInputs& in) {
   }
   if (abort_requested_) {
     abort_requested_ = false;
-    fail(Outcome::Aborted, "abort command", in.now_ns, out);
+    if (releasing_held_) {  // a release from HELD stopped: held again where it is
+      releasing_held_ = false;
+      out.arm.kind = ArmRequest::Kind::Stop;
+      commandLoop(control::HandMode::Hold, Eigen::VectorXd(), 0.0, out);
+      enter(GraspState::Held, in.now_ns, out);
+      return out;
+    }
+    const bool stopping = std::exchange(shutdown_requested_, false);
+    fail(Outcome::Aborted, stopping ? "graspd is stopping (SIGTERM): the object is put down first" : "abort command",
+         in.now_ns, out);
     return out;
   }
   if (release_requested_) {
     release_requested_ = false;
-    if (state_ == GraspState::Holding || state_ == GraspState::Task) enter(GraspState::Release, in.now_ns, out);
+    if (state_ == GraspState::Held) {
+      releasing_held_ = true;
+      enter(GraspState::Release, in.now_ns, out);
+    } else if (state_ == GraspState::Holding || state_ == GraspState::Task) {
+      enter(GraspState::Release, in.now_ns, out);
+    }
   }
   switch (state_) {
     case GraspState::Idle: break;
@@ -241,6 +370,7 @@ SequencerActions GraspSequencer::step(const SequencerInputs& in) {
     case GraspState::Release: onRelease(in, out); break;
     case GraspState::Abort: onAbort(in, out); break;
     case GraspState::Fault: onFault(in, out); break;
+    case GraspState::Held: break;  // waits for a release or confirm-empty
   }
   return out;
 }

@@ -16,6 +16,7 @@ std::string_view toString(GraspState state) noexcept {
     case GraspState::Release: return "RELEASE";
     case GraspState::Abort: return "ABORT";
     case GraspState::Fault: return "FAULT";
+    case GraspState::Held: return "HELD";
   }
   return "UNKNOWN";
 }

@@ -215,6 +215,8 @@ void GraspSequencer::locateObject(const std::vector<Eigen::Vector3d>& contacts, 
 void GraspSequencer::startForceTask(SequencerActions& out) {
   auto task = std::make_shared<worker::ForceTask>();
   task->id = ++force_task_counter_;
+  task->goal_id = goal_.id;
+  task->task_state = state_ == GraspState::Task ? task_index_ : 0;
   if (first_force_task_ == 0 || !held_) first_force_task_ = task->id;
   task->shape = goal_.request->object.model;
   task->object_in_hand = object_in_hand_;
@@ -373,103 +375,6 @@ void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
   }
   if (timedOut(settings_.timeouts.task_state, in.now_ns))
     fail(Outcome::Timeout, "TASK: state " + std::to_string(task_index_) + " not reached in time", in.now_ns, out);
-}
-
-void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out) {
-  const control::LoopSnapshot& s = *in.loop;
-  if (phase_ == 0) {
-    // A task left the object turned: back to the lifted pose first, still held and watched.
-    phase_ = 1;
-    if (turnedFromGrasp(s)) commandArmTurn(fromWristPose(s.arm.pose), lifted_, lifted_centre_, out);
-  } else if (phase_ == 1 && (armAt(lifted_, s) || !turnedFromGrasp(s))) {
-    phase_ = 2;
-    // Coming down, the table takes the object's weight back and a contact may lift off: the
-    // forces stay, the loop stops judging lost contacts and slip.
-    commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
-    put_down_ = putDownPose(s, out);
-    commandArm(put_down_, true, out);
-  } else if (phase_ == 2 && armAt(put_down_, s)) {
-    phase_ = 3;
-    out.set_force_task = true;
-    out.force_task = nullptr;
-    task_.reset();
-    commandLoop(control::HandMode::MoveTo, preshape_, settings_.limits.opening_speed, out);
-  } else if (phase_ == 3 && handAt(preshape_, s)) {
-    phase_ = 4;
-    commandArm(pregrasp_, true, out);
-  } else if (phase_ == 4 && armAt(pregrasp_, s)) {
-    phase_ = 5;
-    commandArm(above_, false, out);
-  } else if (phase_ == 5 && armAt(above_, s)) {
-    return finish(outcome_ == Outcome::None ? Outcome::Succeeded : outcome_, cause_, in.now_ns, out);
-  }
-  if (timedOut(settings_.timeouts.release, in.now_ns)) fault("RELEASE did not complete in time", in.now_ns, out);
-}
-
-void GraspSequencer::onAbort(const SequencerInputs& in, SequencerActions& out) {
-  const control::LoopSnapshot& s = *in.loop;
-  if (phase_ == 0) {
-    // Put a held object back down first (turned back first if a task turned it); otherwise
-    // stop the arm where it is.
-    phase_ = 1;
-    if (turnedFromGrasp(s)) {
-      phase_ = -1;
-      commandArmTurn(fromWristPose(s.arm.pose), lifted_, lifted_centre_, out);
-    } else if (held_) {
-      commandArm(grasp_, true, out);
-    } else {
-      out.arm.kind = ArmRequest::Kind::Hold;
-    }
-  } else if (phase_ == -1 && armAt(lifted_, s)) {
-    phase_ = 1;
-    commandArm(grasp_, true, out);
-  } else if (phase_ == 1 && (!held_ || armAt(grasp_, s))) {
-    phase_ = 2;
-    if (task_) {
-      out.set_force_task = true;
-      out.force_task = nullptr;
-      task_.reset();
-    }
-    commandLoop(control::HandMode::MoveTo, preshape_.size() ? preshape_ : open_, settings_.limits.opening_speed, out);
-  } else if (phase_ == 2 && handAt(preshape_.size() ? preshape_ : open_, s)) {
-    phase_ = 3;
-    if (reached_grasp_) commandArm(pregrasp_, true, out);
-  } else if (phase_ == 3 && (!reached_grasp_ || armAt(pregrasp_, s))) {
-    phase_ = 4;
-    if (reached_grasp_) commandArm(above_, false, out);
-  } else if (phase_ == 4 && (!reached_grasp_ || armAt(above_, s))) {
-    return finish(outcome_, cause_, in.now_ns, out);
-  }
-  if (timedOut(settings_.timeouts.release, in.now_ns)) fault("ABORT did not complete in time", in.now_ns, out);
-}
-
-void GraspSequencer::onFault(const SequencerInputs& in, SequencerActions& out) {
-  const control::LoopSnapshot& s = *in.loop;
-  if (reset_pending_) {
-    reset_pending_ = false;
-    control::LoopCommand c;
-    c.generation = ++loop_generation_;
-    c.mode = control::HandMode::Hold;
-    c.clear_fault = true;
-    c.sequencer_state = static_cast<std::uint8_t>(state_);
-    out.loop = c;
-    reset_generation_ = c.generation;
-    entered_ns_ = in.now_ns;
-    return;
-  }
-  if (reset_generation_ != 0 && s.command_generation == reset_generation_) {
-    // The loop took the reset; a cause that persists latches again at once.
-    if (s.fault == control::LoopFault::None && seconds(in.now_ns - entered_ns_) > 0.05) {
-      reset_generation_ = 0;
-      held_ = false;
-      finish(Outcome::Fault, cause_, in.now_ns, out);
-      out.record.reset();  // the fault's record was written when it happened
-    } else if (s.fault != control::LoopFault::None) {
-      out.events.push_back(std::string("reset refused: ") + std::string(control::toString(s.fault)) + " persists");
-      cause_ = std::string(control::toString(s.fault));
-      reset_generation_ = 0;
-    }
-  }
 }
 
 config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {

@@ -1,6 +1,7 @@
 // Goals into sequencer goals; see goal_intake.hpp.
 #include "service/goal_intake.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +18,10 @@ bool sameObject(const config::Json& entry, const config::ObjectRequest& object) 
   return entry.value("shape", std::string()) == object.shape() && dims == config::dimensionsJson(object.dimensions);
 }
 
-constexpr double kStandardGravity = 9.81;  // m/s², the weight the bounds below compare
+constexpr double kStandardGravity = 9.81;  // m/s², the weight of a goal without a task
+// m/s², the largest gravity (with the task's accelerations) a task state may hold: 2 g. A task
+// of a lab's hand turns and carries an object; beyond 2 g it is a typo or a hostile goal.
+constexpr double kMaxTaskGravity = 2.0 * kStandardGravity;
 
 // A number as people read it (3 significant digits), with its unit.
 std::string quantity(double v, const char* unit) {
@@ -32,12 +36,32 @@ std::string newtons(double f) { return quantity(f, " N"); }
 // fingertip force lies in its cone, so |f_i| ≤ f_n,i·√(1+μ²), and the forces' sum ≤ Σ|f_i| must
 // carry m·g — with Σf_n at most F_G (the task's grasp force) and each f_n at most the
 // fingertip limit. Necessary conditions only: the planner and the force LP decide the rest.
+void checkMass(double mass, const config::LimitsConfig& limits) {
+  if (!(mass > 0.0 && mass <= limits.object_mass))
+    throw online::InvalidInput("task.mass", "expected (0, " + quantity(limits.object_mass, "] kg") +
+                                                " (limits.object_mass), got " + quantity(mass, " kg"));
+}
+
+// The largest gravity the goal's object must be held against: the task's, each state's bounded
+// by kMaxTaskGravity; without a task, standard gravity.
+double heaviestGravity(const config::PlanRequest& parsed) {
+  if (!parsed.task) return kStandardGravity;
+  double heaviest = 0.0;
+  for (std::size_t k = 0; k < parsed.task->gravity.size(); ++k) {
+    const double g = parsed.task->gravity[k].norm();
+    if (!(g <= kMaxTaskGravity))
+      throw online::InvalidInput("task.gravity_states[" + std::to_string(k) + "]",
+                                 "expected |g| ≤ " + quantity(kMaxTaskGravity, " m/s²") + " (2 g), got " +
+                                     quantity(g, " m/s²"));
+    heaviest = std::max(heaviest, g);
+  }
+  return heaviest;
+}
+
 void checkGoalBounds(const config::PlanRequest& parsed, double mass, const config::DaemonConfig& config) {
   using online::InvalidInput;
   const config::LimitsConfig& limits = config.limits;
-  if (!(mass > 0.0 && mass <= limits.object_mass))
-    throw InvalidInput("task.mass", "expected (0, " + quantity(limits.object_mass, "] kg") +
-                                        " (limits.object_mass), got " + quantity(mass, " kg"));
+  checkMass(mass, limits);
   const double radius = parsed.object.model->boundingRadius();
   if (radius > limits.object_radius)
     throw InvalidInput("object.dimensions", "the object's bounding radius " + quantity(radius, " m") + " exceeds " +
@@ -46,13 +70,18 @@ void checkGoalBounds(const config::PlanRequest& parsed, double mass, const confi
   if (!(mu >= limits.friction_min && mu <= limits.friction_max))
     throw InvalidInput("friction", "expected " + quantity(limits.friction_min, "") + " … " +
                                        quantity(limits.friction_max, "") + " (limits.friction), got " + quantity(mu, ""));
-  const double weight = mass * kStandardGravity;
+  const double weight = mass * heaviestGravity(parsed);
   const double cone = std::sqrt(1.0 + mu * mu);
   const double fingers = static_cast<double>(config.hand.model.fingerCount());
   if (weight > fingers * limits.fingertip_force * cone)
     throw InvalidInput("task.mass", "no force of this hand holds it: its weight " + newtons(weight) + " exceeds " +
                                         std::to_string(config.hand.model.fingerCount()) + " fingertips × " +
                                         newtons(limits.fingertip_force) + " (limits.fingertip_force) × √(1+μ²)");
+  // F_G is a sum of normal forces: more than every fingertip's limit together is no bound at all.
+  if (parsed.task && !(parsed.task->set.grasp_force <= fingers * limits.fingertip_force))
+    throw InvalidInput("task.grasp_force", "expected ≤ " + std::to_string(config.hand.model.fingerCount()) +
+                                               " fingertips × " + newtons(limits.fingertip_force) +
+                                               " (limits.fingertip_force), got " + newtons(parsed.task->set.grasp_force));
   if (parsed.task && weight > parsed.task->set.grasp_force * cone)
     throw InvalidInput("task.grasp_force", "no force within it holds the object: its weight " + newtons(weight) +
                                                " exceeds F_G × √(1+μ²) = " + newtons(parsed.task->set.grasp_force * cone));
@@ -67,6 +96,7 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
   if (request.center_of_mass_uncertainty &&
       !(*request.center_of_mass_uncertainty >= 0.0 && *request.center_of_mass_uncertainty <= 0.5))
     throw InvalidInput("options.center_of_mass_uncertainty", "expected 0 … 0.5 m");
+  if (request.mass) checkMass(*request.mass, config.limits);  // before the costly parse
   auto parsed = std::make_shared<config::PlanRequest>(
       config::parsePlanRequestText(request.document, request.source, request.base_dir));
   if (parsed->hand.model.jointCount() != config.hand.model.jointCount() ||

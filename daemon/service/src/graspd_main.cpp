@@ -29,7 +29,7 @@ namespace {
 using namespace graspd;
 
 struct Options {
-  std::string config, check, records, goal, log_level = "info";
+  std::string config, check, records, state, goal, log_level = "info";
   bool skip_task = false, exit_after_goal = false, no_dds = false;
   std::optional<double> center_of_mass_uncertainty;  // m
   std::optional<int> domain;
@@ -43,6 +43,8 @@ void defineOptions(CLI::App& app, Options& o) {
                                "validate the configuration and the drivers' parameters, touch no hardware");
   config->excludes(check);
   app.add_option("--record-directory", o.records, "write grasp and flight records here (default: record_directory)");
+  app.add_option("--state-directory", o.state,
+                 "keep the grasp state (is an object in the hand?) here across restarts (default: state_directory)");
   auto* goal = app.add_option("--goal", o.goal, "once ready, run this goal (a plan request, docs/graspctl-plan.md)");
   app.add_flag("--skip-task", o.skip_task, "the --goal goal stops after HOLDING (no task states)")->needs(goal);
   app.add_option("--center-of-mass-uncertainty", o.center_of_mass_uncertainty,
@@ -136,6 +138,7 @@ int runDaemon(const Options& o, service::SignalWatcher& signals) {
   auto logger = makeLogger(o.log_level);
   config::DaemonConfig c = config::loadDaemonConfig(o.config);
   if (!o.records.empty()) c.record_directory = o.records;
+  if (!o.state.empty()) c.state_directory = o.state;
   if (o.domain) c.dds.domain = *o.domain;
   service::GraspService daemon(c, service::ServiceOptions{}, logger);
   std::unique_ptr<graspd::dds::DdsAdapter> adapter;
@@ -156,8 +159,9 @@ int runDaemon(const Options& o, service::SignalWatcher& signals) {
     const service::SignalEvent s = signals.poll();
     if (s == service::SignalEvent::Terminate || s == service::SignalEvent::Interrupt) break;
     if (s == service::SignalEvent::Hangup) {
+      // Read and checked here; the supervisor applies it between two steps, in IDLE only.
       const std::string refused = daemon.requestReload();
-      if (refused.empty()) logger->info("SIGHUP: configuration re-read (limits, time-outs, sequence, objects)");
+      if (refused.empty()) logger->info("SIGHUP: configuration re-read; the supervisor applies it in IDLE");
       else logger->warn("SIGHUP: {}", refused);
     }
     if (o.exit_after_goal && follower.done()) break;

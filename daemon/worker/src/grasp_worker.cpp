@@ -32,12 +32,14 @@ void GraspWorker::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-bool GraspWorker::requestPlan(std::uint64_t goal_id, std::shared_ptr<const config::PlanRequest> request) {
-  return jobs_.tryPush(Job{goal_id, std::move(request), nullptr, false});
+bool GraspWorker::requestPlan(std::uint64_t goal_id, std::string goal_name,
+                              std::shared_ptr<const config::PlanRequest> request, planner::CancelToken cancel) {
+  return jobs_.tryPush(Job{goal_id, std::make_shared<const std::string>(std::move(goal_name)), std::move(cancel),
+                          std::move(request), nullptr, false});
 }
 
 bool GraspWorker::setForceTask(std::shared_ptr<const ForceTask> task) {
-  return jobs_.tryPush(Job{0, nullptr, std::move(task), true});
+  return jobs_.tryPush(Job{0, {}, {}, nullptr, std::move(task), true});
 }
 
 bool GraspWorker::pollResult(WorkerResult& out) { return results_.tryPop(out); }
@@ -60,8 +62,9 @@ void GraspWorker::run() {
       }
       auto answer = std::make_shared<PlanAnswer>();
       answer->goal_id = job.goal_id;
+      answer->goal_name = *job.goal_name;
       try {
-        answer->plan = config::planRequest(*job.plan);
+        answer->plan = config::planRequest(*job.plan, job.cancel);
       } catch (const std::exception& e) {
         answer->error = e.what();
       }
@@ -91,6 +94,8 @@ void GraspWorker::solveIfNeeded() {
   if (!from_loop_.readFromNonRt(snapshot_) && solved_task_ == task_->id) return;
   if (snapshot_.cycle == 0 || !needsSolve(snapshot_)) return;
   auto answer = std::make_shared<ForceAnswer>(forces_.solve(*task_, snapshot_));
+  answer->goal_id = task_->goal_id;
+  answer->task_state = task_->task_state;
   solved_ = snapshot_;
   solved_task_ = task_->id;
   if (answer->applied) {

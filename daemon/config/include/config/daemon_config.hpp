@@ -111,6 +111,10 @@ struct TimeoutConfig {
   double holding = 10.0;   // lifting and settling
   double task_state = 15.0;
   double release = 15.0;
+  // SIGTERM with an object in the hand: how long graspd may take to put it down (ABORT's path)
+  // before it holds where it is and exits. Below the unit's TimeoutStopSec (30 s), with room
+  // for the rest of the shutdown; the simulated put-down takes 3–6 s.
+  double shutdown = 20.0;
 };
 
 struct SequenceConfig {
@@ -177,6 +181,9 @@ struct DaemonConfig {
   TimeoutConfig timeouts;
   SequenceConfig sequence;
   std::string record_directory;
+  // Where graspd keeps its grasp state across restarts (grasp-state.json: whether an object may
+  // be in the hand, and where it was taken); systemd's StateDirectory, /var/lib/graspd.
+  std::string state_directory;
   int flight_records_kept = 20;
   std::vector<ObjectEntry> objects;
   DdsConfig dds;

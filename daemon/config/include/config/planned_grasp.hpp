@@ -25,7 +25,8 @@ struct PlannedGrasp {
 };
 
 // Runs the two-stage planner on the request and places the final posture in the world. Never
-// throws for an infeasible plan (result.feasible says it, result.failure says why).
-PlannedGrasp planRequest(const PlanRequest& request);
+// throws for an infeasible plan (result.feasible says it, result.failure says why). `cancel`
+// stops it early (result.cancelled; planner/cancel_token.hpp).
+PlannedGrasp planRequest(const PlanRequest& request, const planner::CancelToken& cancel = {});
 
 }  // namespace graspd::config

@@ -1,18 +1,22 @@
 // DdsAdapter: graspd's public DDS interface (docs/dds.md) on graspd's internal one. It reads
 // graspd/goal and graspd/command and hands them to the GraspService; it writes graspd/plan and
-// graspd/forces as the worker answers, and graspd/status at dds.status_rate_hz from the loop's
-// snapshot buffer and the service's status.
+// graspd/forces as the worker answers, graspd/refusal for every refusal, and graspd/status at
+// dds.status_rate_hz from the loop's snapshot buffer and the service's status.
 //
 // Threads: one publisher thread of its own (start() … stop()) takes the readers, converts and
 // submits, and runs every writer — never the control loop, and never the supervisor, whose
 // listener calls (onEvent, onPlan, onForces) only queue a copy under a short mutex and wake it.
-// Goals are checked before anything moves: the conversion (goal_message.hpp) refuses what the
-// IDL cannot express, graspd's intake refuses the rest (the planner's request validation, the
-// configured limits, a goal while another runs). Every refusal is answered on graspd/status
-// (refused_id, refusal) and graspd keeps serving.
+// The readers' listener (Fast DDS's thread) only wakes it too.
+// Goals are checked before anything moves, cheapest first: the bounds of every string and
+// sequence (message_bounds.hpp), the conversion (goal_message.hpp) refusing what the IDL cannot
+// express, then graspd's intake on its own thread (the planner's request validation, the
+// configured limits, a goal while another runs). Every refusal is answered on graspd/refusal
+// (reliable, naming the IDL field) and repeated in graspd/status (refused_id, refusal, refusals);
+// samples the readers lost or turned away are counted in the status. graspd keeps serving.
 // Lifecycle calls may block and throw std::runtime_error (the participant, a topic refused).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -61,12 +65,18 @@ class DdsAdapter : public service::GraspListener {
     bool normal_forces_changed = false;
     bool empty() const { return plans.empty() && forces.empty() && events.empty() && !normal_forces_changed; }
   };
+  class ReaderWakeup;  // the goal and command readers' listener
+  struct RefusalNote {
+    graspd::RefusedMessage message = graspd::REFUSED_GOAL;
+    graspd::CommandKind command = graspd::COMMAND_ABORT;
+    std::string id, field, reason;
+  };
   void run();
   void takeGoals();
   void takeCommands();
   void publishOutgoing();
   void publishStatus();
-  void refuse(const std::string& id, const std::string& reason);
+  void refuse(const RefusalNote& note);
 
   service::GraspService& service_;
   const config::DaemonConfig& config_;
@@ -77,6 +87,8 @@ class DdsAdapter : public service::GraspListener {
   std::mutex outgoing_mutex_;  // supervisor → publisher thread; held only to append or swap
   std::condition_variable outgoing_ready_;  // wakes the publisher thread for what was queued
   Outgoing outgoing_;
+  std::atomic<bool> incoming_{false};  // a reader has data (set by the readers' listener)
+  std::unique_ptr<ReaderWakeup> wakeup_;
 
   // Publisher thread only.
   control::LoopSnapshot snapshot_{};
@@ -85,6 +97,7 @@ class DdsAdapter : public service::GraspListener {
   std::string record_goal_, record_;
   graspd::GraspGoal goal_sample_;
   graspd::GraspCommand command_sample_;
+  std::array<std::string, 4> command_ids_;  // per command kind: the goal_id it was sent with
 
   std::atomic<bool> running_{false};
   std::thread thread_;

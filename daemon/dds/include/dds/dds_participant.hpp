@@ -3,11 +3,16 @@
 // (docs/dds.md):
 //
 //   topic            type                  QoS
-//   graspd/goal      graspd::GraspGoal     reliable, volatile, keep-last 8
-//   graspd/command   graspd::GraspCommand  reliable, volatile, keep-last 8
+//   graspd/goal      graspd::GraspGoal     reliable, volatile, keep-all, at most 64 samples
+//   graspd/command   graspd::GraspCommand  reliable, volatile, keep-all, at most 64 samples
 //   graspd/status    graspd::GraspStatus   best-effort, volatile, keep-last 1
 //   graspd/plan      graspd::GraspPlan     reliable, transient-local, keep-last 1
 //   graspd/forces    graspd::GraspForces   reliable, volatile, keep-last 4
+//   graspd/refusal   graspd::GraspRefusal  reliable, volatile, keep-last 64
+//
+// Goals and commands are keep-all on both ends: a full reader turns a sample away and the
+// writer sends it again (nothing is overwritten unread), and a writer whose 64 samples are not
+// yet acknowledged blocks its write up to 100 ms, then fails (the sender sees it).
 //
 // Transport: local to the machine by default — shared memory, plus UDPv4 on the loopback
 // interface only, discovery by unicast to 127.0.0.1 (no multicast needed). Named interfaces
@@ -34,7 +39,7 @@ class DataWriter;
 
 namespace graspd::dds {
 
-enum class Topic : std::uint8_t { Goal, Command, Status, Plan, Forces };
+enum class Topic : std::uint8_t { Goal, Command, Status, Plan, Forces, Refusal };
 
 const char* topicName(Topic topic);  // "graspd/goal", …
 const char* typeName(Topic topic);   // "graspd::GraspGoal", …
@@ -52,7 +57,8 @@ std::string interfaceAddress(const std::string& name);
 struct TopicQos {
   bool reliable = true;
   bool transient_local = false;
-  int depth = 1;  // keep-last
+  int depth = 1;          // keep-last depth, or with keep_all the most samples held
+  bool keep_all = false;
 };
 TopicQos topicQos(Topic topic);
 
@@ -70,6 +76,10 @@ class DdsParticipant {
   // Matched remote endpoints of our writer / reader on the topic.
   int matchedReaders(Topic topic);
   int matchedWriters(Topic topic);
+  // Samples of the topic's reader gone for good (lost) and turned away while it was full
+  // (rejected), since it was created.
+  std::uint64_t samplesLost(Topic topic);
+  std::uint64_t samplesRejected(Topic topic);
   int domain() const { return domain_; }
 
  private:

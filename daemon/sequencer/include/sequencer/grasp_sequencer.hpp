@@ -1,7 +1,14 @@
 // GraspSequencer: the grasp procedure as a plain state machine (seed §6.1 steps 1–7, §7.2.2):
 //
 //   IDLE → PLANNING → REACHING → CLOSING → CONTACT → FORCE → HOLDING → TASK → RELEASE → IDLE,
-//   ABORT (back out, then IDLE with the outcome) and FAULT (hold, wait for a reset) from anywhere.
+//   ABORT (back out, then IDLE with the outcome) and FAULT (hold, wait for a reset) from anywhere,
+//   HELD (an object may be in the hand: goals refused until a release or confirm-empty).
+//
+// A held object is never let go in the air (docs/faults.md, "Reactions by state"): ABORT with an
+// object in the hand puts it down the way RELEASE does; torque_limit with it lifted puts it down
+// through ABORT with the hold's least forces; a reset after a fault that left it in the hand
+// goes to HELD, not IDLE. Every counter (goal, force task, loop command) only grows, across
+// reconfigure() too, so no setpoint of an earlier grasp is ever taken for a later one's.
 //
 // It owns no thread, socket or clock: step() takes the newest loop snapshot, any answer of the
 // worker and the time, and returns what to do — a LoopCommand for the control loop, an arm
@@ -48,6 +55,18 @@ struct ArmRequest {
   std::vector<drivers::TrajectoryPoint> trajectory;  // Trajectory: ≤ drivers::kMaxTrajectoryPoints
 };
 
+// Where a held object was taken and how the hand backs out of it after putting it down: what a
+// release from HELD needs, kept in graspd's state file across restarts ({W}; rad).
+struct HeldObject {
+  std::string goal_id;
+  bool poses_known = false;  // false: only the tactile contacts say an object is there
+  Eigen::Isometry3d put_down = Eigen::Isometry3d::Identity();  // the wrist where the object rests
+  Eigen::Isometry3d pregrasp = Eigen::Isometry3d::Identity();  // then back along the approach
+  Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd opening;   // the hand's posture once the object rests (the pre-shape)
+  std::string since;         // why graspd thinks so, in words
+};
+
 struct SequencerActions {
   std::optional<control::LoopCommand> loop;
   ArmRequest arm;
@@ -58,6 +77,7 @@ struct SequencerActions {
   bool dump_flight_recorder = false;
   std::optional<config::Json> record;                       // a finished grasp
   std::vector<std::string> events;                          // one line per transition
+  std::vector<std::string> refusals;  // a command refused after it was taken ("reset refused: …")
 };
 
 struct SequencerInputs {
@@ -68,6 +88,8 @@ struct SequencerInputs {
   // The loop's latched fault in words (control/fault_description.hpp with the driver's own text),
   // when the supervisor has it: the fault's cause. Null: the fault's name alone.
   const std::string* fault_description = nullptr;
+  // A fault the supervisor itself sees (the loop publishes nothing): FAULT with this cause.
+  const std::string* supervisor_fault = nullptr;
 };
 
 struct SequencerSettings {
@@ -90,11 +112,28 @@ class GraspSequencer {
  public:
   GraspSequencer(SequencerSettings settings, const config::HandConfig& hand);
 
-  // Supervisor thread. "" when accepted; otherwise why not (a goal runs, a fault waits).
+  // Supervisor thread. Each returns "" when taken, otherwise why not (a goal runs, a fault
+  // waits, an object may be in the hand, nothing to act on).
   std::string submit(GraspGoal goal, std::int64_t now_ns);
-  void abort(std::int64_t now_ns);    // ABORT from any running state
-  void release(std::int64_t now_ns);  // HOLDING or TASK: release now (the task is cut short)
-  std::string reset(std::int64_t now_ns);  // FAULT → IDLE once the loop's fault can be cleared
+  std::string abort(std::int64_t now_ns);    // ABORT from any running state
+  // HOLDING or TASK: release now (the task is cut short); HELD: put the object down where it
+  // was taken, then open and back out.
+  std::string release(std::int64_t now_ns);
+  // FAULT → IDLE once the loop's fault can be cleared (→ HELD when the object is in the hand).
+  std::string reset(std::int64_t now_ns);
+  std::string confirmEmpty(std::int64_t now_ns);  // HELD → IDLE: the operator saw the hand empty
+  // Start-up found an object that may be in the hand: HELD (from IDLE only).
+  void enterHeld(HeldObject held, std::int64_t now_ns);
+  // New settings (a reload), in IDLE only; every counter keeps growing.
+  std::string reconfigure(SequencerSettings settings);
+  // Shutdown: true when an object is in the hand and is being put down (ABORT) before graspd
+  // may stop; false when there is nothing to put down (or FAULT/HELD, where it stays held).
+  bool shutdown(std::int64_t now_ns);
+  // The record of a goal cut short by shutdown (outcome aborted), or nullopt when none runs.
+  std::optional<config::Json> shutdownRecord(std::int64_t now_ns);
+  // The object in the hand, if any: from FORCE until the hand opens after a put-down, and in
+  // HELD (and in FAULT when the fault left it there).
+  std::optional<HeldObject> heldObject() const;
 
   SequencerActions step(const SequencerInputs& in);
 
@@ -135,6 +174,16 @@ class GraspSequencer {
   void onRelease(const SequencerInputs& in, SequencerActions& out);
   void onAbort(const SequencerInputs& in, SequencerActions& out);
   void onFault(const SequencerInputs& in, SequencerActions& out);
+  // RELEASE, and ABORT with an object in the hand: turned back, put down where it was taken
+  // (contact watching off), the hand opened, the arm back out; `what` names the state in a time-out.
+  void putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what);
+  void onReleaseFromHeld(const SequencerInputs& in, SequencerActions& out);
+  void finishReset(const SequencerInputs& in, SequencerActions& out);
+  // torque_limit with the object in the hand: the hold's force problem (the least forces that
+  // hold it as it is) and ABORT's put-down instead of opening in the air.
+  void relieveTorque(const std::string& cause, std::int64_t now_ns, SequencerActions& out);
+  void reactToFault(const SequencerInputs& in, SequencerActions& out);
+  HeldObject heldHere() const;  // the grasp of this process as a HeldObject
   void startPlan(std::shared_ptr<const config::PlannedGrasp> plan, std::int64_t now_ns, SequencerActions& out);
   void startForceTask(SequencerActions& out);
   // The wrist pose that sets the object down where it rested (plus put_down_clearance), with the
@@ -166,6 +215,7 @@ class GraspSequencer {
   bool pending_start_ = false;     // submitted: starts at the next step
   bool abort_requested_ = false;
   bool release_requested_ = false;
+  bool shutdown_requested_ = false;  // the abort is graspd's shutdown
   std::uint64_t reset_generation_ = 0;
   Eigen::Isometry3d object_in_hand_ = Eigen::Isometry3d::Identity();
   std::uint64_t loop_generation_ = 0;
@@ -173,7 +223,11 @@ class GraspSequencer {
   std::int64_t goal_start_ns_ = 0;
   int phase_ = 0;
   int task_index_ = 0;
-  bool held_ = false;                 // the object is in the hand (after FORCE)
+  bool held_ = false;                 // the object is in the hand: from FORCE until the hand opens
+  bool put_down_on_abort_ = false;    // ABORT puts the held object down first
+  bool releasing_held_ = false;       // RELEASE from HELD (held_object_'s poses)
+  std::uint64_t relief_generation_ = 0;  // the torque relief's loop command (its clear_fault)
+  std::optional<HeldObject> held_object_;  // HELD: what may be in the hand
   bool reached_grasp_ = false;        // the arm reached the grasp pose
   Eigen::Isometry3d pregrasp_, grasp_, lifted_, task_pose_, turn_pose_, above_;
   Eigen::Isometry3d task_from_ = Eigen::Isometry3d::Identity();  // the wrist pose a task state turns from

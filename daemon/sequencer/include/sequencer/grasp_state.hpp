@@ -19,7 +19,12 @@ enum class GraspState : std::uint8_t {
   Release,   // the object put back, the hand opened, the arm retreats
   Abort,     // a goal ended early: back out safely (put down if held, open, retreat)
   Fault,     // a device or loop fault: hand held, arm stopped, waiting for a reset
+  // An object may be in the hand (a reset after a fault that left it there, or a start-up whose
+  // state file or tactile contacts say so): goals are refused until a release puts it down
+  // where it was taken, or the operator confirms the hand is empty. The hand is never opened here.
+  Held,
 };
+inline constexpr GraspState kLastGraspState = GraspState::Held;
 std::string_view toString(GraspState state) noexcept;
 
 enum class Outcome : std::uint8_t {

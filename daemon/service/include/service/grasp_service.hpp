@@ -5,14 +5,22 @@
 //   worker        GraspWorker: the planner for new goals, the force LP while holding
 //   driver I/O    inside the driver plugins (DeviceSet)
 //   supervisor    run(): the GraspSequencer stepped every 5 ms on the newest loop snapshot, its
-//                 actions carried out (loop commands, arm commands, worker jobs, records), the
-//                 RT log drained, sd_notify READY/STATUS/WATCHDOG, stop and reload requests
+//                 actions carried out (loop commands, arm commands, worker jobs), the RT log
+//                 drained, sd_notify READY/STATUS/WATCHDOG, stop and reload requests applied
+//                 between steps; nothing in a step blocks or grows with what a client sends
+//   goal intake   GoalIntakeThread: goals parsed and bounded before the supervisor sees them
+//   records       RecordWriter: flight and grasp records and the state file, off the supervisor
 //
 // Its outside interface is internal — submitGoal / command in, GraspListener events, plans and
 // forces, status() and readLoopSnapshot() out — so adapters (the --goal option, the DDS adapter
 // of daemon/dds) and tests drive it the same way, without sockets of their own. Data crosses threads only through rt/ buffers and queues.
 // Lifecycle calls (construction, start, run's end) may block and throw with messages naming
 // the setting or driver.
+//
+// Shutdown (requestStop, SIGTERM): with an object in the hand graspd first puts it down where
+// it was taken (ABORT's path) within timeouts.shutdown, then holds, stops the arm and exits;
+// in FAULT or HELD it holds and says so. The state file (grasp_state_file.hpp) always says
+// whether an object may be in the hand, so a restart starts in HELD when it may.
 #pragma once
 
 #include <array>
@@ -31,6 +39,8 @@
 #include "sequencer/grasp_sequencer.hpp"
 #include "service/device_set.hpp"
 #include "service/goal_intake.hpp"
+#include "service/goal_intake_thread.hpp"
+#include "service/record_writer.hpp"
 #include "worker/grasp_worker.hpp"
 
 namespace spdlog {
@@ -45,15 +55,23 @@ namespace graspd::service {
 
 class SystemdNotifier;
 
-enum class CommandKind : std::uint8_t { Abort, Release, Reset };
+enum class CommandKind : std::uint8_t { Abort, Release, Reset, ConfirmEmpty };
+const char* toString(CommandKind kind) noexcept;  // "abort", "release", "reset", "confirm_empty"
 
 struct ServiceEvent {
-  enum class Kind { Transition, GoalAccepted, GoalRejected, CommandRejected, Finished, Fault, Record, Warning };
+  // Reload: a SIGHUP's configuration applied (text empty) or refused (text says why).
+  enum class Kind { Transition, GoalAccepted, GoalRejected, CommandRejected, Finished, Fault, Record, Warning, Reload };
+  ServiceEvent() = default;
+  ServiceEvent(Kind k, std::string goal, sequencer::GraspState s, sequencer::Outcome o, std::string what,
+               std::string refused_field = {})
+      : kind(k), goal_id(std::move(goal)), state(s), outcome(o), text(std::move(what)), field(std::move(refused_field)) {}
   Kind kind = Kind::Transition;
-  std::string goal_id;
+  std::string goal_id;  // a refusal: the id as sent (empty when it came without)
   sequencer::GraspState state = sequencer::GraspState::Idle;
   sequencer::Outcome outcome = sequencer::Outcome::None;
-  std::string text;  // the transition, the reason, the record's path
+  std::string text;   // the transition, the reason, the record's path
+  std::string field;  // a refusal: the field refused ("" when graspd's state refused it)
+  CommandKind command = CommandKind::Abort;  // CommandRejected: which command
 };
 
 // Supervisor thread; must not block (an adapter queues what it publishes).
@@ -61,7 +79,8 @@ class GraspListener {
  public:
   virtual ~GraspListener() = default;
   virtual void onEvent(const ServiceEvent& event) = 0;
-  // Every plan the worker finishes for a goal (feasible or not).
+  // Every plan the worker finishes for the goal that still waits for it (feasible or not),
+  // under that goal's id; a plan of an aborted or superseded goal is never passed on.
   virtual void onPlan(const std::string& goal_id, const worker::PlanAnswer& plan) {
     (void)goal_id;
     (void)plan;
@@ -130,10 +149,13 @@ class GraspService {
   // hand held, arm stopped, loop and worker stopped, drivers closed.
   void run();
   void requestStop() noexcept { stop_requested_.store(true); }
-  // SIGHUP: re-read the configuration; refused while a grasp runs (returns why).
+  // SIGHUP (the main thread): re-reads and validates the configuration here (returns why not),
+  // then hands it to the supervisor, which applies it between two steps in IDLE only and
+  // reports the outcome as a Reload event (refused, with the state, otherwise).
   std::string requestReload();
 
-  // Adapter side (ONE thread). False when the inbox is full.
+  // Adapter side (ONE thread). False when the goal intake's or the command inbox's queue is
+  // full (the adapter refuses at once).
   [[nodiscard]] bool submitGoal(GoalRequest goal);
   [[nodiscard]] bool command(CommandKind kind);
   void setListener(GraspListener* listener) { listener_ = listener; }  // before start()
@@ -143,15 +165,22 @@ class GraspService {
   bool readLoopSnapshot(control::LoopSnapshot& out) noexcept { return status_snapshots_.readFromNonRt(out); }
   const rt::PeriodicLoop* loopClock() const { return clock_.get(); }
   const std::string& recordDirectory() const;
+  // The supervisor's own step time (ns), for the benchmark of a supervisor under hostile goals.
+  const rt::TimingHistogram& supervisorStepTimes() const { return step_times_; }
 
  private:
-  struct InboxItem {
-    std::shared_ptr<const GoalRequest> goal;
-    CommandKind command = CommandKind::Abort;
-  };
   void loopThread();
   void superviseOnce(std::int64_t now_ns);
-  void takeInbox(std::int64_t now_ns);
+  void takeCommands(std::int64_t now_ns);
+  void takeGoals(std::int64_t now_ns);
+  void takeReload();
+  void takeWorkerResults(std::vector<worker::WorkerResult>& results);
+  void takeWrittenRecords();
+  void watchLoop(std::int64_t now_ns);
+  void afterStep(std::int64_t now_ns);
+  void publishStatus();
+  void checkHeldAtStart(std::int64_t now_ns);
+  std::string busyReason() const;
   void apply(const sequencer::SequencerActions& actions);
   void armRequest(const sequencer::ArmRequest& request);
   void recoverDrivers();
@@ -166,6 +195,7 @@ class GraspService {
   LoopSpanStats goalLoopStats() const;
   void safeShutdown();
   void stopThreads();
+  GraspStateRecord stateRecord() const;
 
   config::DaemonConfig config_;
   ServiceOptions options_;
@@ -184,8 +214,14 @@ class GraspService {
   std::unique_ptr<sequencer::GraspSequencer> sequencer_;
   std::unique_ptr<records::RecordDirectory> records_;
   std::unique_ptr<SystemdNotifier> notifier_;
-  rt::SpscQueue<InboxItem, 16> inbox_;
+  std::unique_ptr<GoalIntakeThread> intake_;
+  std::unique_ptr<RecordWriter> writer_;
+  rt::SpscQueue<CommandKind, 16> commands_;
   GraspListener* listener_ = nullptr;
+  std::mutex reload_mutex_;  // the reload mailbox: main thread → supervisor
+  std::shared_ptr<const config::DaemonConfig> pending_reload_;
+  std::atomic<bool> reload_waiting_{false};
+  std::atomic<bool> stopping_{false};  // goals are refused from the stop request on
 
   std::thread loop_thread_;
   std::atomic<bool> loop_running_{false};
@@ -195,7 +231,14 @@ class GraspService {
   std::string realtime_error_;
 
   control::LoopSnapshot snapshot_{};
-  std::uint64_t goal_counter_ = 0;
+  planner::CancelToken plan_cancel_;  // the plan the worker computes now (cancelled once stale)
+  std::uint64_t plan_goal_ = 0;       // the sequencer's number of that plan's goal
+  bool loop_stuck_ = false;           // reported once per stall
+  std::string stuck_cause_;
+  std::int64_t last_step_ns_ = 0;     // the supervisor's own tick, for the watchdog
+  rt::TimingHistogram step_times_;
+  std::optional<sequencer::HeldObject> last_held_;  // as the state file says
+  std::string last_state_file_;       // its last content, to write on change only
   std::int64_t reset_deadline_ns_ = 0;  // a reset waits for the recovered devices until then
   sequencer::GraspState last_state_ = sequencer::GraspState::Idle;
   std::uint64_t last_heartbeat_ = 0;

@@ -31,9 +31,10 @@ struct WorkerSettings {
 };
 
 struct PlanAnswer {
-  std::uint64_t goal_id = 0;
-  config::PlannedGrasp plan;
-  std::string error;  // the planner threw (a request it could not evaluate)
+  std::uint64_t goal_id = 0;  // the sequencer's number of the goal it was computed for
+  std::string goal_name;      // that goal's id, as its sender named it
+  config::PlannedGrasp plan;  // plan.result.cancelled: stopped by the goal's cancel token
+  std::string error;          // the planner threw (a request it could not evaluate)
 };
 
 struct WorkerResult {
@@ -53,8 +54,11 @@ class GraspWorker {
   void start();
   void stop();
 
-  // Supervisor thread. False when the queue is full (the caller retries next tick).
-  [[nodiscard]] bool requestPlan(std::uint64_t goal_id, std::shared_ptr<const config::PlanRequest> request);
+  // Supervisor thread. False when the queue is full (the caller retries next tick). `cancel`
+  // stops the planner within one evaluation (an aborted or superseded goal, a shutdown); the
+  // answer then says cancelled.
+  [[nodiscard]] bool requestPlan(std::uint64_t goal_id, std::string goal_name,
+                                 std::shared_ptr<const config::PlanRequest> request, planner::CancelToken cancel);
   // A task to keep solving (null: stop solving and leave the loop's forces as they are).
   [[nodiscard]] bool setForceTask(std::shared_ptr<const ForceTask> task);
   [[nodiscard]] bool pollResult(WorkerResult& out);
@@ -62,6 +66,8 @@ class GraspWorker {
  private:
   struct Job {
     std::uint64_t goal_id = 0;
+    std::shared_ptr<const std::string> goal_name;  // shared: a queue element copies without throwing
+    planner::CancelToken cancel;
     std::shared_ptr<const config::PlanRequest> plan;
     std::shared_ptr<const ForceTask> task;
     bool is_task = false;

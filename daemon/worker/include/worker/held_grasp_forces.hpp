@@ -29,6 +29,8 @@ using online::Vector3;
 
 struct ForceTask {
   std::uint64_t id = 0;  // changes when the task state changes
+  std::string goal_id;   // the goal it holds the object for (answers carry it)
+  int task_state = 0;    // 0: the hold, then the task's states 1 … n
   std::shared_ptr<const planner::ObjectShape> shape;
   Eigen::Isometry3d object_in_hand = Eigen::Isometry3d::Identity();  // {O} in {H}
   double mass = 0.1;                  // kg
@@ -44,6 +46,8 @@ struct ForceTask {
 
 struct ForceAnswer {
   std::uint64_t task_id = 0;
+  std::string goal_id;     // the task's goal and state (ForceTask)
+  int task_state = 0;
   std::uint64_t setpoint_generation = 0;  // as handed to the loop (0: not handed)
   online::RobustForceResult::Status status = online::RobustForceResult::Status::SolverFailure;
   bool applied = false;         // feasible, verified on the exact cone, within the force limit

@@ -30,6 +30,7 @@
 #include <string>
 #include <string_view>
 
+#include "planner/cancel_token.hpp"
 #include "planner/online_types.hpp"
 #include "planner/posture_problem.hpp"
 #include "planner/posture_solver_settings.hpp"
@@ -79,6 +80,7 @@ struct PlannerSettings {
   Stage2Objective objective = Stage2Objective::Compatibility;
   int threads = 0;               // workers of the job pool; 0: one per core
   PostureSolverSettings solver;  // tolerances and constants no request sets
+  CancelToken cancel;            // set: the search stops within one evaluation (cancel_token.hpp)
 };
 
 struct StageResult {
@@ -109,6 +111,7 @@ struct PlanResult {
   int rounds = 0;                     // rounds of starts run
   int stage2_attempts = 0;            // stage-2 attempts run, over all rounds
   bool time_budget_spent = false;     // the search stopped on time_budget, not on its counts
+  bool cancelled = false;             // settings.cancel stopped it: not feasible, whatever it reached
   const StageResult& final() const { return stage2 ? *stage2 : stage1; }
   std::vector<ConstraintFamily> active;  // active at the final posture
 };

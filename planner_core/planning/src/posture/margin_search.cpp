@@ -21,7 +21,7 @@ SolverStatus MarginSearch::raise(Eigen::VectorXd& x, double target, int steps,
   double best = problem.deviatedMargin(x, nullptr), sigma = es.initial_sigma;
   Eigen::VectorXd r;
   Eigen::MatrixXd jac;
-  for (int it = 0; it < steps && best < target; ++it) {
+  for (int it = 0; it < steps && best < target && !cancel.cancelled(); ++it) {
     ++evaluations;
     Eigen::VectorXd step(nv);
     for (int k = 0; k < nv; ++k) step[k] = sigma * scale[k] * normal(rng);

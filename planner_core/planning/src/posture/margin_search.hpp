@@ -23,6 +23,7 @@ struct MarginSearch {
   const Eigen::VectorXd& lower;
   const Eigen::VectorXd& upper;
   const PostureSolverSettings& settings;
+  const CancelToken& cancel;  // looked at before every trial
 
   // Up to `steps` trials from x until the margin reaches `target`; x becomes the best posture
   // found. Returns TargetReached or MarginSearchExhausted; adds the trials to `evaluations`.

@@ -40,6 +40,7 @@ PlanSearch::PlanSearch(const HandModel& hand, const ObjectShape& shape,
 PlanResult PlanSearch::run() {
   start_time_ = Clock::now();
   for (int round = 0; round < settings_.rounds; ++round) {
+    if (round > 0 && settings_.cancel.cancelled()) break;
     if (round > 0 && budgetSpent()) {
       result_.time_budget_spent = true;
       break;
@@ -114,7 +115,7 @@ bool PlanSearch::stage2Round(const std::vector<Attempt>& attempts, int round) {
   };
   bool found = false;
   int next = 0;
-  while (next < static_cast<int>(pending.size()) && !found) {
+  while (next < static_cast<int>(pending.size()) && !found && !settings_.cancel.cancelled()) {
     if (next > 0 && budgetSpent()) {
       result_.time_budget_spent = true;
       break;
@@ -165,6 +166,8 @@ void PlanSearch::adopt(const Attempt& a, const StageResult& s2) {
 
 PlanResult PlanSearch::finish() {
   const bool task = settings_.problem.task.has_value();
+  // A cancelled search answers nothing: whatever it reached was cut short.
+  if (settings_.cancel.cancelled()) result_.feasible = false;
   if (!result_.feasible) {
     if (best_stage2_) {
       // Stage 2 ran and failed: its best attempt is what the search really reached.
@@ -207,6 +210,10 @@ void PlanSearch::describeFailure(bool task) {
   if (result_.time_budget_spent)
     text << " (the time budget of " << settings_.time_budget << " s is spent)";
   result_.failure = text.str();
+  if (settings_.cancel.cancelled()) {
+    result_.cancelled = true;
+    result_.failure = "cancelled: the search was stopped before it finished";
+  }
 }
 
 void PlanSearch::markActive() {

@@ -72,6 +72,7 @@ double compatibilityObjective(RunContext& ctx, const Eigen::VectorXd& v, double*
 double objective(unsigned n, const double* x, double* grad, void* data) {
   auto& ctx = *static_cast<RunContext*>(data);
   double value = 0.0;
+  if (ctx.stage.cancel != nullptr && ctx.stage.cancel->cancelled()) ctx.run->forceStop();
   ctx.run->guarded([&] {
     ++ctx.evaluations;
     const Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(x, ctx.nv());

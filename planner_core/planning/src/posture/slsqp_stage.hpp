@@ -27,6 +27,7 @@ struct SlsqpStage {
   bool margin_bound = false;   // every margin term ≥ m_D applies
   int max_evaluations = 0;
   double stop_score = 0.0;  // a feasible iterate scoring this ends the run (HUGE_VAL: never)
+  const CancelToken* cancel = nullptr;  // looked at in every objective evaluation
 };
 
 // Runs `stage` from v; v becomes the run's best feasible iterate (or its last iterate when it

@@ -38,7 +38,7 @@ void StageRunner::polish(Eigen::VectorXd& x) {
 SolverStatus StageRunner::slsqp(Eigen::VectorXd& v, SlsqpObjective goal, bool force_closure,
                                 bool margin_bound, int max_evaluations, double stop_score,
                                 int& evaluations) {
-  const SlsqpStage stage{goal, force_closure, margin_bound, max_evaluations, stop_score};
+  const SlsqpStage stage{goal, force_closure, margin_bound, max_evaluations, stop_score, &settings_.cancel};
   return runSlsqp(problem_, settings_.solver, lower_, upper_, stage, v, evaluations);
 }
 
@@ -76,7 +76,7 @@ bool StageRunner::raiseToTarget(Eigen::VectorXd& x, std::uint64_t search_seed, S
                  target, evaluations);
   polish(x);
   if (problem_.deviatedMargin(x, nullptr) < target) {
-    const MarginSearch search{problem_, lower_, upper_, settings_.solver};
+    const MarginSearch search{problem_, lower_, upper_, settings_.solver, settings_.cancel};
     status = search.raise(x, target, settings_.margin_search_steps, search_seed, evaluations);
   }
   // Short of the bound: maximising c under a bound it cannot meet would only wander.

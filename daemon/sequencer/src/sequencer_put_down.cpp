@@ -1,0 +1,168 @@
+// The sequencer's ending states, where an object in the hand is put down and never let go in
+// the air: RELEASE (and ABORT with the object in the hand) putting it down where it was taken,
+// ABORT backing out with an empty hand, the torque relief, FAULT's reset (to HELD when the
+// object stayed in the hand) and HELD's release. See grasp_sequencer.hpp and docs/faults.md,
+// "Reactions by state".
+#include "sequencer/grasp_motion.hpp"
+#include "sequencer/grasp_sequencer.hpp"
+
+namespace graspd::sequencer {
+
+namespace {
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+}  // namespace
+
+void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what) {
+  const control::LoopSnapshot& s = *in.loop;
+  if (phase_ == 0) {
+    // A task left the object turned: back to the lifted pose first, still held and watched.
+    phase_ = 1;
+    if (turnedFromGrasp(s)) commandArmTurn(fromWristPose(s.arm.pose), lifted_, lifted_centre_, out);
+  } else if (phase_ == 1 && (armAt(lifted_, s) || !turnedFromGrasp(s))) {
+    phase_ = 2;
+    // Coming down, the table takes the object's weight back and a contact may lift off: the
+    // forces stay, the loop stops judging lost contacts and slip.
+    commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
+    put_down_ = putDownPose(s, out);
+    commandArm(put_down_, true, out);
+  } else if (phase_ == 2 && armAt(put_down_, s)) {
+    phase_ = 3;
+    out.set_force_task = true;
+    out.force_task = nullptr;
+    task_.reset();
+    held_ = false;  // it rests on the table: opening now lets go of nothing in the air
+    commandLoop(control::HandMode::MoveTo, preshape_, settings_.limits.opening_speed, out);
+  } else if (phase_ == 3 && handAt(preshape_, s)) {
+    phase_ = 4;
+    commandArm(pregrasp_, true, out);
+  } else if (phase_ == 4 && armAt(pregrasp_, s)) {
+    phase_ = 5;
+    commandArm(above_, false, out);
+  } else if (phase_ == 5 && armAt(above_, s)) {
+    return finish(outcome_ == Outcome::None ? Outcome::Succeeded : outcome_, cause_, in.now_ns, out);
+  }
+  if (timedOut(settings_.timeouts.release, in.now_ns)) fault(std::string(what) + " did not complete in time", in.now_ns, out);
+}
+
+void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out) {
+  if (releasing_held_) return onReleaseFromHeld(in, out);
+  putDownAndBackOut(in, out, "RELEASE");
+}
+
+void GraspSequencer::onAbort(const SequencerInputs& in, SequencerActions& out) {
+  if (put_down_on_abort_) return putDownAndBackOut(in, out, "ABORT");
+  // Nothing in the hand: stop the arm where it is, open, and back out the way the hand came.
+  const control::LoopSnapshot& s = *in.loop;
+  const Eigen::VectorXd& opening = preshape_.size() ? preshape_ : open_;
+  if (phase_ == 0) {
+    phase_ = 1;
+    out.arm.kind = ArmRequest::Kind::Hold;
+    if (task_) {
+      out.set_force_task = true;
+      out.force_task = nullptr;
+      task_.reset();
+    }
+    commandLoop(control::HandMode::MoveTo, opening, settings_.limits.opening_speed, out);
+  } else if (phase_ == 1 && handAt(opening, s)) {
+    phase_ = 2;
+    if (reached_grasp_) commandArm(pregrasp_, true, out);
+  } else if (phase_ == 2 && (!reached_grasp_ || armAt(pregrasp_, s))) {
+    phase_ = 3;
+    if (reached_grasp_) commandArm(above_, false, out);
+  } else if (phase_ == 3 && (!reached_grasp_ || armAt(above_, s))) {
+    return finish(outcome_, cause_, in.now_ns, out);
+  }
+  if (timedOut(settings_.timeouts.release, in.now_ns)) fault("ABORT did not complete in time", in.now_ns, out);
+}
+
+void GraspSequencer::relieveTorque(const std::string& cause, std::int64_t now_ns, SequencerActions& out) {
+  out.events.push_back("fault: " + cause + "; the object is in the hand: it is put down with the hold's least forces, not opened in the air");
+  outcome_ = Outcome::Fault;
+  cause_ = cause;
+  out.dump_flight_recorder = true;
+  put_down_on_abort_ = true;
+  enter(GraspState::Abort, now_ns, out);
+  // The hold's force problem for the object as it is (no task state's gravity): the least forces
+  // that hold it, solved afresh. Until they come the loop holds the motors where they are.
+  startForceTask(out);
+  commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
+  out.loop->clear_fault = true;
+  out.loop->min_force_task = task_->id;
+  relief_generation_ = out.loop->generation;
+}
+
+void GraspSequencer::onFault(const SequencerInputs& in, SequencerActions& out) {
+  if (reset_pending_) {
+    reset_pending_ = false;
+    control::LoopCommand c;
+    c.generation = ++loop_generation_;
+    c.mode = control::HandMode::Hold;
+    c.clear_fault = true;
+    c.sequencer_state = static_cast<std::uint8_t>(state_);
+    out.loop = c;
+    reset_generation_ = c.generation;
+    entered_ns_ = in.now_ns;
+    return;
+  }
+  if (reset_generation_ != 0 && in.loop->command_generation == reset_generation_) finishReset(in, out);
+}
+
+void GraspSequencer::finishReset(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  if (s.fault != control::LoopFault::None) {
+    // The loop took the reset; a cause that persists latches again at once.
+    out.refusals.push_back(std::string("reset refused: ") + std::string(control::toString(s.fault)) + " persists");
+    cause_ = std::string(control::toString(s.fault));
+    reset_generation_ = 0;
+    return;
+  }
+  if (seconds(in.now_ns - entered_ns_) <= 0.05) return;
+  reset_generation_ = 0;
+  relief_generation_ = 0;
+  if (held_object_) {
+    // The object stayed in the hand: HELD, never IDLE, so that no goal's pre-shape opens it.
+    if (held_ && goal_.request) held_object_->put_down = putDownPose(s, out);
+    held_ = false;
+    if (task_) {
+      out.set_force_task = true;
+      out.force_task = nullptr;
+      task_.reset();
+    }
+    out.events.push_back("reset: the object is still in the hand (" + held_object_->since +
+                         "): HELD until graspctl release puts it down or graspctl confirm-empty");
+    enter(GraspState::Held, in.now_ns, out);
+    return;
+  }
+  finish(Outcome::Fault, cause_, in.now_ns, out);
+  out.record.reset();  // the fault's record was written when it happened
+}
+
+void GraspSequencer::onReleaseFromHeld(const SequencerInputs& in, SequencerActions& out) {
+  const control::LoopSnapshot& s = *in.loop;
+  const HeldObject& h = *held_object_;
+  if (phase_ == 0) {
+    // No force task survives a fault or a restart: the motors hold where they are, and the
+    // springs keep the object gripped while the arm takes it down.
+    phase_ = 1;
+    commandLoop(control::HandMode::Hold, Eigen::VectorXd(), 0.0, out);
+    commandArm(h.put_down, true, out);
+  } else if (phase_ == 1 && armAt(h.put_down, s)) {
+    phase_ = 2;
+    commandLoop(control::HandMode::MoveTo, h.opening, settings_.limits.opening_speed, out);
+  } else if (phase_ == 2 && handAt(h.opening, s)) {
+    phase_ = 3;
+    commandArm(h.pregrasp, true, out);
+  } else if (phase_ == 3 && armAt(h.pregrasp, s)) {
+    phase_ = 4;
+    commandArm(h.above, false, out);
+  } else if (phase_ == 4 && armAt(h.above, s)) {
+    releasing_held_ = false;
+    held_object_.reset();
+    return finish(Outcome::Aborted, "the held object was put down by a release from HELD", in.now_ns, out);
+  }
+  if (timedOut(settings_.timeouts.release, in.now_ns)) fault("RELEASE from HELD did not complete in time", in.now_ns, out);
+}
+
+}  // namespace graspd::sequencer

@@ -1,0 +1,209 @@
+// A held object is never let go in the air nor forgotten (docs/faults.md, "Reactions by state"),
+// against the sequencer's fake world (sequencer_rig.hpp): torque_limit with the object lifted
+// puts it down through ABORT with the hold's least forces, a second one holds; a shutdown puts
+// it down first; HELD refuses goals until a release or confirm-empty; a reload applies in IDLE
+// only and no counter starts again.
+#include <catch2/catch.hpp>
+
+#include "sequencer_rig.hpp"
+
+using graspd::control::HandMode;
+using graspd::control::LoopFault;
+using graspd::sequencer::ArmRequest;
+using graspd::sequencer::GraspState;
+using graspd::sequencer::Outcome;
+using graspd::testing::SequencerRig;
+
+namespace {
+
+// The index in rig.actions of the first action after `from` matching pred, or -1.
+template <class Pred>
+int firstAction(const SequencerRig& rig, std::size_t from, Pred pred) {
+  for (std::size_t k = from; k < rig.actions.size(); ++k)
+    if (pred(rig.actions[k])) return static_cast<int>(k);
+  return -1;
+}
+
+bool opens(const graspd::sequencer::SequencerActions& a) { return a.loop && a.loop->mode == HandMode::MoveTo; }
+bool movesArm(const graspd::sequencer::SequencerActions& a) {
+  return a.arm.kind == ArmRequest::Kind::MoveTo || a.arm.kind == ArmRequest::Kind::Trajectory;
+}
+
+}  // namespace
+
+TEST_CASE("torque_limit with the object lifted puts it down with the hold's forces and never opens in the air", "[sequencer]") {
+  SequencerRig rig;
+  SECTION("holding") { REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty()); REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Holding && rig.arm_targets.size() == 5; })); }
+  SECTION("task") { REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty()); REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Task && !rig.arm_trajectories.empty(); })); }
+  rig.runUntil([] { return false; }, 0.05);
+  const std::uint64_t last_task = rig.force_tasks.back()->id;
+  const std::size_t at = rig.actions.size();
+  rig.snap.fault = LoopFault::TorqueLimit;
+  rig.step();
+  // ABORT, not FAULT: the fault is recorded, the outcome says fault, and the loop is told to
+  // clear it and force with the newest task's forces only.
+  REQUIRE(rig.seq.state() == GraspState::Abort);
+  CHECK(rig.seq.outcome() == Outcome::Fault);
+  CHECK(rig.seq.cause().rfind("torque_limit", 0) == 0);
+  CHECK(rig.flight_dumps == 1);
+  const auto& relief = rig.actions[at];
+  REQUIRE(relief.loop);
+  CHECK(relief.loop->mode == HandMode::Force);
+  CHECK(relief.loop->clear_fault);
+  CHECK_FALSE(relief.loop->watch_contacts);
+  REQUIRE(relief.force_task);
+  CHECK(relief.force_task->id == last_task + 1);
+  CHECK(relief.loop->min_force_task == relief.force_task->id);
+  // The hold's problem: no task state's gravity beside the weight as it is now.
+  CHECK(relief.force_task->task_state == 0);
+  CHECK(relief.force_task->extra_gravity_hand.empty());
+  REQUIRE(rig.runUntilState(GraspState::Idle));
+  CHECK(rig.seq.outcome() == Outcome::Fault);
+  // The hand opens only after the arm was sent down to where the object was taken.
+  const int down = firstAction(rig, at + 1, [](const auto& a) { return a.arm.kind == ArmRequest::Kind::MoveTo; });
+  const int open = firstAction(rig, at, opens);
+  REQUIRE(down >= 0);
+  REQUIRE(open >= 0);
+  CHECK(down < open);
+  CHECK_FALSE(rig.seq.heldObject());
+}
+
+TEST_CASE("A second torque_limit while the object is put down holds it, and the reset leads to HELD", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Holding && rig.arm_targets.size() == 5; }));
+  rig.snap.fault = LoopFault::TorqueLimit;
+  rig.step();
+  REQUIRE(rig.seq.state() == GraspState::Abort);
+  rig.step();  // the loop took the relief and cleared the fault
+  rig.snap.fault = LoopFault::TorqueLimit;
+  rig.step();
+  REQUIRE(rig.seq.state() == GraspState::Fault);
+  CHECK_THAT(rig.seq.cause(), Catch::Contains("again, while putting the object down"));
+  REQUIRE(rig.actions.back().loop);
+  CHECK(rig.actions.back().loop->mode == HandMode::Hold);
+  REQUIRE(rig.seq.reset(rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Held, 1.0));
+  REQUIRE(rig.seq.heldObject());
+  CHECK(rig.seq.heldObject()->poses_known);
+}
+
+TEST_CASE("The torque relief's own fault is not a new fault until the loop took the relief", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Holding && rig.arm_targets.size() == 5; }));
+  rig.snap.fault = LoopFault::TorqueLimit;
+  const std::uint64_t generation_before = rig.snap.command_generation;
+  graspd::sequencer::SequencerInputs in{rig.now, &rig.snap, nullptr, nullptr};
+  const auto relief = rig.seq.step(in);  // not applied: the loop has not taken it yet
+  REQUIRE(relief.loop);
+  REQUIRE(rig.seq.state() == GraspState::Abort);
+  in.now_ns += 5'000'000;
+  REQUIRE(rig.snap.command_generation == generation_before);
+  (void)rig.seq.step(in);
+  CHECK(rig.seq.state() == GraspState::Abort);  // still latched, but from before the relief
+}
+
+TEST_CASE("A shutdown with the object in the hand puts it down first; without one it stops at once", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  SECTION("holding") {
+    REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Holding && rig.arm_targets.size() == 5; }));
+    const std::size_t at = rig.actions.size();
+    REQUIRE(rig.seq.shutdown(rig.now));
+    REQUIRE(rig.runUntil([&] { return !rig.seq.heldObject(); }));
+    const int open = firstAction(rig, at, opens);
+    const int down = firstAction(rig, at, movesArm);
+    REQUIRE(open > down);
+    REQUIRE(rig.runUntilState(GraspState::Idle));
+    CHECK(rig.seq.outcome() == Outcome::Aborted);
+    CHECK_THAT(rig.seq.cause(), Catch::Contains("SIGTERM"));
+    CHECK_FALSE(rig.seq.shutdownRecord(rig.now));  // nothing runs any more
+  }
+  SECTION("reaching") {
+    REQUIRE(rig.runUntilState(GraspState::Reaching));
+    CHECK_FALSE(rig.seq.shutdown(rig.now));
+    const auto record = rig.seq.shutdownRecord(rig.now);
+    REQUIRE(record);
+    CHECK((*record)["outcome"] == "aborted");
+    CHECK_THAT((*record)["cause"].get<std::string>(), Catch::Contains("SIGTERM") && Catch::Contains("REACHING"));
+  }
+}
+
+TEST_CASE("HELD refuses goals and commands it cannot act on; confirm-empty and release leave it", "[sequencer]") {
+  SequencerRig rig;
+  graspd::sequencer::HeldObject held;
+  held.goal_id = "before-the-restart";
+  held.since = "the state file says so";
+  SECTION("poses unknown: a release is refused, confirm-empty goes to IDLE") {
+    rig.seq.enterHeld(held, rig.now);
+    REQUIRE(rig.seq.state() == GraspState::Held);
+    CHECK_THAT(rig.seq.submit(rig.goal(), rig.now), Catch::Contains("before-the-restart") && Catch::Contains("confirm-empty"));
+    CHECK_THAT(rig.seq.release(rig.now), Catch::Contains("put it down by hand"));
+    CHECK_THAT(rig.seq.abort(rig.now), Catch::Contains("nothing to abort"));
+    CHECK_THAT(rig.seq.reset(rig.now), Catch::Contains("nothing to reset"));
+    REQUIRE(rig.seq.confirmEmpty(rig.now).empty());
+    CHECK(rig.seq.state() == GraspState::Idle);
+    CHECK_THAT(rig.seq.confirmEmpty(rig.now), Catch::Contains("not HELD"));
+    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  }
+  SECTION("poses known: a release puts it down there, an abort of that release holds it again") {
+    held.poses_known = true;
+    held.put_down = Eigen::Isometry3d(Eigen::Translation3d(0.4, 0.1, 0.2));
+    held.pregrasp = Eigen::Isometry3d(Eigen::Translation3d(0.35, 0.1, 0.2));
+    held.above = Eigen::Isometry3d(Eigen::Translation3d(0.35, 0.1, 0.3));
+    held.opening = Eigen::VectorXd::Constant(rig.hand.model.jointCount(), 0.1);
+    rig.seq.enterHeld(held, rig.now);
+    REQUIRE(rig.seq.release(rig.now).empty());
+    rig.step();
+    REQUIRE(rig.seq.state() == GraspState::Release);
+    rig.step();
+    REQUIRE_FALSE(rig.arm_targets.empty());
+    CHECK(rig.arm_targets.back().isApprox(held.put_down, 1e-12));
+    // The hand held, not opened, on the way down.
+    const int open = firstAction(rig, 0, opens);
+    const int down = firstAction(rig, 0, movesArm);
+    CHECK((open < 0 || open > down));
+    SECTION("to the end") {
+      REQUIRE(rig.runUntilState(GraspState::Idle));
+      CHECK(rig.arm_targets.size() == 3);
+      CHECK(rig.arm_targets[1].isApprox(held.pregrasp, 1e-12));
+      CHECK(rig.arm_targets[2].isApprox(held.above, 1e-12));
+      CHECK(rig.snap.motor_command[0] == Approx(0.1));
+      CHECK(rig.records.size() == 1);
+    }
+    SECTION("aborted") {
+      REQUIRE(rig.seq.abort(rig.now).empty());
+      rig.step();
+      CHECK(rig.seq.state() == GraspState::Held);
+      CHECK(rig.arm_stops == 1);
+    }
+  }
+}
+
+TEST_CASE("A reload applies in IDLE only, and every counter keeps growing across it", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Holding));
+  graspd::sequencer::SequencerSettings slower = graspd::testing::rigSettings();
+  slower.timeouts.closing = 3.0;
+  CHECK_THAT(rig.seq.reconfigure(slower), Catch::Contains("HOLDING") && Catch::Contains("IDLE only"));
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }));
+  const std::uint64_t last_task = rig.force_tasks.back()->id;
+  const std::uint64_t last_generation = rig.snap.command_generation;
+  REQUIRE(rig.seq.reconfigure(slower).empty());
+  const std::size_t second = rig.actions.size();
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Holding));
+  // The new grasp's first force task and every loop command are newer than the old grasp's, so
+  // the loop (which takes only setpoints of min_force_task or later) never applies the old forces.
+  CHECK(rig.force_tasks.back()->id > last_task);
+  CHECK(rig.snap.command_generation > last_generation);
+  int forcing = 0;
+  for (std::size_t k = second; k < rig.actions.size(); ++k)
+    if (rig.actions[k].loop && rig.actions[k].loop->mode == HandMode::Force) {
+      ++forcing;
+      CHECK(rig.actions[k].loop->min_force_task > last_task);
+    }
+  CHECK(forcing >= 2);  // FORCE and the lift in HOLDING
+}
