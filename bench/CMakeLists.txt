@@ -34,3 +34,11 @@ target_link_libraries(bench_dds PRIVATE graspd::dds graspctl_commands mock_world
 target_include_directories(bench_dds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_dds PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_dds graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)
+
+# graspd's supervisor under hostile goals (the rig of tests/daemon/graspd_rig.hpp), and the
+# planner's cancellation.
+add_executable(bench_supervisor bench_supervisor.cpp)
+target_link_libraries(bench_supervisor PRIVATE graspd::service mock_world_lib benchmark::benchmark)
+target_include_directories(bench_supervisor PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_supervisor PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_supervisor graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)

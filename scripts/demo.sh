@@ -31,7 +31,7 @@ done
 grep -q '^ready' "$out/mock_world.log" || { echo "demo: mock_world did not become ready" >&2; exit 1; }
 
 # graspd as a daemon, its goals over DDS (domain 0, shared memory and loopback only).
-"$build/daemon/service/graspd" --config config/sim/graspd.yaml --record-directory "$out" > "$out/graspd.log" 2>&1 &
+"$build/daemon/service/graspd" --config config/sim/graspd.yaml --record-directory "$out" --state-directory "$out" > "$out/graspd.log" 2>&1 &
 daemon=$!
 trap 'kill "$daemon" 2>/dev/null || true; wait "$daemon" 2>/dev/null || true
       kill "$world" 2>/dev/null || true; wait "$world" 2>/dev/null || true' EXIT

@@ -47,7 +47,7 @@ for run in $(seq "$runs"); do
   "$build/mocks/mock_world" --config config/sim/mock_world.yaml > "$out/mock_world.log" 2>&1 &
   world=$!
   for _ in $(seq 100); do grep -q '^ready' "$out/mock_world.log" && break; sleep 0.1; done
-  "$build/daemon/service/graspd" --config config/sim/graspd.yaml --record-directory "$out" > "$out/graspd.log" 2>&1 &
+  "$build/daemon/service/graspd" --config config/sim/graspd.yaml --record-directory "$out" --state-directory "$out" > "$out/graspd.log" 2>&1 &
   daemon=$!
   status=0
   "$build/tools/graspctl/graspctl" goal "${goal_args[@]}" --id "soak-$run" > "$out/goal.log" 2>&1 || status=$?

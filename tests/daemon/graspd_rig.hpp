@@ -87,6 +87,7 @@ using ListenerFactory =
 
 struct GraspdRig {
   ScratchDirectory records{"graspd"};
+  ScratchDirectory state{"graspd-state"};  // the state file, apart from the records
   mocks::MockWorld world{privateWorldConfig()};
   EventLog events;
   config::DaemonConfig config;  // as the service runs it
@@ -106,6 +107,7 @@ struct GraspdRig {
     setParameter(c.arm_driver, "stale_after_ms", std::to_string(kArmStaleMs));
     setParameter(c.tactile_driver, "stale_after_ms", std::to_string(kTactileStaleMs));
     c.record_directory = records.path();
+    c.state_directory = state.path();
     // Sanitized builds plan ten times slower, beside other tests: planning may take minutes.
     c.timeouts.planning = 600.0;
     // …and the simulated world runs behind real time there: the arm's motions take longer.

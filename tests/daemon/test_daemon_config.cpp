@@ -75,7 +75,29 @@ TEST_CASE("The default configuration loads with its documented values in SI unit
   CHECK(c.objects[0].mass == 0.1);
   CHECK(c.dds.domain == 0);
   CHECK(c.record_directory == "/var/lib/graspd");
+  CHECK(c.state_directory == "/var/lib/graspd");
+  CHECK(c.timeouts.shutdown == 20.0);
   CHECK(c.world == graspd::config::WorldKind::Hardware);
+}
+
+TEST_CASE("The shutdown's put-down bound fits inside the systemd unit's TimeoutStopSec", "[config][daemon]") {
+  // SIGTERM with an object in the hand puts it down first (docs/faults.md, "Shutdown"); systemd
+  // kills graspd at TimeoutStopSec, so the put-down and the rest of the stop must end before.
+  std::ifstream unit(std::string(GRASPD_SOURCE_DIR) + "/systemd/graspd.service.in");
+  REQUIRE(unit);
+  double stop_s = -1.0;
+  for (std::string line; std::getline(unit, line);)
+    if (line.rfind("TimeoutStopSec=", 0) == 0) stop_s = std::stod(line.substr(15));
+  REQUIRE(stop_s > 0.0);
+  for (const char* file : {"graspd.yaml", "sim/graspd.yaml"}) {
+    CAPTURE(file);
+    const auto c = loadDaemonConfig(configPath(file));
+    CHECK(c.timeouts.shutdown + 5.0 <= stop_s);  // 5 s for the hold, the threads and the drivers
+  }
+  // And the configuration cannot ask for more than the unit allows.
+  graspd::testing::ScratchDirectory dir("config");
+  CHECK_THROWS_WITH(loadDaemonConfig(variant(dir, "release: 20, shutdown: 20}", "release: 20, shutdown: 40}")),
+                    Catch::Contains("timeouts_s.shutdown"));
 }
 
 TEST_CASE("An open posture left out is zero moved inside each joint's limits", "[config][daemon]") {

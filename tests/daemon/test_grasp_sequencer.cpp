@@ -311,7 +311,7 @@ TEST_CASE("Every loop fault but torque_limit ends in FAULT naming it, holding, a
   }
 }
 
-TEST_CASE("A fault with nothing in the hand resets to IDLE; torque_limit there opens slowly", "[sequencer]") {
+TEST_CASE("A fault with nothing in the hand resets to IDLE, and torque_limit there opens slowly", "[sequencer]") {
   for (const LoopFault fault : {LoopFault::HandLink, LoopFault::TorqueLimit}) {
     CAPTURE(graspd::control::toString(fault));
     SequencerRig rig;

@@ -1,7 +1,7 @@
 // graspd against the simulated world over loopback, with the real driver plugins: start-up,
 // the seed's cylinder task as a goal, each injected device fault ending in FAULT within its
 // bound with a flight record, a reset and a new goal after it, bad goals rejected while graspd
-// keeps serving, and the safe shutdown.
+// keeps serving (the shutdown with an object in the hand: test_held_in_world.cpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -219,53 +219,4 @@ TEST_CASE("A bad goal is rejected with its reason while graspd keeps serving", "
                                       static_cast<std::size_t>(rejected) + 1);
   REQUIRE(busy >= 0);
   CHECK(rig.events.snapshot()[static_cast<std::size_t>(busy)].event.text.find("is running") != std::string::npos);
-}
-
-TEST_CASE("Stopping graspd while it holds the object keeps the hand's commands, stops the arm and closes every driver", "[integration]") {
-  graspd::testing::GraspdRig rig;
-  auto goal = seedTask();
-  goal.skip_task = true;
-  goal.hold_time = 600.0;  // HOLDING until the stop
-  const double start_z = rig.world.snapshot().object_pose.translation().z();
-  REQUIRE(rig.daemon->submitGoal(goal));
-  REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0) >= 0);
-  const auto ended = [&] {
-    return rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 0.0) >= 0;
-  };
-  const bool holding = rig.waitStatus([&](const auto& s) { return s.state == GraspState::Holding || ended(); }, 900.0);
-  INFO("graspd said:\n" << rig.transitionsSince(0));
-  REQUIRE(holding);
-  REQUIRE(rig.daemon->status().state == GraspState::Holding);
-  // HOLDING lifts first: the stop comes once the object is up and held still a second.
-  REQUIRE(rig.waitStatus([&](const auto&) { return rig.world.snapshot().object_pose.translation().z() > start_z + 0.02; }, 300.0));
-  std::this_thread::sleep_for(std::chrono::seconds(1));
-  REQUIRE(rig.daemon->status().state == GraspState::Holding);
-  const auto before = rig.world.snapshot();
-  REQUIRE(before.hand_connected);
-  REQUIRE(before.arm_connected);
-  REQUIRE(before.tactile_connected);
-  REQUIRE(before.object_pose.translation().z() > start_z + 0.01);  // lifted
-  rig.daemon->requestStop();
-  rig.supervisor.join();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const auto after = rig.world.snapshot();
-  // The hand keeps the hold's commands: the last graspd sent are within 0.5° of those of the hold
-  // a second before (the law's commands settle; a release or an opening would move them by tens).
-  REQUIRE(after.motor_command.size() == before.motor_command.size());
-  for (std::size_t j = 0; j < before.motor_command.size(); ++j) {
-    CAPTURE(j);
-    CHECK(std::abs(after.motor_command[j] - before.motor_command[j]) < 0.5 * M_PI / 180.0);
-  }
-  // Every driver closed its link; nothing is commanded after the stop.
-  CHECK_FALSE(after.hand_connected);
-  CHECK_FALSE(after.arm_connected);
-  CHECK_FALSE(after.tactile_connected);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const auto later = rig.world.snapshot();
-  CHECK(later.hand_commands == after.hand_commands);
-  CHECK(later.arm_commands == after.arm_commands);
-  // The arm stopped where it was, and the object is still held, up (docs/faults.md "Shutdown").
-  CHECK((later.wrist.translation() - after.wrist.translation()).norm() < 1e-6);
-  CHECK(later.object_pose.translation().z() > start_z + 0.01);
-  rig.world.stop();
 }

@@ -104,7 +104,7 @@ TEST_CASE("The torque relief's own fault is not a new fault until the loop took 
   CHECK(rig.seq.state() == GraspState::Abort);  // still latched, but from before the relief
 }
 
-TEST_CASE("A shutdown with the object in the hand puts it down first; without one it stops at once", "[sequencer]") {
+TEST_CASE("A shutdown with the object in the hand puts it down first, without one it stops at once", "[sequencer]") {
   SequencerRig rig;
   REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
   SECTION("holding") {
@@ -130,7 +130,7 @@ TEST_CASE("A shutdown with the object in the hand puts it down first; without on
   }
 }
 
-TEST_CASE("HELD refuses goals and commands it cannot act on; confirm-empty and release leave it", "[sequencer]") {
+TEST_CASE("HELD refuses goals and commands it cannot act on, and confirm-empty and release leave it", "[sequencer]") {
   SequencerRig rig;
   graspd::sequencer::HeldObject held;
   held.goal_id = "before-the-restart";

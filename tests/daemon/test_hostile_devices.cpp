@@ -58,6 +58,7 @@ struct HostileRig {
     setParameter(config.tactile_driver, "endpoint", tactile.endpoint());
     for (auto* d : {&config.hand_driver, &config.arm_driver, &config.tactile_driver}) setParameter(*d, "stale_after_ms", "300");
     config.record_directory = dir.file("records");
+    config.state_directory = dir.file("state");
   }
   void start() {
     auto logger = std::make_shared<spdlog::logger>("hostile", std::make_shared<spdlog::sinks::null_sink_mt>());

@@ -27,3 +27,12 @@ target_include_directories(test_graspd_dds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_graspd_dds PRIVATE GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>"
                                                    GRASPCTL_EXECUTABLE="$<TARGET_FILE:graspctl>")
 add_dependencies(test_graspd_dds graspd graspctl)
+
+# The same, against hostile clients and with an object left in the hand: bounds, refusals, the
+# abort behind a burst, planning cancelled, SIGKILL and SIGTERM while holding.
+graspd_test(test_graspd_dds_hostile test_graspd_dds_hostile.cpp COST 300 SERIAL ENV ${fastdds_asan})
+target_link_libraries(test_graspd_dds_hostile PRIVATE graspctl_commands mock_world_lib)
+target_include_directories(test_graspd_dds_hostile PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_graspd_dds_hostile PRIVATE GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>"
+                                                           GRASPCTL_EXECUTABLE="$<TARGET_FILE:graspctl>")
+add_dependencies(test_graspd_dds_hostile graspd graspctl)

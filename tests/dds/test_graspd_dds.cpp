@@ -9,134 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 
-#include "config/daemon_config.hpp"
-#include "config/document_file.hpp"
-#include "daemon/scratch_directory.hpp"
-#include "daemon_client.hpp"
-#include "dds/goal_message.hpp"
-#include "mocks/mock_world.hpp"
-#include "support/child_process.hpp"
-#include "support/config_paths.hpp"
-#include "support/mock_world_config.hpp"
+#include "dds_rig.hpp"
 
-namespace {
-
-using graspd::testing::ChildProcess;
-using graspd::testing::configPath;
-using graspd::testing::ScratchDirectory;
-using Catch::Matchers::Contains;
-
-const std::string kSeedTask = configPath("scenarios/seed_cylinder_task.yaml");
-
-void replace(std::string& text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  INFO("config/sim/graspd.yaml no longer has: " << from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-}
-
-// graspd on config/sim/graspd.yaml, pointed at the world's endpoints, with generous stale times and
-// time-outs: in the sanitized build graspd and the world are separate instrumented processes,
-// and a stall of the world's process of a quarter second was seen (arm and tactile stale at once).
-std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockWorld& world) {
-  std::ifstream in(configPath("sim/graspd.yaml"));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  replace(text, "hand: ../hands/dlr_hit2.yaml", "hand: " + configPath("hands/dlr_hit2.yaml"));
-  replace(text, "endpoint: \"unix:/tmp/graspd-mock-hand.sock\", stale_after_ms: 60",
-          "endpoint: \"" + world.handEndpoint() + "\", stale_after_ms: 500");
-  replace(text, "endpoint: \"127.0.0.1:47010\", stale_after_ms: 100",
-          "endpoint: \"" + world.armEndpoint() + "\", stale_after_ms: 500");
-  replace(text, "endpoint: \"127.0.0.1:47011\", stale_after_ms: 50",
-          "endpoint: \"" + world.tactileEndpoint() + "\", stale_after_ms: 500");
-  const std::size_t t = text.find("timeouts_s:");
-  REQUIRE(t != std::string::npos);
-  text.replace(t, text.find('\n', t) - t,
-               "timeouts_s: {planning: 600, reaching: 120, closing: 8, contact: 1, force: 2, holding: 120, "
-               "task_state: 120, release: 120}");
-  const std::size_t r = text.find("record_directory:");
-  REQUIRE(r != std::string::npos);
-  text.replace(r, text.find('\n', r) - r, "record_directory: " + dir.file("records"));
-  const std::string path = dir.file("graspd.yaml");
-  std::ofstream(path) << text;
-  return path;
-}
-
-// One graspd process, its world and a client, on one domain.
-struct DdsRig {
-  explicit DdsRig(int domain_id) : domain(domain_id) {
-    world.start();
-    config = writeConfig(scratch, world);
-    startGraspd();
-    client_options.domain = domain;
-    client_options.connect_timeout = 60.0;
-    client = std::make_unique<graspd::graspctl::DaemonClient>(client_options);
-  }
-  ~DdsRig() {
-    graspd.reset();
-    world.stop();
-  }
-  void startGraspd() {
-    graspd = std::make_unique<ChildProcess>(
-        std::vector<std::string>{GRASPD_EXECUTABLE, "--config", config, "--domain", std::to_string(domain)},
-        scratch.file("graspd-" + std::to_string(++starts) + ".log"));
-  }
-  // graspctl with these arguments and the rig's domain, its output in the scratch folder.
-  std::unique_ptr<ChildProcess> graspctl(std::vector<std::string> args, const std::string& log) {
-    args.insert(args.begin(), GRASPCTL_EXECUTABLE);
-    args.insert(args.end(), {"--domain", std::to_string(domain), "--connect-timeout", "60"});
-    return std::make_unique<ChildProcess>(args, scratch.file(log));
-  }
-  // The next status matching pred within `seconds` (fails the test otherwise).
-  template <class Pred>
-  graspd::GraspStatus waitStatus(Pred pred, double seconds, const std::string& what) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    graspd::GraspStatus s;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (!client->nextStatus(s, 0.5)) continue;
-      if (pred(s)) return s;
-      if (s.state() == "FAULT") break;  // nothing waited for comes after a fault
-    }
-    INFO("graspd's log:\n" << graspd->output());
-    FAIL("no status " << what << " within " << seconds << " s (last: " << s.state() << " " << s.goal_id() << ")");
-    return s;
-  }
-  graspd::GraspStatus ready() {
-    return waitStatus([](const graspd::GraspStatus& s) { return s.state() == "IDLE"; }, 120.0, "IDLE");
-  }
-
-  int domain;
-  ScratchDirectory scratch{"dds"};
-  graspd::mocks::MockWorld world{graspd::testing::privateWorldConfig()};
-  std::string config;
-  std::unique_ptr<ChildProcess> graspd;
-  int starts = 0;
-  graspd::graspctl::ClientOptions client_options;
-  std::unique_ptr<graspd::graspctl::DaemonClient> client;
-};
-
-std::vector<graspd::config::Json> jsonLines(const std::string& text) {
-  std::vector<graspd::config::Json> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] == '{') lines.push_back(graspd::config::Json::parse(line));
-  return lines;
-}
-
-graspd::GraspGoal seedGoal(const std::string& id, bool skip_task) {
-  graspd::GraspGoal g = graspd::dds::graspGoal(graspd::config::readDocumentFile(kSeedTask), id).goal;
-  g.options().skip_task(skip_task);
-  g.uncertainty().center_of_mass_given(true);
-  g.uncertainty().center_of_mass_uncertainty(0.02);  // the held grasp's δc (README)
-  return g;
-}
-
-constexpr double kGoalSeconds = 900.0;  // a whole goal in the sanitized build, beside other tests
-
-}  // namespace
+using namespace graspd::testing::dds_rig;
 
 TEST_CASE("The seed's goal through DDS is held through its task and released, every force inside its cone") {
   DdsRig rig(210);
@@ -234,7 +111,7 @@ TEST_CASE("An abort while the fingers close ends in the open hand, idle, the goa
   // Nothing left to abort: graspd says so.
   auto again = rig.graspctl({"abort"}, "abort-again.log");
   REQUIRE(again->wait(60.0) == std::optional<int>(3));
-  CHECK_THAT(again->output(), Contains("no goal runs"));
+  CHECK_THAT(again->output(), Contains("nothing to abort: graspd is in IDLE"));
 }
 
 TEST_CASE("Malformed and out-of-bounds goals are refused by name while graspd serves, and a late client gets the plan") {
@@ -249,6 +126,19 @@ TEST_CASE("Malformed and out-of-bounds goals are refused by name while graspd se
     CHECK(s.refused_id() == g.goal_id());
     CHECK_THAT(s.refusal(), Contains(field));
     CHECK(s.state() == state);
+    // The same refusal on graspd/refusal (reliable), naming the goal's IDL field.
+    graspd::GraspRefusal r;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    bool heard = false;
+    while (!heard && std::chrono::steady_clock::now() < until) {
+      while (!heard && rig.client->takeRefusal(r)) heard = r.goal_id() == g.goal_id();
+      if (!heard) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    REQUIRE(heard);
+    CHECK(r.message() == graspd::REFUSED_GOAL);
+    CHECK(r.refusals() == s.refusals());
+    CHECK_THAT(r.reason(), Contains(field));
+    CHECK(r.field().empty() == (std::string(state) != "IDLE"));  // a field, unless graspd's state refused it
   };
   graspd::GraspGoal g = seedGoal("shape", true);
   g.object_spec().shape(static_cast<graspd::ObjectShape>(9));
@@ -258,7 +148,7 @@ TEST_CASE("Malformed and out-of-bounds goals are refused by name while graspd se
   refused(g, "object_spec.dimensions[0]");
   g = seedGoal("negative", true);
   g.object_spec().dimensions({-0.0225, 0.13});
-  refused(g, "object.dimensions.radius");
+  refused(g, "object_spec.dimensions.radius");
   g = seedGoal("heavy", true);
   g.object_spec().mass(5.0);
   refused(g, "limits.object_mass");

@@ -55,10 +55,18 @@ class ChildProcess {
   void signal(int sig) {
     if (!status_) ::kill(pid_, sig);
   }
+  pid_t pid() const { return pid_; }
+  // Its resident memory (VmRSS of /proc/PID/status), bytes; 0 once it has ended.
+  std::size_t residentBytes() const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("VmRSS:", 0) == 0) return static_cast<std::size_t>(std::stoull(line.substr(6))) * 1024;
+    return 0;
+  }
   void stop() {
     if (pid_ <= 0 || status_) return;
-    signal(SIGTERM);
-    if (!wait(20.0)) {
+    signal(SIGTERM);  // graspd puts a held object down first: up to timeouts_s.shutdown (20 s)
+    if (!wait(40.0)) {
       signal(SIGKILL);
       (void)wait(5.0);
     }

@@ -16,6 +16,7 @@ PlannedGrasp planRequest(const PlanRequest& request, const CancelToken& cancel) 
   settings.cancel = cancel;
   plan.result = planGrasp(request.hand.model, *request.object.model, settings);
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (plan.result.cancelled) return plan;  // nothing to place: nobody waits for it
   // Re-evaluate the final posture for the world-frame picture.
   PostureProblemSettings problem = request.settings.problem;
   PostureProblem evaluation(HandPosture(request.hand.model), *request.object.model, problem);

@@ -20,7 +20,7 @@ namespace graspd::dds {
 namespace {
 
 constexpr std::int64_t kIdleNs = 2'000'000;  // the longest the thread sleeps without a wake-up
-constexpr int kSamplesPerPass = 256;         // goals or commands taken per pass (then the writers run)
+constexpr int kSamplesPerPass = 64;          // goals or commands taken per pass (then commands and writers)
 
 std::string outcomeText(const service::ServiceEvent& e) { return e.text.empty() ? "refused" : e.text; }
 
@@ -244,8 +244,8 @@ void DdsAdapter::run() {
   std::int64_t next_status = rt::monotonicNowNs();
   while (running_.load()) {
     incoming_.store(false);  // before the takes: a sample arriving during them wakes the next wait
+    takeCommands();  // first: an abort never waits behind a burst of goals
     takeGoals();
-    takeCommands();
     publishOutgoing();
     const std::int64_t now = rt::monotonicNowNs();
     if (now >= next_status) {

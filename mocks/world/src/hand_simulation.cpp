@@ -47,6 +47,7 @@ HandSimulation::HandSimulation(const config::HandConfig& hand, HandSimulationSet
   theta_ = lower_;
   command_ = lower_;
   frozen_.assign(q_.size(), false);
+  load_.assign(q_.size(), 0.0);
   tip_velocity_world_.assign(fingers_.size(), Vector3::Zero());
   updateChains();
 }
@@ -74,6 +75,10 @@ void HandSimulation::setFrozen(int joint, bool frozen) {
   if (joint >= 0 && joint < jointCount()) frozen_[static_cast<std::size_t>(joint)] = frozen;
 }
 
+void HandSimulation::setLoad(int joint, double torque) {
+  if (joint >= 0 && joint < jointCount()) load_[static_cast<std::size_t>(joint)] = torque;
+}
+
 std::vector<double> HandSimulation::jointTorque() const {
   std::vector<double> tau(q_.size());
   for (std::size_t i = 0; i < q_.size(); ++i) tau[i] = stiffness_[i] * (theta_[i] - q_[i]);
@@ -99,7 +104,7 @@ void HandSimulation::step(double dt, const Eigen::Isometry3d& wrist, std::span<c
       const auto i = static_cast<std::size_t>(offset + j);
       theta_[i] += std::clamp(command_[i] - theta_[i], -max_motor_step, max_motor_step);
       if (frozen_[i]) continue;
-      const double net = stiffness_[i] * (theta_[i] - q_[i]) - gravity(j) + contact_torque(j);
+      const double net = stiffness_[i] * (theta_[i] - q_[i]) - gravity(j) + contact_torque(j) + load_[i];
       q_[i] = std::clamp(q_[i] + dt * net / settings_.link_damping, lower_[i], upper_[i]);
     }
     (void)finger.update(std::span<const double>(q_.data() + offset, static_cast<std::size_t>(n)));

@@ -224,7 +224,8 @@ std::string MockWorld::execute(const std::string& line, std::int64_t now_ns) {
     return executeStreamFault(verb, in, now_ns);
   if (verb == "can_error" || verb == "hand_fault" || verb == "arm_fault" || verb == "bridge_status")
     return executeDeviceFault(verb, in);
-  if (verb == "freeze" || verb == "push" || verb == "clear" || verb == "place") return executeWorldFault(verb, in);
+  if (verb == "freeze" || verb == "load" || verb == "push" || verb == "clear" || verb == "place")
+    return executeWorldFault(verb, in);
   return "error: unknown command '" + verb + "'";
 }
 
@@ -298,6 +299,15 @@ std::string MockWorld::executeWorldFault(const std::string& verb, std::istream& 
     sim_.hand().setFrozen(joint, state == "on");
     return "ok";
   }
+  if (verb == "load") {
+    int joint = -1;
+    double torque = NAN;
+    in >> joint >> torque;
+    if (joint < 0 || joint >= sim_.hand().jointCount() || !(std::abs(torque) <= 5.0))
+      return "error: load JOINT TORQUE (JOINT 0.." + std::to_string(sim_.hand().jointCount() - 1) + ", |TORQUE| ≤ 5 N·m)";
+    sim_.hand().setLoad(joint, torque);
+    return "ok";
+  }
   if (verb == "push") {
     Push p;
     if (!(in >> p.force.x() >> p.force.y() >> p.force.z() >> p.torque.x() >> p.torque.y() >> p.torque.z() >> p.remaining) ||
@@ -317,7 +327,10 @@ std::string MockWorld::executeWorldFault(const std::string& verb, std::istream& 
   hand_error_ = 0;
   sim_.arm().clearFault();
   bridge_status_.state = wire::tactile::BridgeState::Ok;
-  for (int j = 0; j < sim_.hand().jointCount(); ++j) sim_.hand().setFrozen(j, false);
+  for (int j = 0; j < sim_.hand().jointCount(); ++j) {
+    sim_.hand().setFrozen(j, false);
+    sim_.hand().setLoad(j, 0.0);
+  }
   return "ok";
 }
 

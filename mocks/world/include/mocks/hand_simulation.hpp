@@ -44,6 +44,9 @@ class HandSimulation {
   void setPosture(std::span<const double> q);
   // A frozen joint keeps its link angle whatever the torque (fault injection).
   void setFrozen(int joint, bool frozen);
+  // An external torque on a joint's link (N·m, positive closes), beside the spring's and the
+  // contact's: a finger pushed by something graspd does not model (fault injection).
+  void setLoad(int joint, double torque);
 
   // Advances dt. tip_forces_world[f]: force the object exerts on fingertip f, {W}.
   void step(double dt, const Eigen::Isometry3d& wrist, std::span<const Vector3> tip_forces_world);
@@ -67,6 +70,7 @@ class HandSimulation {
   HandSimulationSettings settings_;
   std::vector<double> q_, theta_, command_, stiffness_, lower_, upper_;
   std::vector<bool> frozen_;
+  std::vector<double> load_;  // N·m per joint
   std::vector<Vector3> tip_velocity_world_;
   std::vector<Vector3> previous_tip_world_;
   std::vector<Vector3> probe_centres_;  // per finger, the contact sphere's centre in its last frame

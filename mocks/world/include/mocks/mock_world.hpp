@@ -15,6 +15,8 @@
 //   arm_fault CODE                      the arm goes to mode fault with CODE
 //   bridge_status ok|sensor_lost|overload
 //   freeze JOINT on|off                 the link of actuated joint JOINT stops moving
+//   load JOINT TORQUE                   an external torque on the link of JOINT (N·m, |τ| ≤ 5;
+//                                       positive closes): what makes the loop's torque_limit trip
 //   push FX FY FZ TX TY TZ SECONDS      an external wrench on the object ({W}, N, N·m)
 //   place                               the object back at its configured pose, at rest
 //   clear                               every fault off (the arm reset to stopped; the bridge

@@ -71,6 +71,8 @@ std::vector<PlanSearch::Attempt> PlanSearch::stage1Round(int round) {
   const auto poses = startWristPoses(hand_, settings_.starts, seed);
   std::vector<Attempt> attempts(settings_.starts);
   pool_.run(settings_.starts, [&](int k, int worker) {
+    attempts[k].start = k;
+    if (settings_.cancel.cancelled()) return;  // a cancelled search evaluates nothing more
     StageRunner& runner = runners_[worker];
     const Eigen::VectorXd v0 = closingPosture(runner.problem().posture(), shape_, poses[k])
                                    .cwiseMax(runner.lower())
@@ -110,6 +112,7 @@ bool PlanSearch::stage2Round(const std::vector<Attempt>& attempts, int round) {
   const auto t0 = Clock::now();
   std::vector<StageResult> done(pending.size());
   auto attempt = [&](int k, int worker) {
+    if (settings_.cancel.cancelled()) return;
     const std::uint64_t seed = streamSeed(settings_.rng_seed, (std::uint64_t(round) << 32) + k);
     done[k] = runners_[worker].stage2(pending[k].stage1.posture, seed);
   };
@@ -166,8 +169,15 @@ void PlanSearch::adopt(const Attempt& a, const StageResult& s2) {
 
 PlanResult PlanSearch::finish() {
   const bool task = settings_.problem.task.has_value();
-  // A cancelled search answers nothing: whatever it reached was cut short.
-  if (settings_.cancel.cancelled()) result_.feasible = false;
+  // A cancelled search answers nothing: whatever it reached was cut short, and nothing more is
+  // evaluated to say how far it got.
+  if (settings_.cancel.cancelled()) {
+    result_.feasible = false;
+    result_.robust = false;
+    result_.cancelled = true;
+    result_.failure = "cancelled: the search was stopped before it finished";
+    return std::move(result_);
+  }
   if (!result_.feasible) {
     if (best_stage2_) {
       // Stage 2 ran and failed: its best attempt is what the search really reached.
@@ -210,10 +220,6 @@ void PlanSearch::describeFailure(bool task) {
   if (result_.time_budget_spent)
     text << " (the time budget of " << settings_.time_budget << " s is spent)";
   result_.failure = text.str();
-  if (settings_.cancel.cancelled()) {
-    result_.cancelled = true;
-    result_.failure = "cancelled: the search was stopped before it finished";
-  }
 }
 
 void PlanSearch::markActive() {

@@ -74,6 +74,7 @@ bool StageRunner::raiseToTarget(Eigen::VectorXd& x, std::uint64_t search_seed, S
   if (problem_.deviatedMargin(x, nullptr) >= target) return true;
   status = slsqp(x, SlsqpObjective::MarginEpigraph, true, false, settings_.stage2_evaluations,
                  target, evaluations);
+  if (settings_.cancel.cancelled()) return false;
   polish(x);
   if (problem_.deviatedMargin(x, nullptr) < target) {
     const MarginSearch search{problem_, lower_, upper_, settings_.solver, settings_.cancel};
@@ -88,7 +89,7 @@ StageResult StageRunner::stage2(const Eigen::VectorXd& start, std::uint64_t sear
   int evaluations = 0;
   Eigen::VectorXd x = start.cwiseMax(lower_).cwiseMin(upper_);
   SolverStatus status = SolverStatus::NotRun;
-  if (!raiseToTarget(x, search_seed, status, evaluations))
+  if (!raiseToTarget(x, search_seed, status, evaluations) || settings_.cancel.cancelled())
     return finish(x, status, evaluations, t0);
   if (settings_.objective == Stage2Objective::Margin) {
     // Maximise the smallest margin term itself: the epigraph run, with no score to stop at.
@@ -103,6 +104,13 @@ StageResult StageRunner::stage2(const Eigen::VectorXd& start, std::uint64_t sear
 
 StageResult StageRunner::finish(Eigen::VectorXd& x, SolverStatus status, int evaluations,
                                 Clock::time_point t0) {
+  if (settings_.cancel.cancelled()) {  // nobody reads it: no polish, no evaluation
+    StageResult s;
+    s.posture = x;
+    s.solver_status = SolverStatus::ForcedStop;
+    s.evaluations = evaluations;
+    return s;
+  }
   polish(x);
   StageResult s = evaluate(x);
   s.solver_status = status;

@@ -1,0 +1,191 @@
+// A held object in the simulated world (docs/faults.md, "Reactions by state"): graspd with the
+// real drivers against an in-process MockWorld. torque_limit in HOLDING and in TASK ends with
+// the object on the table where it was taken, never dropped; a fault while HOLDING, a reset and
+// a goal: the goal is refused naming the held object until a release puts it down; a stop
+// (SIGTERM's path) while holding puts it down first; the status shows a fault within 20 ms of
+// the loop's latch. The world's own state (object pose and velocity) is the judge.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "graspd_rig.hpp"
+#include "service/grasp_state_file.hpp"
+
+using graspd::sequencer::GraspState;
+using graspd::sequencer::Outcome;
+using graspd::service::CommandKind;
+using graspd::service::ServiceEvent;
+using Kind = graspd::service::ServiceEvent::Kind;
+
+namespace {
+
+graspd::service::GoalRequest seedTask(bool skip_task) {
+  auto goal = graspd::service::goalFromFile(graspd::testing::configPath("scenarios/seed_cylinder_task.yaml"));
+  goal.id = skip_task ? "held" : "task";
+  goal.center_of_mass_uncertainty = 0.02;  // what the thumb's distal joint holds turned (README)
+  goal.skip_task = skip_task;
+  if (skip_task) goal.hold_time = 600.0;   // HOLDING until the test acts
+  return goal;
+}
+
+// The object while graspd works: the fastest it fell and where it came to rest.
+struct ObjectWatch {
+  double fastest_fall = 0.0;  // m/s, downward
+  Eigen::Vector3d taken = Eigen::Vector3d::Zero();
+  void look(const graspd::mocks::WorldSnapshot& w) { fastest_fall = std::max(fastest_fall, -w.object_velocity.z()); }
+};
+
+// Steps the test until pred, watching the object meanwhile; false on time-out.
+template <class Pred>
+bool watchUntil(graspd::testing::GraspdRig& rig, ObjectWatch& watch, Pred pred, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    watch.look(rig.world.snapshot());
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return pred();
+}
+
+// Holding (or in the task), the object lifted; returns where it rested before.
+Eigen::Vector3d holdLifted(graspd::testing::GraspdRig& rig, bool skip_task) {
+  const Eigen::Vector3d rest = rig.world.snapshot().object_pose.translation();
+  REQUIRE(rig.daemon->submitGoal(seedTask(skip_task)));
+  const GraspState wanted = skip_task ? GraspState::Holding : GraspState::Task;
+  const bool there = rig.waitStatus([&](const auto& s) { return (s.state == wanted && (skip_task || s.task_state >= 1)) || s.state == GraspState::Fault || s.state == GraspState::Idle; }, 900.0);
+  INFO("graspd said:\n" << rig.transitionsSince(0));
+  REQUIRE(there);
+  REQUIRE(rig.daemon->status().state == wanted);
+  REQUIRE(rig.waitStatus([&](const auto&) { return rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.02; }, 300.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  return rest;
+}
+
+// On the table where it was taken: within 1 cm of where it rested, at rest, not fallen over.
+void checkOnTable(graspd::testing::GraspdRig& rig, const Eigen::Vector3d& rest) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto w = rig.world.snapshot();
+  const Eigen::Vector3d at = w.object_pose.translation();
+  CAPTURE(at.transpose(), rest.transpose());
+  CHECK(std::abs(at.z() - rest.z()) < 0.003);
+  CHECK((at - rest).head<2>().norm() < 0.01);
+  CHECK(w.object_velocity.norm() < 0.01);
+  // Upright: its axis (z of {O}) within 10° of the world's z.
+  CHECK((w.object_pose.linear() * Eigen::Vector3d::UnitZ()).z() > std::cos(10.0 * M_PI / 180.0));
+}
+
+// A free fall from the 3 cm lift reaches √(2 g h) = 0.77 m/s; the arm lowers at 0.05 m/s.
+constexpr double kDropSpeed = 0.25;
+
+}  // namespace
+
+TEST_CASE("torque_limit while holding and in the task puts the object down where it was taken, never dropped", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  bool skip_task = true;
+  SECTION("holding") { skip_task = true; }
+  SECTION("task") { skip_task = false; }
+  const Eigen::Vector3d rest = holdLifted(rig, skip_task);
+  const std::size_t from = rig.events.size();
+  ObjectWatch watch;
+  // An opening load on the index finger's distal link: the law's command leaves its torque window.
+  REQUIRE(rig.world.inject("load 5 -0.45") == "ok");
+  const bool relieved = watchUntil(rig, watch, [&] {
+    const auto s = rig.daemon->status();
+    return s.state == GraspState::Abort || s.state == GraspState::Fault;
+  }, 10.0);
+  INFO("graspd said:\n" << rig.transitionsSince(from));
+  REQUIRE(relieved);
+  REQUIRE(rig.world.inject("load 5 0") == "ok");  // a transient overload
+  const auto s = rig.daemon->status();
+  REQUIRE(s.state == GraspState::Abort);
+  CHECK(s.outcome == Outcome::Fault);
+  CHECK(s.cause.rfind("torque_limit", 0) == 0);
+  REQUIRE(watchUntil(rig, watch, [&] { return rig.daemon->status().state == GraspState::Idle; }, 300.0));
+  CHECK(rig.daemon->status().outcome == Outcome::Fault);
+  CHECK(watch.fastest_fall < kDropSpeed);
+  checkOnTable(rig, rest);
+  CHECK(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Fault; }, 5.0, from) >= 0);  // its flight record
+}
+
+TEST_CASE("A fault while holding, a reset and a goal: refused naming the held object until a release puts it down", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  const Eigen::Vector3d rest = holdLifted(rig, true);
+  ObjectWatch watch;
+  // The status reports the fault within 20 ms of the loop's latch.
+  REQUIRE(rig.world.inject("silence tactile on") == "ok");
+  graspd::control::LoopSnapshot loop{};
+  std::chrono::steady_clock::time_point latched{}, reported{};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < deadline && reported == std::chrono::steady_clock::time_point{}) {
+    if (latched == std::chrono::steady_clock::time_point{} && rig.daemon->readLoopSnapshot(loop) &&
+        loop.fault != graspd::control::LoopFault::None)
+      latched = std::chrono::steady_clock::now();
+    if (latched != std::chrono::steady_clock::time_point{} && rig.daemon->status().state == GraspState::Fault)
+      reported = std::chrono::steady_clock::now();
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  REQUIRE(reported != std::chrono::steady_clock::time_point{});
+  CHECK(std::chrono::duration<double>(reported - latched).count() < 0.020);
+  REQUIRE(rig.world.inject("silence tactile off") == "ok");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  REQUIRE(rig.daemon->command(CommandKind::Reset));
+  REQUIRE(rig.waitStatus([](const auto& st) { return st.state == GraspState::Held; }, 10.0));
+  // Still in the hand, up; a goal is refused and says why.
+  CHECK(rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.01);
+  const std::size_t from = rig.events.size();
+  REQUIRE(rig.daemon->submitGoal(seedTask(true)));
+  const int refused = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalRejected; }, 10.0, from);
+  REQUIRE(refused >= 0);
+  CHECK_THAT(rig.events.snapshot()[static_cast<std::size_t>(refused)].event.text,
+             Catch::Contains("an object may be in the hand") && Catch::Contains("graspctl release"));
+  // The state file says so too, for a restart.
+  const auto saved = graspd::service::readGraspState(rig.state.path(), rig.config.hand.model.jointCount());
+  REQUIRE(saved);
+  REQUIRE(saved->held);
+  CHECK(saved->held->poses_known);
+  REQUIRE(rig.daemon->command(CommandKind::Release));
+  REQUIRE(watchUntil(rig, watch, [&] { return rig.daemon->status().state == GraspState::Idle; }, 300.0));
+  CHECK(watch.fastest_fall < kDropSpeed);
+  checkOnTable(rig, rest);
+  const auto after = graspd::service::readGraspState(rig.state.path(), rig.config.hand.model.jointCount());
+  REQUIRE(after);
+  CHECK_FALSE(after->held);
+  // Only now does a goal run.
+  const std::size_t next = rig.events.size();
+  REQUIRE(rig.daemon->submitGoal(seedTask(true)));
+  CHECK(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 10.0, next) >= 0);
+  REQUIRE(rig.daemon->command(CommandKind::Abort));
+  CHECK(rig.waitStatus([](const auto& st) { return st.state == GraspState::Idle; }, 300.0));
+}
+
+TEST_CASE("A stop while holding puts the object down first, leaves a grasp record and a state file that says the hand is empty", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  const Eigen::Vector3d rest = holdLifted(rig, true);
+  const auto t0 = std::chrono::steady_clock::now();
+  rig.daemon->requestStop();
+  rig.supervisor.join();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(took < rig.config.timeouts.shutdown + 2.0);
+  CHECK(rig.daemon->status().outcome == Outcome::Aborted);
+  CHECK_THAT(rig.daemon->status().cause, Catch::Contains("SIGTERM"));
+  const auto records = rig.filesStartingWith("grasp-");
+  REQUIRE(records.size() == 1);
+  std::ifstream in(records.front());
+  const auto doc = graspd::config::Json::parse(in);
+  CHECK(doc["outcome"] == "aborted");
+  const auto saved = graspd::service::readGraspState(rig.state.path(), rig.config.hand.model.jointCount());
+  REQUIRE(saved);
+  CHECK_FALSE(saved->held);
+  checkOnTable(rig, rest);
+  // Every driver closed its link; nothing is commanded after the stop.
+  const auto after = rig.world.snapshot();
+  CHECK_FALSE(after.hand_connected);
+  CHECK_FALSE(after.arm_connected);
+  CHECK_FALSE(after.tactile_connected);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto later = rig.world.snapshot();
+  CHECK(later.hand_commands == after.hand_commands);
+  CHECK(later.arm_commands == after.arm_commands);
+  rig.world.stop();
+}

@@ -1,0 +1,138 @@
+// DdsRig: one graspd process on config/sim/graspd.yaml against an in-process MockWorld on
+// private endpoints, with a DaemonClient and graspctl on the rig's own DDS domain — the world of
+// the end-to-end DDS tests (test_graspd_dds.cpp, test_graspd_dds_hostile.cpp).
+#pragma once
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "config/daemon_config.hpp"
+#include "config/document_file.hpp"
+#include "daemon/scratch_directory.hpp"
+#include "daemon_client.hpp"
+#include "dds/goal_message.hpp"
+#include "mocks/mock_world.hpp"
+#include "support/child_process.hpp"
+#include "support/config_paths.hpp"
+#include "support/mock_world_config.hpp"
+
+namespace graspd::testing::dds_rig {
+
+using graspd::testing::ChildProcess;
+using graspd::testing::configPath;
+using graspd::testing::ScratchDirectory;
+using Catch::Matchers::Contains;
+
+inline const std::string kSeedTask = configPath("scenarios/seed_cylinder_task.yaml");
+
+inline void replace(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  INFO("config/sim/graspd.yaml no longer has: " << from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+}
+
+// graspd on config/sim/graspd.yaml, pointed at the world's endpoints, with generous stale times and
+// time-outs: in the sanitized build graspd and the world are separate instrumented processes,
+// and a stall of the world's process of a quarter second was seen (arm and tactile stale at once).
+inline std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockWorld& world) {
+  std::ifstream in(configPath("sim/graspd.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  replace(text, "hand: ../hands/dlr_hit2.yaml", "hand: " + configPath("hands/dlr_hit2.yaml"));
+  replace(text, "endpoint: \"unix:/tmp/graspd-mock-hand.sock\", stale_after_ms: 60",
+          "endpoint: \"" + world.handEndpoint() + "\", stale_after_ms: 500");
+  replace(text, "endpoint: \"127.0.0.1:47010\", stale_after_ms: 100",
+          "endpoint: \"" + world.armEndpoint() + "\", stale_after_ms: 500");
+  replace(text, "endpoint: \"127.0.0.1:47011\", stale_after_ms: 50",
+          "endpoint: \"" + world.tactileEndpoint() + "\", stale_after_ms: 500");
+  const std::size_t t = text.find("timeouts_s:");
+  REQUIRE(t != std::string::npos);
+  text.replace(t, text.find('\n', t) - t,
+               "timeouts_s: {planning: 600, reaching: 120, closing: 8, contact: 1, force: 2, holding: 120, "
+               "task_state: 120, release: 120}");
+  const std::size_t r = text.find("record_directory:");
+  REQUIRE(r != std::string::npos);
+  text.replace(r, text.find('\n', r) - r, "record_directory: " + dir.file("records"));
+  const std::size_t d = text.find("state_directory:");
+  REQUIRE(d != std::string::npos);
+  text.replace(d, text.find('\n', d) - d, "state_directory: " + dir.file("state"));
+  const std::string path = dir.file("graspd.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+// One graspd process, its world and a client, on one domain.
+struct DdsRig {
+  explicit DdsRig(int domain_id) : domain(domain_id) {
+    world.start();
+    config = writeConfig(scratch, world);
+    startGraspd();
+    client_options.domain = domain;
+    client_options.connect_timeout = 60.0;
+    client = std::make_unique<graspd::graspctl::DaemonClient>(client_options);
+  }
+  ~DdsRig() {
+    graspd.reset();
+    world.stop();
+  }
+  void startGraspd() {
+    graspd = std::make_unique<ChildProcess>(
+        std::vector<std::string>{GRASPD_EXECUTABLE, "--config", config, "--domain", std::to_string(domain)},
+        scratch.file("graspd-" + std::to_string(++starts) + ".log"));
+  }
+  // graspctl with these arguments and the rig's domain, its output in the scratch folder.
+  std::unique_ptr<ChildProcess> graspctl(std::vector<std::string> args, const std::string& log) {
+    args.insert(args.begin(), GRASPCTL_EXECUTABLE);
+    args.insert(args.end(), {"--domain", std::to_string(domain), "--connect-timeout", "60"});
+    return std::make_unique<ChildProcess>(args, scratch.file(log));
+  }
+  // The next status matching pred within `seconds` (fails the test otherwise).
+  template <class Pred>
+  graspd::GraspStatus waitStatus(Pred pred, double seconds, const std::string& what) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    graspd::GraspStatus s;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (!client->nextStatus(s, 0.5)) continue;
+      if (pred(s)) return s;
+      if (s.state() == "FAULT") break;  // nothing waited for comes after a fault
+    }
+    INFO("graspd's log:\n" << graspd->output());
+    FAIL("no status " << what << " within " << seconds << " s (last: " << s.state() << " " << s.goal_id() << ")");
+    return s;
+  }
+  graspd::GraspStatus ready() {
+    return waitStatus([](const graspd::GraspStatus& s) { return s.state() == "IDLE"; }, 120.0, "IDLE");
+  }
+
+  int domain;
+  ScratchDirectory scratch{"dds"};
+  graspd::mocks::MockWorld world{graspd::testing::privateWorldConfig()};
+  std::string config;
+  std::unique_ptr<ChildProcess> graspd;
+  int starts = 0;
+  graspd::graspctl::ClientOptions client_options;
+  std::unique_ptr<graspd::graspctl::DaemonClient> client;
+};
+
+inline std::vector<graspd::config::Json> jsonLines(const std::string& text) {
+  std::vector<graspd::config::Json> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] == '{') lines.push_back(graspd::config::Json::parse(line));
+  return lines;
+}
+
+inline graspd::GraspGoal seedGoal(const std::string& id, bool skip_task) {
+  graspd::GraspGoal g = graspd::dds::graspGoal(graspd::config::readDocumentFile(kSeedTask), id).goal;
+  g.options().skip_task(skip_task);
+  g.uncertainty().center_of_mass_given(true);
+  g.uncertainty().center_of_mass_uncertainty(0.02);  // the held grasp's δc (README)
+  return g;
+}
+
+inline constexpr double kGoalSeconds = 900.0;  // a whole goal in the sanitized build, beside other tests
+
+}  // namespace graspd::testing::dds_rig

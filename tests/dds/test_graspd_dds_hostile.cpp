@@ -1,0 +1,192 @@
+// graspd through DDS against what the IDL allows and more (docs/dds.md, "Bounds"; docs/faults.md,
+// "Reactions by state"): while a goal runs, a goal of 100 000 task angles, a 1 MB id and a burst
+// of 10 000 goals are each answered on graspd/refusal or counted, the running goal's abort acts
+// within 50 ms, graspd's memory stays bounded and the next goal succeeds; an aborted plan is never
+// published, the next goal's is the only one under its id; SIGKILL while holding and a restart
+// start in HELD, refusing goals until `graspctl release` puts the object down; SIGTERM while
+// holding puts it down and exits 0.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "dds_rig.hpp"
+
+using namespace graspd::testing::dds_rig;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+graspd::GraspGoal heldGoal(const std::string& id) {
+  graspd::GraspGoal g = seedGoal(id, true);
+  g.options().hold_time(600.0);  // HOLDING until the test acts
+  return g;
+}
+
+// Waits (taking refusals meanwhile) for a status matching pred.
+template <class Pred>
+graspd::GraspStatus statusWhere(DdsRig& rig, Pred pred, double seconds, const std::string& what) {
+  return rig.waitStatus(pred, seconds, what);
+}
+
+}  // namespace
+
+TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort acts within 50 ms, memory stays bounded") {
+  DdsRig rig(214);
+  rig.ready();
+  REQUIRE(rig.client->send(heldGoal("running")));
+  statusWhere(rig, [](const graspd::GraspStatus& s) { return s.goal_id() == "running" && s.state() == "REACHING"; },
+              kGoalSeconds, "REACHING");
+  const std::size_t rss_before = rig.graspd->residentBytes();
+  REQUIRE(rss_before > 0);
+  graspd::GraspStatus s;
+  REQUIRE(rig.client->nextStatus(s, 5.0));
+  const std::uint32_t refusals_before = s.refusals();
+  // 100 000 task angles: refused by field before anything is built.
+  graspd::GraspGoal angles = seedGoal("angles", false);
+  angles.task().form(graspd::TASK_ROTATION);
+  graspd::Vector3 down, axis;
+  down.z(-9.81);
+  axis.x(1.0);
+  angles.task().gravity(down);
+  angles.task().rotation_axis(axis);
+  angles.task().rotation_angles(std::vector<double>(100'000, 0.01));
+  // A 1 MB id.
+  graspd::GraspGoal long_id = seedGoal(std::string(1 << 20, 'x'), true);
+  int sent = 0;
+  sent += rig.client->send(angles) ? 1 : 0;
+  sent += rig.client->send(long_id) ? 1 : 0;
+  // A burst of 10 000; a write the full history times out is the sender's to count.
+  int unsent = 0;
+  graspd::GraspGoal burst = seedGoal("burst", true);
+  for (int k = 0; k < 10'000; ++k) {
+    burst.goal_id("burst-" + std::to_string(k));
+    if (rig.client->send(burst)) ++sent;
+    else ++unsent;
+  }
+  // The running goal's abort, right behind the burst.
+  const auto abort_sent = Clock::now();
+  graspd::GraspCommand abort;
+  abort.goal_id("running");
+  abort.kind(graspd::COMMAND_ABORT);
+  REQUIRE(rig.client->send(abort));
+  const graspd::GraspStatus aborting = statusWhere(
+      rig, [](const graspd::GraspStatus& st) { return st.state() == "ABORT" || st.state() == "IDLE"; }, 10.0, "ABORT");
+  const double acted = since(abort_sent);
+  CHECK(acted < 0.050);
+  CHECK(aborting.goal_id() == "running");
+  // Every goal sent is refused (a goal runs, or its bounds) or counted as lost by graspd.
+  bool angles_refused = false, id_refused = false;
+  const auto deadline = Clock::now() + std::chrono::seconds(120);
+  std::uint64_t answered = 0;
+  while (Clock::now() < deadline) {
+    graspd::GraspRefusal r;
+    while (rig.client->takeRefusal(r)) {
+      if (r.goal_id() == "angles") {
+        angles_refused = true;
+        CHECK(r.field() == "task.rotation_angles");
+      }
+      if (r.field() == "goal_id" && r.goal_id().size() < 256) id_refused = true;
+    }
+    if (!rig.client->nextStatus(s, 0.2)) continue;
+    answered = s.refusals() - refusals_before + s.goals_lost();
+    if (answered >= static_cast<std::uint64_t>(sent) && angles_refused && id_refused) break;
+  }
+  INFO("sent " << sent << ", unsent " << unsent << ", refused " << s.refusals() - refusals_before << ", lost "
+               << s.goals_lost() << ", deferred " << s.goals_deferred());
+  CHECK(answered >= static_cast<std::uint64_t>(sent));
+  CHECK(angles_refused);
+  CHECK(id_refused);
+  // The status carries no client-chosen megabyte: its ids are the bounded ones.
+  CHECK(s.refused_id().size() <= 256);
+  const std::size_t rss_after = rig.graspd->residentBytes();
+  CAPTURE(rss_before, rss_after);
+  CHECK(rss_after < rss_before + (150u << 20));
+  // graspd serves on: the next valid goal succeeds.
+  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE");
+  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "after", "--skip-task"}, "after.log");
+  const auto end = goal->wait(kGoalSeconds);
+  INFO("graspctl goal: " << goal->output());
+  REQUIRE(end);
+  CHECK(*end == 0);
+}
+
+TEST_CASE("A goal aborted while planning publishes no plan, and the next goal's is the only one under its id") {
+  DdsRig rig(215);
+  rig.ready();
+  REQUIRE(rig.client->send(seedGoal("first", true)));
+  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "first" && st.state() == "PLANNING"; }, 60.0,
+              "PLANNING");
+  graspd::GraspCommand abort;
+  abort.kind(graspd::COMMAND_ABORT);
+  REQUIRE(rig.client->send(abort));
+  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "IDLE" && st.outcome() == "aborted"; }, 30.0,
+              "IDLE after the abort");
+  REQUIRE(rig.client->send(seedGoal("second", true)));
+  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "second" && st.state() == "REACHING"; },
+              kGoalSeconds, "REACHING");
+  int second = 0;
+  graspd::GraspPlan plan;
+  const auto until = Clock::now() + std::chrono::seconds(3);
+  while (Clock::now() < until) {
+    while (rig.client->takePlan(plan)) {
+      CHECK(plan.goal_id() == "second");
+      second += plan.goal_id() == "second" ? 1 : 0;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  CHECK(second == 1);
+  INFO("graspd's log:\n" << rig.graspd->output());
+  CHECK_THAT(rig.graspd->output(), Contains("plan of goal first dropped") || !Contains("goal first: PLANNING → REACHING"));
+  abort.goal_id("second");
+  REQUIRE(rig.client->send(abort));
+  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE");
+}
+
+TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl release puts the object down, and SIGTERM holding puts it down and exits 0") {
+  DdsRig rig(216);
+  rig.ready();
+  const Eigen::Vector3d rest = rig.world.snapshot().object_pose.translation();
+  REQUIRE(rig.client->send(heldGoal("kept")));
+  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "kept" && st.state() == "HOLDING"; },
+              kGoalSeconds, "HOLDING");
+  rig.waitStatus([&](const graspd::GraspStatus&) { return rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.02; },
+                 300.0, "lifted");
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  rig.graspd->signal(SIGKILL);
+  REQUIRE(rig.graspd->wait(10.0) == std::optional<int>(128 + SIGKILL));
+  // The hand keeps its last commands: the object stays up while graspd is gone.
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  CHECK(rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.01);
+  rig.startGraspd();
+  const graspd::GraspStatus held = statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "HELD"; }, 120.0, "HELD");
+  CHECK(held.goal_id() == "kept");
+  auto refused = rig.graspctl({"goal", kSeedTask, "--id", "refused", "--skip-task"}, "refused.log");
+  REQUIRE(refused->wait(120.0) == std::optional<int>(3));
+  CHECK_THAT(refused->output(), Contains("an object may be in the hand"));
+  auto release = rig.graspctl({"release"}, "release.log");
+  REQUIRE(release->wait(120.0) == std::optional<int>(0));
+  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE after the release");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const Eigen::Vector3d down = rig.world.snapshot().object_pose.translation();
+  CAPTURE(down.transpose(), rest.transpose());
+  CHECK(std::abs(down.z() - rest.z()) < 0.003);
+  CHECK((down - rest).head<2>().norm() < 0.01);
+  // Again to HOLDING, then SIGTERM: put down, exit 0 within the stop bound.
+  REQUIRE(rig.client->send(heldGoal("stopped")));
+  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "stopped" && st.state() == "HOLDING"; },
+              kGoalSeconds, "HOLDING again");
+  rig.waitStatus([&](const graspd::GraspStatus&) { return rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.02; },
+                 300.0, "lifted again");
+  const auto stop = Clock::now();
+  rig.graspd->signal(SIGTERM);
+  const auto code = rig.graspd->wait(25.0);  // timeouts_s.shutdown 20 s, below TimeoutStopSec 30 s
+  INFO("graspd's log:\n" << rig.graspd->output());
+  REQUIRE(code == std::optional<int>(0));
+  CHECK(since(stop) < 25.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const Eigen::Vector3d after = rig.world.snapshot().object_pose.translation();
+  CHECK(std::abs(after.z() - rest.z()) < 0.003);
+  CHECK((after - rest).head<2>().norm() < 0.01);
+}
