@@ -3,11 +3,14 @@
 // the object on the table where it was taken, never dropped; a fault while HOLDING, a reset and
 // a goal: the goal is refused naming the held object until a release puts it down; a stop
 // (SIGTERM's path) while holding puts it down first; the status shows a fault within 20 ms of
-// the loop's latch. The world's own state (object pose and velocity) is the judge.
+// the loop's latch; SIGHUP's reload in every state of a goal is refused outside IDLE, and the
+// next goal's forces are its own. The world's own state (object pose and velocity) is the judge.
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
 #include <fstream>
+#include <set>
 
 #include "graspd_rig.hpp"
 #include "service/grasp_state_file.hpp"
@@ -51,7 +54,9 @@ bool watchUntil(graspd::testing::GraspdRig& rig, ObjectWatch& watch, Pred pred, 
 // Holding (or in the task), the object lifted; returns where it rested before.
 Eigen::Vector3d holdLifted(graspd::testing::GraspdRig& rig, bool skip_task) {
   const Eigen::Vector3d rest = rig.world.snapshot().object_pose.translation();
+  const std::size_t from = rig.events.size();
   REQUIRE(rig.daemon->submitGoal(seedTask(skip_task)));
+  REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 10.0, from) >= 0);
   const GraspState wanted = skip_task ? GraspState::Holding : GraspState::Task;
   const bool there = rig.waitStatus([&](const auto& s) { return (s.state == wanted && (skip_task || s.task_state >= 1)) || s.state == GraspState::Fault || s.state == GraspState::Idle; }, 900.0);
   INFO("graspd said:\n" << rig.transitionsSince(0));
@@ -159,9 +164,12 @@ TEST_CASE("A fault while holding, a reset and a goal: refused naming the held ob
   CHECK(rig.waitStatus([](const auto& st) { return st.state == GraspState::Idle; }, 300.0));
 }
 
-TEST_CASE("A stop while holding puts the object down first, leaves a grasp record and a state file that says the hand is empty", "[integration]") {
+TEST_CASE("A stop while holding or in the task puts the object down first, leaves a grasp record and a state file that says the hand is empty", "[integration]") {
   graspd::testing::GraspdRig rig;
-  const Eigen::Vector3d rest = holdLifted(rig, true);
+  bool skip_task = true;
+  SECTION("holding") { skip_task = true; }
+  SECTION("task") { skip_task = false; }
+  const Eigen::Vector3d rest = holdLifted(rig, skip_task);
   const auto t0 = std::chrono::steady_clock::now();
   rig.daemon->requestStop();
   rig.supervisor.join();
@@ -188,4 +196,81 @@ TEST_CASE("A stop while holding puts the object down first, leaves a grasp recor
   CHECK(later.hand_commands == after.hand_commands);
   CHECK(later.arm_commands == after.arm_commands);
   rig.world.stop();
+}
+
+// Collects the force solutions graspd publishes, by goal.
+class ForceLog : public graspd::service::GraspListener {
+ public:
+  void onEvent(const ServiceEvent& e) override { (void)e; }
+  void onForces(const std::string& goal_id, int task_state, const graspd::worker::ForceAnswer& forces) override {
+    (void)task_state;
+    std::lock_guard lock(mutex_);
+    tasks_.emplace_back(goal_id, forces.task_id);
+  }
+  std::vector<std::pair<std::string, std::uint64_t>> tasks() const {
+    std::lock_guard lock(mutex_);
+    return tasks_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::pair<std::string, std::uint64_t>> tasks_;
+};
+
+TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and the next goal's forces are its own", "[integration]") {
+  ForceLog forces;
+  graspd::testing::GraspdRig rig([&](graspd::service::GraspService&, const graspd::config::DaemonConfig&) { return &forces; });
+  auto goal = seedTask(true);
+  goal.id = "first";
+  goal.hold_time = 0.5;
+  REQUIRE(rig.daemon->submitGoal(goal));
+  // A reload every 50 ms through the whole goal, as a SIGHUP storm would ask.
+  std::atomic<bool> done{false};
+  int asked = 0;
+  std::thread hup([&] {
+    while (!done.load()) {
+      if (rig.daemon->requestReload().empty()) ++asked;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  const int finished = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished && e.goal_id == "first"; }, 900.0);
+  done.store(true);
+  hup.join();
+  INFO("graspd said:\n" << rig.transitionsSince(0));
+  REQUIRE(finished >= 0);
+  CHECK(rig.daemon->status().outcome == Outcome::Succeeded);
+  std::set<std::string> refused_in;
+  int applied = 0;
+  for (const auto& e : rig.events.snapshot()) {
+    if (e.event.kind != Kind::Reload) continue;
+    if (e.event.text.empty()) {
+      ++applied;
+      CHECK(e.event.state == GraspState::Idle);
+    } else {
+      CHECK(e.event.state != GraspState::Idle);
+      CHECK_THAT(e.event.text, Catch::Contains("IDLE only"));
+      refused_in.insert(std::string(graspd::sequencer::toString(e.event.state)));
+    }
+  }
+  CHECK(asked > 20);
+  // Refused in the states the goal went through (at 50 ms apart, at least these).
+  for (const char* state : {"PLANNING", "REACHING", "HOLDING", "RELEASE"}) CHECK(refused_in.count(state) == 1);
+  // One in IDLE now, then a second goal: its forces are solved for force tasks of its own only.
+  REQUIRE(rig.daemon->requestReload().empty());
+  REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Reload && e.text.empty(); }, 5.0) >= 0);
+  std::uint64_t first_max = 0;
+  for (const auto& [id, task] : forces.tasks()) first_max = std::max(first_max, id == "first" ? task : 0);
+  REQUIRE(first_max > 0);
+  goal.id = "second";
+  REQUIRE(rig.daemon->submitGoal(goal));
+  const std::size_t from = rig.events.size();
+  REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished && e.goal_id == "second"; }, 900.0, from) >= 0);
+  CHECK(rig.daemon->status().outcome == Outcome::Succeeded);
+  int second = 0;
+  for (const auto& [id, task] : forces.tasks())
+    if (id == "second") {
+      ++second;
+      CHECK(task > first_max);
+    }
+  CHECK(second > 0);
 }

@@ -14,7 +14,7 @@ endif()
 
 # The conversions between the DDS types and graspd's own, the participant's QoS and loopback
 # delivery.
-graspd_test(test_dds_messages test_dds_messages.cpp test_dds_participant.cpp ENV ${fastdds_asan})
+graspd_test(test_dds_messages test_dds_messages.cpp test_dds_participant.cpp test_message_bounds.cpp ENV ${fastdds_asan})
 target_link_libraries(test_dds_messages PRIVATE graspd::dds)
 
 # graspd and graspctl as processes, through DDS, against an in-process simulated world. Each case

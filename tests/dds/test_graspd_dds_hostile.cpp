@@ -57,6 +57,25 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort act
   int sent = 0;
   sent += rig.client->send(angles) ? 1 : 0;
   sent += rig.client->send(long_id) ? 1 : 0;
+  // Their refusals, each by its field, before the burst buries them in the reader's history.
+  bool angles_refused = false, id_refused = false;
+  const auto heard_by = Clock::now() + std::chrono::seconds(30);
+  while (!(angles_refused && id_refused) && Clock::now() < heard_by) {
+    graspd::GraspRefusal r;
+    while (rig.client->takeRefusal(r)) {
+      if (r.goal_id() == "angles") {
+        angles_refused = true;
+        CHECK(r.field() == "task.rotation_angles");
+      }
+      if (r.field() == "goal_id") {
+        id_refused = true;
+        CHECK(r.goal_id().size() < 256);  // the megabyte is not sent back: cut and escaped
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  CHECK(angles_refused);
+  CHECK(id_refused);
   // A burst of 10 000; a write the full history times out is the sender's to count.
   int unsent = 0;
   graspd::GraspGoal burst = seedGoal("burst", true);
@@ -77,27 +96,20 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort act
   CHECK(acted < 0.050);
   CHECK(aborting.goal_id() == "running");
   // Every goal sent is refused (a goal runs, or its bounds) or counted as lost by graspd.
-  bool angles_refused = false, id_refused = false;
   const auto deadline = Clock::now() + std::chrono::seconds(120);
   std::uint64_t answered = 0;
   while (Clock::now() < deadline) {
     graspd::GraspRefusal r;
     while (rig.client->takeRefusal(r)) {
-      if (r.goal_id() == "angles") {
-        angles_refused = true;
-        CHECK(r.field() == "task.rotation_angles");
-      }
-      if (r.field() == "goal_id" && r.goal_id().size() < 256) id_refused = true;
     }
     if (!rig.client->nextStatus(s, 0.2)) continue;
     answered = s.refusals() - refusals_before + s.goals_lost();
-    if (answered >= static_cast<std::uint64_t>(sent) && angles_refused && id_refused) break;
+    if (answered >= static_cast<std::uint64_t>(sent)) break;
   }
   INFO("sent " << sent << ", unsent " << unsent << ", refused " << s.refusals() - refusals_before << ", lost "
                << s.goals_lost() << ", deferred " << s.goals_deferred());
   CHECK(answered >= static_cast<std::uint64_t>(sent));
-  CHECK(angles_refused);
-  CHECK(id_refused);
+  CHECK(answered <= static_cast<std::uint64_t>(sent));  // nothing answered twice
   // The status carries no client-chosen megabyte: its ids are the bounded ones.
   CHECK(s.refused_id().size() <= 256);
   const std::size_t rss_after = rig.graspd->residentBytes();

@@ -26,10 +26,7 @@ std::string outcomeText(const service::ServiceEvent& e) { return e.text.empty() 
 
 // The refusal of a request document's field, under the goal's IDL name for it.
 std::pair<std::string, std::string> idlRefusal(const online::InvalidInput& e) {
-  const std::string field = idlField(e.field());
-  const std::string what = e.what();
-  const std::string rest = what.rfind(e.field(), 0) == 0 ? what.substr(e.field().size()) : ": " + what;
-  return {field, field + rest};
+  return {idlField(e.field()), idlMessage(e.field(), e.what())};
 }
 
 graspd::CommandKind idlCommand(service::CommandKind k) {
@@ -140,6 +137,10 @@ void DdsAdapter::refuse(const RefusalNote& note) {
   m.reason(refusal_.reason);
   m.refusals(refusal_.count);
   (void)participant_.writer(Topic::Refusal).write(&m);
+  std::uint64_t held_back = 0;
+  const bool log = refusal_log_.allow(rt::monotonicNowNs(), held_back);
+  if (held_back > 0) logger_->warn("DDS: … and {} more refusals in the second before (lines held back)", held_back);
+  if (!log) return;
   logger_->warn("DDS: {} {} refused: {}", note.message == graspd::REFUSED_GOAL ? "goal" : "command",
                 note.id.empty() ? "(no id)" : logging::printable(note.id), logging::printable(note.reason, 1024));
 }
@@ -216,7 +217,8 @@ void DdsAdapter::publishOutgoing() {
       refuse({graspd::REFUSED_COMMAND, idlCommand(e.command), command_ids_[static_cast<std::size_t>(e.command)], e.field,
               outcomeText(e)});
     } else {
-      refuse({graspd::REFUSED_GOAL, graspd::COMMAND_ABORT, e.goal_id, idlField(e.field), outcomeText(e)});
+      // The intake names the request document's field; the sender wrote the goal's.
+      refuse({graspd::REFUSED_GOAL, graspd::COMMAND_ABORT, e.goal_id, idlField(e.field), idlMessage(e.field, outcomeText(e))});
     }
   }
   if (out.normal_forces_changed) normal_forces_ = out.normal_forces;

@@ -69,20 +69,25 @@ void checkCommandBounds(const graspd::GraspCommand& c) { checkId(c.goal_id(), "g
 
 std::string idlField(const std::string& f) {
   // Longest prefixes first: the request document's key → the goal's IDL field.
-  static const std::array<std::pair<const char*, const char*>, 7> kNames{{
+  if (f == "object") return "object_spec";
+  static const std::array<std::pair<const char*, const char*>, 6> kNames{{
       {"task.mass", "object_spec.mass"},
       {"task.rotation_deg", "task.rotation_angles"},
       {"uncertainty.joint_error_deg", "uncertainty.joint_error"},
       {"uncertainty.deviation_radius", "uncertainty.contact_deviation"},
       {"uncertainty.center_of_mass_uncertainty", "uncertainty.center_of_mass_uncertainty"},
-      {"object.", "object_spec."},
-      {"object", "object_spec"},
+      {"object.", "object_spec."},  // not "object_spec.…": that is already the goal's name
   }};
   for (const auto& [from, to] : kNames) {
     const std::string prefix(from);
     if (f.rfind(prefix, 0) == 0) return to + f.substr(prefix.size());
   }
   return f;
+}
+
+std::string idlMessage(const std::string& request_field, const std::string& message) {
+  if (request_field.empty() || message.rfind(request_field, 0) != 0) return message;
+  return idlField(request_field) + message.substr(request_field.size());
 }
 
 }  // namespace graspd::dds

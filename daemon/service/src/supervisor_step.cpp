@@ -71,7 +71,9 @@ void GraspService::takeGoals(std::int64_t now_ns) {
       logger_->info("goal {} accepted", id);
       publish({ServiceEvent::Kind::GoalAccepted, answer->id, sequencer_->state(), sequencer::Outcome::None, ""});
     } else {
-      logger_->warn("goal {} rejected: {}", id, refused);
+      std::uint64_t held_back = 0;
+      if (refusal_log_.allow(now_ns, held_back)) logger_->warn("goal {} rejected: {}", id, refused);
+      if (held_back > 0) logger_->warn("… and {} more goals rejected in the second before (lines held back)", held_back);
       publish({ServiceEvent::Kind::GoalRejected, answer->id, sequencer_->state(), sequencer::Outcome::None, refused, field});
     }
   }

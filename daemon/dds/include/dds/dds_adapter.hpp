@@ -29,6 +29,7 @@
 #include "config/daemon_config.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds/status_message.hpp"
+#include "logging/log_rate_limit.hpp"
 #include "graspd.h"
 #include "service/grasp_service.hpp"
 
@@ -94,6 +95,7 @@ class DdsAdapter : public service::GraspListener {
   control::LoopSnapshot snapshot_{};
   std::vector<double> normal_forces_;
   Refusal refusal_;
+  logging::LogRateLimit refusal_log_;  // a burst of refusals is a summary line, not a line each
   std::string record_goal_, record_;
   graspd::GraspGoal goal_sample_;
   graspd::GraspCommand command_sample_;

@@ -46,5 +46,7 @@ void checkCommandBounds(const graspd::GraspCommand& command);
 // ("task.mass" → "object_spec.mass", "task.rotation_deg[2]" → "task.rotation_angles[2]"), so that a
 // refusal names what the sender wrote.
 std::string idlField(const std::string& request_field);
+// A refusal's message ("task.mass: expected …") with its leading field under the IDL's name.
+std::string idlMessage(const std::string& request_field, const std::string& message);
 
 }  // namespace graspd::dds

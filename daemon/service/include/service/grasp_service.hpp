@@ -31,6 +31,7 @@
 #include <thread>
 
 #include "config/daemon_config.hpp"
+#include "logging/log_rate_limit.hpp"
 #include "control/control_loop.hpp"
 #include "rt/periodic_loop.hpp"
 #include "rt/rt_log_queue.hpp"
@@ -237,6 +238,7 @@ class GraspService {
   std::string stuck_cause_;
   std::int64_t last_step_ns_ = 0;     // the supervisor's own tick, for the watchdog
   rt::TimingHistogram step_times_;
+  logging::LogRateLimit refusal_log_;  // a burst of refused goals is a summary, not a line each
   std::optional<sequencer::HeldObject> last_held_;  // as the state file says
   std::string last_state_file_;       // its last content, to write on change only
   std::int64_t reset_deadline_ns_ = 0;  // a reset waits for the recovered devices until then
