@@ -340,6 +340,11 @@ TEST_CASE("A reset is refused while the fault persists, and taken once it clears
   CHECK(rig.seq.reset(rig.now).empty());  // taken; the loop's persisting fault refuses it below
   rig.runUntil([] { return false; }, 1.0);
   CHECK(rig.seq.state() == GraspState::Fault);
+  // The refusal is a refusal (graspd publishes it on graspd/refusal), not a transition line.
+  int refusals = 0;
+  for (const auto& a : rig.actions)
+    for (const auto& r : a.refusals) refusals += r == "reset refused: tactile_link persists" ? 1 : 0;
+  CHECK(refusals == 1);
   rig.persistent_fault = LoopFault::None;
   REQUIRE(rig.seq.reset(rig.now).empty());
   REQUIRE(rig.runUntilState(GraspState::Idle, 1.0));

@@ -184,7 +184,7 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   const Eigen::Vector3d down = rig.world.snapshot().object_pose.translation();
   CAPTURE(down.transpose(), rest.transpose());
   CHECK(std::abs(down.z() - rest.z()) < 0.003);
-  CHECK((down - rest).head<2>().norm() < 0.01);
+  CHECK((down - rest).head<2>().norm() < 0.03);  // the cylinder lies on its side: it may roll a little
   // Again to HOLDING, then SIGTERM: put down, exit 0 within the stop bound.
   REQUIRE(rig.client->send(heldGoal("stopped")));
   statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "stopped" && st.state() == "HOLDING"; },
@@ -200,5 +200,5 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const Eigen::Vector3d after = rig.world.snapshot().object_pose.translation();
   CHECK(std::abs(after.z() - rest.z()) < 0.003);
-  CHECK((after - rest).head<2>().norm() < 0.01);
+  CHECK((after - rest).head<2>().norm() < 0.03);
 }
