@@ -4,10 +4,11 @@
 //
 //   BM_SupervisorStepIdle          the supervisor's step times for GRASPD_BENCH_SPAN_S (5 s) of a
 //                                  running goal with nothing else sent: the baseline
-//   BM_SupervisorStepHostile       the same span while 10 000 goals arrive (each refused: a goal
-//                                  runs) and a goal of 100 000 task angles is handed to the intake
-//                                  as a document: step p50 / p99 / p99.9 / max, then an abort's
-//                                  latency from the command to the status showing ABORT
+//   BM_SupervisorStepHostile       the same span while goals arrive as fast as the intake takes
+//                                  them (each refused: a goal runs), after a goal of 100 000 task
+//                                  angles handed to the intake as a document: step p50 / p99 /
+//                                  p99.9 / max, then an abort's latency from the command to the
+//                                  status showing ABORT
 //   BM_PlanCancel                  the seed's planner stopped 150 ms into a search: the time from
 //                                  cancel() to planRequest's return (target < 100 ms)
 // Run: build-bench/bench/bench_supervisor (docs/benchmarks.md).
@@ -73,6 +74,7 @@ void reportSteps(benchmark::State& state, const rt::TimingStats& s) {
 
 void BM_SupervisorStepIdle(benchmark::State& state) {
   RunningGoal g;
+  g.rig.events.keep(false);
   for (auto _ : state) {
     rt::TimingMark mark;
     g.rig.daemon->supervisorStepTimes().mark(mark);
@@ -85,13 +87,14 @@ void BM_SupervisorStepHostile(benchmark::State& state) {
   RunningGoal g;
   const service::GoalRequest huge = hugeTask();
   const service::GoalRequest burst = seedGoal("burst");
+  g.rig.events.keep(false);  // the refusals go to a listener that keeps nothing, as the DDS adapter's queue
   for (auto _ : state) {
     rt::TimingMark mark;
     g.rig.daemon->supervisorStepTimes().mark(mark);
     int taken = 0, full = 0;
     taken += g.rig.daemon->submitGoal(huge) ? 1 : 0;
     const auto until = Clock::now() + std::chrono::duration<double>(spanSeconds());
-    for (int k = 0; k < 10'000 && Clock::now() < until; ++k) {
+    for (int k = 0; Clock::now() < until; ++k) {
       service::GoalRequest r = burst;
       r.id = "burst-" + std::to_string(k);
       while (!g.rig.daemon->submitGoal(r) && Clock::now() < until) {

@@ -3,6 +3,7 @@
 // integration tests' world. Records go to a scratch directory; systemd is not told anything.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -25,7 +26,7 @@ namespace graspd::testing {
 class EventLog : public service::GraspListener {
  public:
   void onEvent(const service::ServiceEvent& e) override {
-    {
+    if (keep_.load()) {
       std::lock_guard lock(mutex_);
       events_.push_back({e, std::chrono::steady_clock::now()});
       changed_.notify_all();
@@ -39,6 +40,9 @@ class EventLog : public service::GraspListener {
     if (next_ != nullptr) next_->onForces(goal_id, task_state, forces);
   }
   void forwardTo(service::GraspListener* next) { next_ = next; }  // before the service starts
+  // Whether events are kept (a benchmark sending 100 000 goals stops keeping their refusals,
+  // whose ever longer list would cost the supervisor's step its reallocations).
+  void keep(bool on) { keep_.store(on); }
   struct Entry {
     service::ServiceEvent event;
     std::chrono::steady_clock::time_point at;
@@ -67,6 +71,7 @@ class EventLog : public service::GraspListener {
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<Entry> events_;
+  std::atomic<bool> keep_{true};
   service::GraspListener* next_ = nullptr;
 };
 

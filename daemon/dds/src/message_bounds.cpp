@@ -70,7 +70,7 @@ void checkCommandBounds(const graspd::GraspCommand& c) { checkId(c.goal_id(), "g
 std::string idlField(const std::string& f) {
   // Longest prefixes first: the request document's key → the goal's IDL field.
   if (f == "object") return "object_spec";
-  static const std::array<std::pair<const char*, const char*>, 6> kNames{{
+  static const std::array<std::pair<const char*, const char*>, 6> names{{
       {"task.mass", "object_spec.mass"},
       {"task.rotation_deg", "task.rotation_angles"},
       {"uncertainty.joint_error_deg", "uncertainty.joint_error"},
@@ -78,7 +78,7 @@ std::string idlField(const std::string& f) {
       {"uncertainty.center_of_mass_uncertainty", "uncertainty.center_of_mass_uncertainty"},
       {"object.", "object_spec."},  // not "object_spec.…": that is already the goal's name
   }};
-  for (const auto& [from, to] : kNames) {
+  for (const auto& [from, to] : names) {
     const std::string prefix(from);
     if (f.rfind(prefix, 0) == 0) return to + f.substr(prefix.size());
   }

@@ -23,13 +23,20 @@ void GoalIntakeThread::start() {
 }
 
 void GoalIntakeThread::stop() {
-  if (!running_.exchange(false)) return;
+  {
+    std::lock_guard lock(wake_mutex_);
+    if (!running_.exchange(false)) return;
+  }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
 }
 
 bool GoalIntakeThread::submitFromAdapter(GoalRequest goal) {
   if (!requests_.tryPush(std::make_shared<const GoalRequest>(std::move(goal)))) return false;
+  {
+    std::lock_guard lock(wake_mutex_);  // so that the intake thread cannot miss the wake-up
+    ++waiting_;
+  }
   wake_.notify_one();
   return true;
 }
@@ -67,8 +74,12 @@ void GoalIntakeThread::run() {
     std::shared_ptr<const GoalRequest> request;
     if (!requests_.tryPop(request)) {
       std::unique_lock lock(wake_mutex_);
-      wake_.wait_for(lock, std::chrono::milliseconds(2));  // a wake missed between the pop and the wait costs ≤ 2 ms
+      wake_.wait_for(lock, std::chrono::milliseconds(100), [this] { return waiting_ > 0 || !running_.load(); });
       continue;
+    }
+    {
+      std::lock_guard lock(wake_mutex_);
+      --waiting_;
     }
     auto answer = std::make_shared<const IntakeAnswer>(take(*request));
     parsed_.fetch_add(1, std::memory_order_relaxed);

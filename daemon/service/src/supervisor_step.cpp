@@ -19,7 +19,7 @@ namespace {
 
 constexpr std::int64_t kLoopSilentNs = 200'000'000;   // no new snapshot this long: the loop is stuck
 constexpr std::int64_t kResetWaitNs = 3'000'000'000;  // a reset waits this long for the devices
-constexpr int kGoalsPerStep = 64;                     // intake answers taken per step (a burst waits)
+constexpr int kGoalsPerStep = 16;  // intake answers per step: a burst waits (its intake fills and refuses), the step stays short
 
 }  // namespace
 

@@ -11,8 +11,8 @@
 // replaced by a reload (setConfigFromSupervisor) between goals, never while one is parsed.
 //
 // Threads: submitFromAdapter from ONE adapter thread, the ...FromSupervisor calls from the ONE
-// supervisor thread; the queues are rt::SpscQueue (no locks); the intake thread waits on a
-// condition when idle. start/stop may block.
+// supervisor thread; the queues are rt::SpscQueue; the intake thread waits on a condition when
+// idle (the adapter takes its mutex only to count a request and wake it). start/stop may block.
 #pragma once
 
 #include <atomic>
@@ -63,8 +63,9 @@ class GoalIntakeThread {
   std::shared_ptr<const config::DaemonConfig> config_;
   rt::SpscQueue<std::shared_ptr<const GoalRequest>, 16> requests_;
   rt::SpscQueue<std::shared_ptr<const IntakeAnswer>, 64> answers_;
-  std::mutex wake_mutex_;
+  std::mutex wake_mutex_;  // guards waiting_ (the adapter holds it only to count and wake)
   std::condition_variable wake_;
+  int waiting_ = 0;        // requests queued and not yet taken
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> parsed_{0};
   std::uint64_t unnamed_ = 0;  // intake thread: goal-N for goals without an id
