@@ -267,7 +267,7 @@ TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and
   hup.join();
   INFO("graspd said:\n" << rig.transitionsSince(0));
   REQUIRE(finished >= 0);
-  CHECK(rig.daemon->status().outcome == Outcome::Succeeded);
+  CHECK(rig.events.snapshot()[static_cast<std::size_t>(finished)].event.outcome == Outcome::Succeeded);
   std::set<std::string> refused_in;
   int applied = 0;
   for (const auto& e : rig.events.snapshot()) {
@@ -276,7 +276,8 @@ TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and
       ++applied;
       CHECK(e.event.state == GraspState::Idle);
     } else {
-      CHECK(e.event.state != GraspState::Idle);
+      // Refused outside IDLE, or in the step between a goal's acceptance and its start.
+      CHECK((e.event.state != GraspState::Idle || e.event.text.find("a goal is starting") != std::string::npos));
       CHECK_THAT(e.event.text, Catch::Contains("IDLE only"));
       refused_in.insert(std::string(graspd::sequencer::toString(e.event.state)));
     }
@@ -291,10 +292,17 @@ TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and
   for (const auto& [id, task] : forces.tasks()) first_max = std::max(first_max, id == "first" ? task : 0);
   REQUIRE(first_max > 0);
   goal.id = "second";
-  REQUIRE(rig.daemon->submitGoal(goal));
+  // The first goal put the cylinder down where it lay, give or take a roll: set it up again
+  // where the goal says it is (the arm has backed out above it).
+  REQUIRE(rig.world.inject("place") == "ok");
   const std::size_t from = rig.events.size();
-  REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished && e.goal_id == "second"; }, 900.0, from) >= 0);
-  CHECK(rig.daemon->status().outcome == Outcome::Succeeded);
+  REQUIRE(rig.daemon->submitGoal(goal));
+  const int second_finished =
+      rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished && e.goal_id == "second"; }, 900.0, from);
+  INFO("the second goal:\n" << rig.transitionsSince(from));
+  REQUIRE(second_finished >= 0);
+  // The event, not status(): the status is written at the end of the step that published it.
+  CHECK(rig.events.snapshot()[static_cast<std::size_t>(second_finished)].event.outcome == Outcome::Succeeded);
   int second = 0;
   for (const auto& [id, task] : forces.tasks())
     if (id == "second") {

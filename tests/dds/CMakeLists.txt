@@ -17,22 +17,20 @@ endif()
 graspd_test(test_dds_messages test_dds_messages.cpp test_dds_participant.cpp test_message_bounds.cpp ENV ${fastdds_asan})
 target_link_libraries(test_dds_messages PRIVATE graspd::dds)
 
-# graspd and graspctl as processes, through DDS, against an in-process simulated world. Each case
-# runs alone: three instrumented processes (graspd's 1 kHz SCHED_FIFO loop, the 10 kHz world,
-# the planner) fill both cores, and a test beside them starved the world past the drivers' stale
-# time (an arm_link fault while planning).
-graspd_test(test_graspd_dds test_graspd_dds.cpp COST 300 SERIAL ENV ${fastdds_asan})
-target_link_libraries(test_graspd_dds PRIVATE graspctl_commands mock_world_lib)
-target_include_directories(test_graspd_dds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(test_graspd_dds PRIVATE GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>"
-                                                   GRASPCTL_EXECUTABLE="$<TARGET_FILE:graspctl>")
-add_dependencies(test_graspd_dds graspd graspctl)
-
-# The same, against hostile clients and with an object left in the hand: bounds, refusals, the
-# abort behind a burst, planning cancelled, SIGKILL and SIGTERM while holding.
-graspd_test(test_graspd_dds_hostile test_graspd_dds_hostile.cpp COST 300 SERIAL ENV ${fastdds_asan})
-target_link_libraries(test_graspd_dds_hostile PRIVATE graspctl_commands mock_world_lib)
-target_include_directories(test_graspd_dds_hostile PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(test_graspd_dds_hostile PRIVATE GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>"
-                                                           GRASPCTL_EXECUTABLE="$<TARGET_FILE:graspctl>")
-add_dependencies(test_graspd_dds_hostile graspd graspctl)
+# graspd and graspctl as processes, through DDS, against an in-process simulated world (the rig
+# of dds_rig.hpp). Each case runs alone: three instrumented processes (graspd's 1 kHz SCHED_FIFO
+# loop, the 10 kHz world, the planner) fill both cores, and a test beside them starved the world
+# past the drivers' stale time (an arm_link fault while planning).
+function(graspd_end_to_end_test name)
+  graspd_test(${name} ${name}.cpp COST 300 SERIAL ENV ${fastdds_asan})
+  target_link_libraries(${name} PRIVATE graspctl_commands mock_world_lib)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>"
+                                             GRASPCTL_EXECUTABLE="$<TARGET_FILE:graspctl>")
+  add_dependencies(${name} graspd graspctl)
+endfunction()
+# The seed's goal, an abort, malformed goals, a kill and a restart.
+graspd_end_to_end_test(test_graspd_dds)
+# Hostile clients and an object left in the hand: bounds, refusals, the abort behind a burst,
+# planning cancelled, SIGKILL and SIGTERM while holding.
+graspd_end_to_end_test(test_graspd_dds_hostile)

@@ -114,7 +114,8 @@ void GraspSequencer::enterHeld(HeldObject held, std::int64_t now_ns) {
 }
 
 std::string GraspSequencer::reconfigure(SequencerSettings settings) {
-  if (state_ != GraspState::Idle || pending_start_)
+  if (pending_start_) return "reload refused: a goal is starting (PLANNING next); a reload applies in IDLE only";
+  if (state_ != GraspState::Idle)
     return "reload refused: graspd is in " + std::string(toString(state_)) + "; a reload applies in IDLE only";
   settings_ = std::move(settings);
   open_ = settings_.sequence.open_posture;
