@@ -135,9 +135,10 @@ TEST_CASE("torque_limit while holding puts the object down where it was taken, n
   torqueReliefPutsDown(true);
 }
 
-// Hidden from the default run (and so from CI): in 1 of 3 sanitized runs the relief from the
-// task's turned state let the object fall (0.56 m/s, 3.8 cm from its place); it is an open
-// defect of the relief, not of this test. Run it by name.
+// Hidden from the default run (and so from CI): in 3 of 6 sanitized runs the relief from the
+// task's turned state let the object fall (0.55–0.66 m/s). It falls out during the turn back,
+// at lift height (the fastest fall with the object 3 mm above the table and the wrist still up).
+// It is an open defect of the relief, not of this test. Run it by name.
 TEST_CASE("torque_limit in the task puts the object down where it was taken, never dropped", "[.][integration][known_defect]") {
   torqueReliefPutsDown(false);
 }

@@ -5,6 +5,9 @@
 // only and no counter starts again.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "sequencer_rig.hpp"
 
 using graspd::control::HandMode;
@@ -33,8 +36,13 @@ bool movesArm(const graspd::sequencer::SequencerActions& a) {
 
 TEST_CASE("torque_limit with the object lifted puts it down with the hold's forces and never opens in the air", "[sequencer]") {
   SequencerRig rig;
+  bool turned = false;
   SECTION("holding") { REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty()); REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Holding && rig.arm_targets.size() == 5; })); }
-  SECTION("task") { REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty()); REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Task && !rig.arm_trajectories.empty(); })); }
+  SECTION("task") {
+    turned = true;
+    REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+    REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Task && !rig.arm_trajectories.empty(); }));
+  }
   rig.runUntil([] { return false; }, 0.05);
   const std::uint64_t last_task = rig.force_tasks.back()->id;
   const std::size_t at = rig.actions.size();
@@ -54,9 +62,22 @@ TEST_CASE("torque_limit with the object lifted puts it down with the hold's forc
   REQUIRE(relief.force_task);
   CHECK(relief.force_task->id == last_task + 1);
   CHECK(relief.loop->min_force_task == relief.force_task->id);
-  // The hold's problem: no task state's gravity beside the weight as it is now.
+  // The hold's problem: no task state's gravity beside the weight as it is now — and, turned by
+  // the task, the way back to the lifted pose: gravity there (in {H}, turned back by the task's
+  // 30°) and at the arc's apex, each of standard magnitude.
   CHECK(relief.force_task->task_state == 0);
-  CHECK(relief.force_task->extra_gravity_hand.empty());
+  if (!turned) {
+    CHECK(relief.force_task->extra_gravity_hand.empty());
+  } else {
+    REQUIRE(relief.force_task->extra_gravity_hand.size() == 2);
+    const Eigen::Isometry3d wrist = graspd::sequencer::fromWristPose(rig.snap.arm.pose);
+    const Eigen::Vector3d now_in_hand = wrist.linear().transpose() * Eigen::Vector3d(0.0, 0.0, -9.81);
+    // There, standard gravity; at the apex, the bound that covers the 30° arc: g / cos(15°).
+    CHECK(relief.force_task->extra_gravity_hand[0].norm() == Approx(9.81).epsilon(1e-9));
+    CHECK(relief.force_task->extra_gravity_hand[1].norm() == Approx(9.81 / std::cos(15.0 * M_PI / 180.0)).epsilon(1e-3));
+    const double back = std::acos(std::clamp(relief.force_task->extra_gravity_hand[0].dot(now_in_hand) / (9.81 * 9.81), -1.0, 1.0));
+    CHECK(back == Approx(30.0 * M_PI / 180.0).margin(0.02));
+  }
   REQUIRE(rig.runUntilState(GraspState::Idle));
   CHECK(rig.seq.outcome() == Outcome::Fault);
   // The hand opens only after the arm was sent down to where the object was taken.

@@ -311,6 +311,7 @@ SequencerActions GraspSequencer::step(const SequencerInputs& in) {
   SequencerActions out;
   if (in.loop == nullptr) return out;
   const control::LoopSnapshot& s = *in.loop;
+  wrist_ = fromWristPose(s.arm.pose);
   if (state_ != GraspState::Fault) {
     if (in.supervisor_fault != nullptr) {
       fault(*in.supervisor_fault, in.now_ns, out);

@@ -84,8 +84,9 @@ void GraspSequencer::relieveTorque(const std::string& cause, std::int64_t now_ns
   out.dump_flight_recorder = true;
   put_down_on_abort_ = true;
   enter(GraspState::Abort, now_ns, out);
-  // The hold's force problem for the object as it is (no task state's gravity): the least forces
-  // that hold it, solved afresh. Until they come the loop holds the motors where they are.
+  // The hold's force problem for the object as it is, and, when a task left it turned, on its
+  // way back to the lifted pose (no task state's gravity beyond that): the least forces that
+  // hold it there, solved afresh. Until they come the loop holds the motors where they are.
   startForceTask(out);
   commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
   out.loop->clear_fault = true;

@@ -227,11 +227,15 @@ void GraspSequencer::startForceTask(SequencerActions& out) {
   task->center_of_mass_uncertainty = goal_.center_of_mass_uncertainty.value_or(
       goal_.request->task ? goal_.request->task->center_of_mass_uncertainty : settings_.uncertainty.center_of_mass_uncertainty);
   task->max_fingertip_force = settings_.limits.fingertip_force;
+  const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
   if (state_ == GraspState::Task) {
     // The forces of a task state hold the object where it is, where it goes, and on the way.
-    const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
     task->extra_gravity_hand.push_back(task_pose_.linear().transpose() * gravity);
     task->extra_gravity_hand.push_back(gravityArcApex(task_from_.linear(), task_pose_.linear(), gravity));
+  } else if (state_ == GraspState::Abort && poseError(wrist_, lifted_).angle > settings_.arrive_angle) {
+    // ABORT's put-down turns a turned object back first: its forces hold it on that way too.
+    task->extra_gravity_hand.push_back(lifted_.linear().transpose() * gravity);
+    task->extra_gravity_hand.push_back(gravityArcApex(wrist_.linear(), lifted_.linear(), gravity));
   }
   task_ = task;
   out.set_force_task = true;

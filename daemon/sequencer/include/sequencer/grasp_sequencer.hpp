@@ -237,6 +237,7 @@ class GraspSequencer {
   std::string approach_;
   Eigen::Isometry3d start_wrist_ = Eigen::Isometry3d::Identity();  // where the arm was at PLANNING  // which approach line the plan's grasp is reached along
   Eigen::Vector3d lifted_centre_ = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d wrist_ = Eigen::Isometry3d::Identity();  // the arm's measured pose at this step
   double contact_uncertainty_ = 0.0;
   std::int64_t settled_since_ = 0;
   // A re-solve of the held grasp that fails leaves the last verified forces in the loop; the
