@@ -24,19 +24,13 @@ graspd::GraspGoal heldGoal(const std::string& id) {
   return g;
 }
 
-// Waits (taking refusals meanwhile) for a status matching pred.
-template <class Pred>
-graspd::GraspStatus statusWhere(DdsRig& rig, Pred pred, double seconds, const std::string& what) {
-  return rig.waitStatus(pred, seconds, what);
-}
-
 }  // namespace
 
 TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort behind them acts at once, memory stays bounded") {
   DdsRig rig(214);
   rig.ready();
   REQUIRE(rig.client->send(heldGoal("running")));
-  statusWhere(rig, [](const graspd::GraspStatus& s) { return s.goal_id() == "running" && s.state() == "REACHING"; },
+  rig.waitStatus([](const graspd::GraspStatus& s) { return s.goal_id() == "running" && s.state() == "REACHING"; },
               kGoalSeconds, "REACHING");
   const std::size_t rss_before = rig.graspd->residentBytes();
   REQUIRE(rss_before > 0);
@@ -90,8 +84,8 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
   abort.goal_id("running");
   abort.kind(graspd::COMMAND_ABORT);
   REQUIRE(rig.client->send(abort));
-  const graspd::GraspStatus aborting = statusWhere(
-      rig, [](const graspd::GraspStatus& st) { return st.state() == "ABORT" || st.state() == "IDLE"; }, 10.0, "ABORT");
+  const graspd::GraspStatus aborting = rig.waitStatus(
+      [](const graspd::GraspStatus& st) { return st.state() == "ABORT" || st.state() == "IDLE"; }, 10.0, "ABORT");
   // The 50 ms target is bench_supervisor's (Release: 5 ms); this sanitized build, its world and
   // 10 000 refusals on two cores are held to a bound that still tells "at once" from "behind the
   // burst" (the issue's freeze was minutes).
@@ -129,7 +123,7 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
   CAPTURE(rss_before, rss_after);
   CHECK(rss_after < rss_before + (150u << 20));
   // graspd serves on: the next valid goal succeeds.
-  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE");
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE");
   auto goal = rig.graspctl({"goal", kSeedTask, "--id", "after", "--skip-task"}, "after.log");
   const auto end = goal->wait(kGoalSeconds);
   INFO("graspctl goal: " << goal->output());
@@ -141,15 +135,15 @@ TEST_CASE("A goal aborted while planning publishes no plan, and the next goal's 
   DdsRig rig(215);
   rig.ready();
   REQUIRE(rig.client->send(seedGoal("first", true)));
-  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "first" && st.state() == "PLANNING"; }, 60.0,
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.goal_id() == "first" && st.state() == "PLANNING"; }, 60.0,
               "PLANNING");
   graspd::GraspCommand abort;
   abort.kind(graspd::COMMAND_ABORT);
   REQUIRE(rig.client->send(abort));
-  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "IDLE" && st.outcome() == "aborted"; }, 30.0,
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "IDLE" && st.outcome() == "aborted"; }, 30.0,
               "IDLE after the abort");
   REQUIRE(rig.client->send(seedGoal("second", true)));
-  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "second" && st.state() == "REACHING"; },
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.goal_id() == "second" && st.state() == "REACHING"; },
               kGoalSeconds, "REACHING");
   int second = 0;
   graspd::GraspPlan plan;
@@ -166,7 +160,7 @@ TEST_CASE("A goal aborted while planning publishes no plan, and the next goal's 
   CHECK_THAT(rig.graspd->output(), Contains("plan of goal first dropped") || !Contains("goal first: PLANNING → REACHING"));
   abort.goal_id("second");
   REQUIRE(rig.client->send(abort));
-  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE");
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE");
 }
 
 TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl release puts the object down, and SIGTERM holding puts it down and exits 0") {
@@ -174,7 +168,7 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   rig.ready();
   const Eigen::Vector3d rest = rig.world.snapshot().object_pose.translation();
   REQUIRE(rig.client->send(heldGoal("kept")));
-  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "kept" && st.state() == "HOLDING"; },
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.goal_id() == "kept" && st.state() == "HOLDING"; },
               kGoalSeconds, "HOLDING");
   rig.waitStatus([&](const graspd::GraspStatus&) { return rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.02; },
                  300.0, "lifted");
@@ -185,14 +179,14 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   std::this_thread::sleep_for(std::chrono::seconds(1));
   CHECK(rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.01);
   rig.startGraspd();
-  const graspd::GraspStatus held = statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "HELD"; }, 120.0, "HELD");
+  const graspd::GraspStatus held = rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "HELD"; }, 120.0, "HELD");
   CHECK(held.goal_id() == "kept");
   auto refused = rig.graspctl({"goal", kSeedTask, "--id", "refused", "--skip-task"}, "refused.log");
   REQUIRE(refused->wait(120.0) == std::optional<int>(3));
   CHECK_THAT(refused->output(), Contains("an object may be in the hand"));
   auto release = rig.graspctl({"release"}, "release.log");
   REQUIRE(release->wait(120.0) == std::optional<int>(0));
-  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE after the release");
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE after the release");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const Eigen::Vector3d down = rig.world.snapshot().object_pose.translation();
   CAPTURE(down.transpose(), rest.transpose());
@@ -200,7 +194,7 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   CHECK((down - rest).head<2>().norm() < 0.03);  // the cylinder lies on its side: it may roll a little
   // Again to HOLDING, then SIGTERM: put down, exit 0 within the stop bound.
   REQUIRE(rig.client->send(heldGoal("stopped")));
-  statusWhere(rig, [](const graspd::GraspStatus& st) { return st.goal_id() == "stopped" && st.state() == "HOLDING"; },
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.goal_id() == "stopped" && st.state() == "HOLDING"; },
               kGoalSeconds, "HOLDING again");
   rig.waitStatus([&](const graspd::GraspStatus&) { return rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.02; },
                  300.0, "lifted again");

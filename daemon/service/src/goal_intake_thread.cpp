@@ -82,7 +82,6 @@ void GoalIntakeThread::run() {
       --waiting_;
     }
     auto answer = std::make_shared<const IntakeAnswer>(take(*request));
-    parsed_.fetch_add(1, std::memory_order_relaxed);
     // The supervisor takes answers every step (5 ms); wait for room rather than lose one.
     while (running_.load() && !answers_.tryPush(answer)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }

@@ -274,10 +274,7 @@ void GraspService::safeShutdown() {
   } catch (const std::exception& e) {
     logger_->error("cannot write the state file: {}", e.what());
   }
-  WrittenRecord w;
-  while (writer_->pollFromSupervisor(w))
-    if (!w.error.empty()) logger_->error("cannot write a record: {}", w.error);
-    else publish({ServiceEvent::Kind::Record, w.goal_id, sequencer_->state(), sequencer_->outcome(), w.path});
+  takeWrittenRecords();  // what the record thread wrote as it stopped
   logging::RtLogDrain(rt_log_, logger_).drain();
   devices_->shutdown();
 }

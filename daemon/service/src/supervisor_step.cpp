@@ -27,6 +27,13 @@ void GraspService::publish(const ServiceEvent& event) {
   if (listener_ != nullptr) listener_->onEvent(event);
 }
 
+// A command refused after the adapter handed it over; its field is `kind` (graspd's state refused it).
+void GraspService::publishCommandRefusal(CommandKind kind, const std::string& reason) {
+  ServiceEvent e{ServiceEvent::Kind::CommandRejected, "", sequencer_->state(), sequencer_->outcome(), reason, "kind"};
+  e.command = kind;
+  publish(e);
+}
+
 void GraspService::takeCommands(std::int64_t now_ns) {
   CommandKind kind{};
   while (commands_.tryPop(kind)) {
@@ -50,9 +57,7 @@ void GraspService::takeCommands(std::int64_t now_ns) {
       continue;
     }
     logger_->warn("{} refused: {}", toString(kind), refused);
-    ServiceEvent e{ServiceEvent::Kind::CommandRejected, "", sequencer_->state(), sequencer_->outcome(), refused, "kind"};
-    e.command = kind;
-    publish(e);
+    publishCommandRefusal(kind, refused);
   }
 }
 
@@ -117,9 +122,7 @@ void GraspService::finishReset(std::int64_t now_ns) {
                             drivers::toString(snapshot_.hand_status) + ", arm " + drivers::toString(snapshot_.arm_status) +
                             ", tactile " + drivers::toString(snapshot_.tactile_status) + ")";
     logger_->warn("{}", why);
-    ServiceEvent e{ServiceEvent::Kind::CommandRejected, "", sequencer_->state(), sequencer_->outcome(), why, "kind"};
-    e.command = CommandKind::Reset;
-    publish(e);
+    publishCommandRefusal(CommandKind::Reset, why);
   }
 }
 
@@ -186,9 +189,7 @@ void GraspService::apply(const sequencer::SequencerActions& a) {
   }
   for (const std::string& r : a.refusals) {
     logger_->warn("{}: {}", id, r);
-    ServiceEvent e{ServiceEvent::Kind::CommandRejected, "", sequencer_->state(), sequencer_->outcome(), r, "kind"};
-    e.command = CommandKind::Reset;
-    publish(e);
+    publishCommandRefusal(CommandKind::Reset, r);  // the sequencer's only late refusal: a reset
   }
   if (a.dump_flight_recorder) {
     logger_->error("fault: {}", sequencer_->cause());

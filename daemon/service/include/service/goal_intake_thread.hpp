@@ -52,7 +52,6 @@ class GoalIntakeThread {
   [[nodiscard]] bool submitFromAdapter(GoalRequest goal);
   bool pollFromSupervisor(std::shared_ptr<const IntakeAnswer>& out) { return answers_.tryPop(out); }
   void setConfigFromSupervisor(std::shared_ptr<const config::DaemonConfig> config);
-  std::uint64_t goalsParsed() const { return parsed_.load(std::memory_order_relaxed); }
 
  private:
   void run();
@@ -67,7 +66,6 @@ class GoalIntakeThread {
   std::condition_variable wake_;
   int waiting_ = 0;        // requests queued and not yet taken
   std::atomic<bool> running_{false};
-  std::atomic<std::uint64_t> parsed_{0};
   std::uint64_t unnamed_ = 0;  // intake thread: goal-N for goals without an id
   std::thread thread_;
 };

@@ -187,6 +187,7 @@ class GraspService {
   void recoverDrivers();
   void finishReset(std::int64_t now_ns);
   void publish(const ServiceEvent& event);
+  void publishCommandRefusal(CommandKind kind, const std::string& reason);
   void notifySystemd(std::int64_t now_ns);
   void refreshDeviceHealth(std::int64_t now_ns);
   std::string faultDescription() const;
@@ -239,7 +240,6 @@ class GraspService {
   std::int64_t last_step_ns_ = 0;     // the supervisor's own tick, for the watchdog
   rt::TimingHistogram step_times_;
   logging::LogRateLimit refusal_log_;  // a burst of refused goals is a summary, not a line each
-  std::optional<sequencer::HeldObject> last_held_;  // as the state file says
   std::string last_state_file_;       // its last content, to write on change only
   std::int64_t reset_deadline_ns_ = 0;  // a reset waits for the recovered devices until then
   sequencer::GraspState last_state_ = sequencer::GraspState::Idle;
