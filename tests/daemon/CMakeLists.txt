@@ -32,7 +32,7 @@ target_link_libraries(test_held_object PRIVATE graspd::sequencer)
 # A held object in the simulated world: torque relief, HELD after a reset, the put-down at a stop.
 graspd_test(test_held_in_world test_held_in_world.cpp COST 150 SERIAL)
 target_link_libraries(test_held_in_world PRIVATE graspd::service mock_world_lib)
-add_dependencies(test_held_in_world graspd)
+add_dependencies(test_held_in_world graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)
 graspd_test(test_plan_cancel test_plan_cancel.cpp)
 target_link_libraries(test_plan_cancel PRIVATE graspd::worker graspd::config)
 graspd_test(test_log_text test_log_text.cpp)

@@ -6,8 +6,11 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <fstream>
 #include <functional>
 #include <mutex>
+#include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -90,9 +93,35 @@ inline constexpr int kHandStaleMs = 500, kArmStaleMs = 500, kTactileStaleMs = 50
 using ListenerFactory =
     std::function<service::GraspListener*(service::GraspService&, const config::DaemonConfig&)>;
 
+// The file SIGHUP reloads (GraspService reads config.path again and applies its limits,
+// time-outs, sequence, uncertainty and objects): config/sim/graspd.yaml with the rig's time-outs
+// and absolute paths, so that a reload keeps the tests' generous time-outs.
+inline std::string writeReloadConfig(const ScratchDirectory& dir, const config::DaemonConfig& c) {
+  const config::TimeoutConfig& t = c.timeouts;
+  std::ifstream in(configPath("sim/graspd.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto line = [&](const std::string& key, const std::string& value) {
+    const std::size_t at = text.find("\n" + key + ":");
+    if (at == std::string::npos) throw std::runtime_error("config/sim/graspd.yaml no longer has " + key);
+    text.replace(at + 1, text.find('\n', at + 1) - at - 1, key + ": " + value);
+  };
+  line("hand", configPath("hands/dlr_hit2.yaml"));
+  line("record_directory", c.record_directory);
+  line("state_directory", c.state_directory);
+  std::ostringstream timeouts;
+  timeouts << "{planning: " << t.planning << ", reaching: " << t.reaching << ", closing: " << t.closing << ", contact: " << t.contact
+           << ", force: " << t.force << ", holding: " << t.holding << ", task_state: " << t.task_state << ", release: " << t.release
+           << ", shutdown: " << t.shutdown << "}";
+  line("timeouts_s", timeouts.str());
+  const std::string path = dir.file("graspd.yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
 struct GraspdRig {
   ScratchDirectory records{"graspd"};
   ScratchDirectory state{"graspd-state"};  // the state file, apart from the records
+  ScratchDirectory reload{"graspd-reload"};  // the configuration file SIGHUP reads again
   mocks::MockWorld world{privateWorldConfig()};
   EventLog events;
   config::DaemonConfig config;  // as the service runs it
@@ -117,6 +146,7 @@ struct GraspdRig {
     c.timeouts.planning = 600.0;
     // …and the simulated world runs behind real time there: the arm's motions take longer.
     c.timeouts.reaching = c.timeouts.holding = c.timeouts.release = c.timeouts.task_state = 120.0;
+    c.path = writeReloadConfig(reload, c);
     auto logger = std::make_shared<spdlog::logger>("graspd-test", std::make_shared<spdlog::sinks::null_sink_mt>());
     service::ServiceOptions options;
     options.notify_systemd = false;

@@ -209,3 +209,35 @@ TEST_CASE("A turn of a held object is a trajectory along its arc, within its spe
   CHECK(graspd::sequencer::poseError(previous, to).position < 1e-12);
   CHECK(graspd::sequencer::poseError(previous, to).angle < 1e-9);
 }
+
+// Set down turned, an object's lowest point goes where it rested: against the support function
+// of each shape in −z, derived by hand. A cylinder with unit axis a: (h/2)|a_z| + r √(1 − a_z²)
+// (the rim's lowest point); a sphere: r. The 64 × 32 grid of the surface map finds the side's
+// lowest line within r(1 − cos(π/64)) = 2.7e-5 m, and a tilted cylinder's rim, which the grid
+// passes between samples, within 1 mm.
+TEST_CASE("The depth of an object's lowest point below its centre, turned, is its support in −z", "[sequencer]") {
+  using graspd::sequencer::depthBelowCentre;
+  const double r = 0.0225, h = 0.13;
+  const auto cylinder = graspd::planner::makeCylinder(r, h);
+  const auto support = [&](const Eigen::Matrix3d& rotation) {
+    const double az = (rotation * Eigen::Vector3d::UnitZ()).z();
+    return 0.5 * h * std::abs(az) + r * std::sqrt(std::max(0.0, 1.0 - az * az));
+  };
+  // On its side (axis along world −y) and turned about its own axis: the radius.
+  const Eigen::Matrix3d on_side = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (const double turn : {0.0, 30.0, 60.0, 90.0}) {
+    const Eigen::Matrix3d turned = Eigen::AngleAxisd(turn * M_PI / 180, on_side * Eigen::Vector3d::UnitZ()) * on_side;
+    CAPTURE(turn);
+    CHECK(depthBelowCentre(*cylinder, turned) == Approx(r).margin(3e-5));
+  }
+  CHECK(depthBelowCentre(*cylinder, Eigen::Matrix3d::Identity()) == Approx(h / 2).margin(1e-9));  // upright: its cap
+  for (const double tilt : {10.0, 30.0, 60.0}) {
+    const Eigen::Matrix3d tilted = Eigen::AngleAxisd(tilt * M_PI / 180, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+    CAPTURE(tilt);
+    CHECK(depthBelowCentre(*cylinder, tilted) == Approx(support(tilted)).margin(1e-3));
+    CHECK(depthBelowCentre(*cylinder, tilted) <= support(tilted) + 1e-12);  // samples of the surface never lie below it
+  }
+  const auto sphere = graspd::planner::makeSphere(0.04);
+  CHECK(depthBelowCentre(*sphere, Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix()) ==
+        Approx(0.04).margin(0.04 * (1 - std::cos(M_PI / 32))));
+}

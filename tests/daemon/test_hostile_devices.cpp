@@ -290,8 +290,10 @@ TEST_CASE("The PA10 driver numbers its commands from 1 on every new connection",
   REQUIRE(wait([&] { const auto r = arm.received(); return !r.empty() && r.back().size() == 2; }));
   arm.dropClient();
   REQUIRE(wait([&] { return arm.received().size() == 2; }));  // graspd reconnected
-  REQUIRE(wait(connected_and_fresh));
-  REQUIRE(pa10.hold() == graspd::drivers::CycleStatus::Ok);
+  // The old connection's last sample may still be fresh while the driver's new connection is
+  // not yet up: hold() says Stale and sends nothing until it is.
+  bool sent = false;  // wait() asks its condition once more at the end: send one Hold only
+  REQUIRE(wait([&] { return sent = sent || pa10.hold() == graspd::drivers::CycleStatus::Ok; }));
   REQUIRE(wait([&] { const auto r = arm.received(); return r.size() == 2 && r.back().size() == 1; }));
   const auto r = arm.received();
   // First connection: PoseCommand (type 1) as 1, Stop (3) as 2; second: Hold (4) as 1 again.

@@ -2,12 +2,23 @@
 // "Reactions by state"): while a goal runs, a goal of 100 000 task angles, a 1 MB id and a burst
 // of 10 000 goals are each answered on graspd/refusal or counted, the running goal's abort acts
 // at once (the 50 ms target is bench_supervisor's), graspd's memory stays bounded and the next
-// goal succeeds; an aborted plan is never published, the next goal's is the only one under its id; SIGKILL while holding and a restart
-// start in HELD, refusing goals until `graspctl release` puts the object down; SIGTERM while
-// holding puts it down and exits 0.
+// goal succeeds; an aborted plan is never published, the next goal's is the only one under its
+// id; SIGKILL while holding and a restart start in HELD (from the state file, or from the
+// fingertips' contacts without it), refusing goals until `graspctl release` puts the object
+// down; SIGTERM while holding puts it down and exits 0; under systemd's watchdog graspd says
+// READY and its state, pings at least every half interval while a goal plans, and says STOPPING
+// at SIGTERM.
 #include <catch2/catch.hpp>
 
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
 
 #include "dds_rig.hpp"
 
@@ -93,26 +104,27 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
   CAPTURE(acted);
   CHECK(acted < 0.2);
   CHECK(aborting.goal_id() == "running");
-  // Every goal sent is refused (a goal runs, or its bounds), counted as lost by graspd, or — one
-  // of the burst still on its way when the abort left graspd IDLE — accepted and run.
+  // Every goal sent is refused (a goal runs, or its bounds), counted as lost by graspd, or — of
+  // the burst still on its way when an abort left graspd IDLE — accepted (and aborted here).
   const auto deadline = Clock::now() + std::chrono::seconds(120);
   std::uint64_t answered = 0;
-  std::string accepted;
+  std::set<std::string> accepted;
   while (Clock::now() < deadline) {
     graspd::GraspRefusal r;
     while (rig.client->takeRefusal(r)) {
     }
     if (!rig.client->nextStatus(s, 0.2)) continue;
-    if (s.goal_id().rfind("burst-", 0) == 0 && accepted.empty()) {
-      accepted = s.goal_id();
+    if (s.goal_id().rfind("burst-", 0) == 0 && accepted.insert(s.goal_id()).second) {
       graspd::GraspCommand stop;
       stop.kind(graspd::COMMAND_ABORT);
       REQUIRE(rig.client->send(stop));
     }
-    answered = s.refusals() - refusals_before + s.goals_lost() + (accepted.empty() ? 0 : 1);
+    answered = s.refusals() - refusals_before + s.goals_lost() + accepted.size();
     if (answered >= static_cast<std::uint64_t>(sent)) break;
   }
-  INFO("accepted after the abort: " << (accepted.empty() ? "none" : accepted));
+  std::string accepted_ids;
+  for (const auto& id : accepted) accepted_ids += id + " ";
+  INFO("accepted after the abort: " << (accepted.empty() ? "none" : accepted_ids));
   INFO("sent " << sent << ", unsent " << unsent << ", refused " << s.refusals() - refusals_before << ", lost "
                << s.goals_lost() << ", deferred " << s.goals_deferred());
   CHECK(answered >= static_cast<std::uint64_t>(sent));
@@ -181,6 +193,30 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   rig.startGraspd();
   const graspd::GraspStatus held = rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "HELD"; }, 120.0, "HELD");
   CHECK(held.goal_id() == "kept");
+  // Without the state file (a new disk, a wiped StateDirectory) the fingertips still feel the
+  // object: HELD again, and a release is refused, as graspd no longer knows where it was taken.
+  const std::string state_file = rig.scratch.file("state/grasp-state.json");
+  const std::string saved = rig.scratch.file("grasp-state.saved");
+  std::filesystem::copy_file(state_file, saved);
+  rig.graspd->signal(SIGKILL);
+  REQUIRE(rig.graspd->wait(10.0) == std::optional<int>(128 + SIGKILL));
+  std::filesystem::remove(state_file);
+  rig.startGraspd();
+  // The killed graspd's last status may still be read first: wait for the new one's cause.
+  const graspd::GraspStatus felt = rig.waitStatus([](const graspd::GraspStatus& st) {
+    return st.state() == "HELD" && st.cause().find("touch something at start-up") != std::string::npos;
+  }, 120.0, "HELD by touch");
+  CHECK_THAT(felt.cause(), Contains("the fingertips of"));
+  auto blind = rig.graspctl({"release"}, "release-blind.log");
+  REQUIRE(blind->wait(120.0) == std::optional<int>(3));
+  CHECK_THAT(blind->output(), Contains("does not know where this object was taken"));
+  CHECK(rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.01);  // still up
+  // The state file back: HELD with the poses, and the release below puts it down.
+  rig.graspd->signal(SIGKILL);
+  REQUIRE(rig.graspd->wait(10.0) == std::optional<int>(128 + SIGKILL));
+  std::filesystem::copy_file(saved, state_file, std::filesystem::copy_options::overwrite_existing);
+  rig.startGraspd();
+  rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "HELD" && st.goal_id() == "kept"; }, 120.0, "HELD again");
   auto refused = rig.graspctl({"goal", kSeedTask, "--id", "refused", "--skip-task"}, "refused.log");
   REQUIRE(refused->wait(120.0) == std::optional<int>(3));
   CHECK_THAT(refused->output(), Contains("an object may be in the hand"));
@@ -208,4 +244,79 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   const Eigen::Vector3d after = rig.world.snapshot().object_pose.translation();
   CHECK(std::abs(after.z() - rest.z()) < 0.003);
   CHECK((after - rest).head<2>().norm() < 0.03);
+}
+
+namespace {
+
+// systemd's end of sd_notify: a datagram socket graspd finds in $NOTIFY_SOCKET.
+class NotifySocket {
+ public:
+  explicit NotifySocket(std::string path) : path_(std::move(path)) {
+    fd_ = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    REQUIRE(fd_ >= 0);
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    REQUIRE(path_.size() < sizeof address.sun_path);
+    std::copy(path_.begin(), path_.end(), address.sun_path);
+    REQUIRE(bind(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0);
+  }
+  ~NotifySocket() { close(fd_); }
+  NotifySocket(const NotifySocket&) = delete;
+  NotifySocket& operator=(const NotifySocket&) = delete;
+  // Every line of every message received within `seconds`, with when it came.
+  std::vector<std::pair<Clock::time_point, std::string>> receive(double seconds) const {
+    std::vector<std::pair<Clock::time_point, std::string>> lines;
+    const auto until = Clock::now() + std::chrono::duration<double>(seconds);
+    while (Clock::now() < until) {
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, 20) <= 0) continue;
+      char buffer[4096];
+      const ssize_t n = recv(fd_, buffer, sizeof buffer, 0);
+      if (n <= 0) continue;
+      std::istringstream text(std::string(buffer, static_cast<std::size_t>(n)));
+      for (std::string line; std::getline(text, line);) lines.emplace_back(Clock::now(), line);
+    }
+    return lines;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+int count(const std::vector<std::pair<Clock::time_point, std::string>>& lines, const std::string& line) {
+  return static_cast<int>(std::count_if(lines.begin(), lines.end(), [&](const auto& l) { return l.second == line; }));
+}
+
+}  // namespace
+
+TEST_CASE("Under systemd's watchdog graspd says READY with its state, pings at least every half interval while it serves a goal, and says STOPPING at SIGTERM") {
+  ScratchDirectory dir("notify");
+  const NotifySocket systemd(dir.file("notify.sock"));
+  // WatchdogSec=2: graspd pings every quarter interval (0.5 s) while its loop and supervisor are fresh.
+  setenv("NOTIFY_SOCKET", systemd.path().c_str(), 1);
+  setenv("WATCHDOG_USEC", "2000000", 1);
+  DdsRig rig(217);
+  unsetenv("NOTIFY_SOCKET");  // only graspd is under "systemd"; graspctl and the test are not
+  unsetenv("WATCHDOG_USEC");
+  rig.ready();
+  REQUIRE(rig.client->send(heldGoal("watched")));
+  const auto lines = systemd.receive(6.0);
+  INFO("graspd's log:\n" << rig.graspd->output());
+  CHECK(count(lines, "READY=1") == 1);
+  CHECK(std::any_of(lines.begin(), lines.end(), [](const auto& l) { return l.second.rfind("STATUS=IDLE", 0) == 0; }));
+  CHECK(std::any_of(lines.begin(), lines.end(), [](const auto& l) { return l.second == "STATUS=PLANNING watched"; }));
+  std::vector<Clock::time_point> pings;
+  for (const auto& [when, line] : lines)
+    if (line == "WATCHDOG=1") pings.push_back(when);
+  REQUIRE(pings.size() >= 8);  // 6 s at one ping per 0.5 s, the first after READY
+  double widest = 0.0;
+  for (std::size_t k = 1; k < pings.size(); ++k)
+    widest = std::max(widest, std::chrono::duration<double>(pings[k] - pings[k - 1]).count());
+  CHECK(widest < 1.0);  // systemd kills at 2 s; a planning goal never holds the pings up
+  rig.graspd->signal(SIGTERM);
+  const auto stopping = systemd.receive(3.0);
+  CHECK(count(stopping, "STOPPING=1") == 1);
+  CHECK(rig.graspd->wait(25.0) == std::optional<int>(0));
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace graspd::sequencer {
 
@@ -94,6 +95,17 @@ Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::Vector
 PoseError poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   const Eigen::AngleAxisd turn(a.linear().transpose() * b.linear());
   return {(a.translation() - b.translation()).norm(), std::abs(turn.angle())};
+}
+
+double depthBelowCentre(const planner::ObjectShape& shape, const Eigen::Matrix3d& object_in_world) {
+  constexpr int kAround = 64, kAlong = 32;
+  double depth = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kAround; ++i)
+    for (int k = 0; k <= kAlong; ++k) {
+      const Eigen::Vector3d p = shape.surfacePoint((i + 0.5) / kAround, static_cast<double>(k) / kAlong);
+      depth = std::max(depth, -(object_in_world * p).z());
+    }
+  return depth;
 }
 
 }  // namespace graspd::sequencer

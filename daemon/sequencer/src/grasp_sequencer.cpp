@@ -42,7 +42,7 @@ std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   forces_.reset();
   task_.reset();
   held_ = reached_grasp_ = put_down_on_abort_ = releasing_held_ = false;
-  relief_generation_ = 0;
+  relief_generation_ = relief_force_task_ = 0;
   held_object_.reset();
   preshape_.resize(0);
   approach_.clear();
@@ -252,7 +252,7 @@ void GraspSequencer::commandLoop(control::HandMode mode, const Eigen::VectorXd& 
   for (int j = 0; j < target.size() && j < control::kMaxJoints; ++j) c.target[static_cast<std::size_t>(j)] = target[j];
   c.speed = speed;
   c.watch_contacts = watch_contacts;
-  c.min_force_task = first_force_task_;
+  c.min_force_task = std::max(first_force_task_, relief_force_task_);
   c.sequencer_state = static_cast<std::uint8_t>(state_);
   out.loop = c;
 }
@@ -275,22 +275,35 @@ bool GraspSequencer::turnedFromGrasp(const control::LoopSnapshot& s) const {
   return held_ && poseError(fromWristPose(s.arm.pose), grasp_).angle > settings_.arrive_angle;
 }
 
-Eigen::Isometry3d GraspSequencer::putDownPose(const control::LoopSnapshot& s, SequencerActions& out) const {
+Eigen::Isometry3d GraspSequencer::putDownPose(const control::LoopSnapshot& s, SequencerActions& out, bool as_turned) const {
   std::vector<Eigen::Vector3d> points;
   for (int f = 0; f < hand_.fingerCount(); ++f) {
     const control::FingerState& finger = s.fingers[static_cast<std::size_t>(f)];
     if (finger.point_valid) points.emplace_back(finger.point[0], finger.point[1], finger.point[2]);
   }
-  const PositionFit fit = fitObjectPosition(*goal_.request->object.model, object_in_hand_, points);
+  const planner::ObjectShape& shape = *goal_.request->object.model;
+  const PositionFit fit = fitObjectPosition(shape, object_in_hand_, points);
   const Eigen::Isometry3d in_hand = fit.converged ? fit.object_in_hand : object_in_hand_;
-  // How far below (> 0) or above where it rested the object would be with the wrist at the grasp pose.
-  const double sank = rest_centre_.z() - (grasp_ * in_hand).translation().z();
+  const char* located = fit.converged ? "located from the contacts" : "not located again: as at CONTACT";
   Eigen::Isometry3d pose = grasp_;
-  pose.translation().z() += sank + settings_.sequence.put_down_clearance;
-  char text[160];
-  std::snprintf(text, sizeof text, "putting down: the object is %.1f mm %s in the hand than when grasped (%s)",
-                std::abs(sank) * 1e3, sank >= 0.0 ? "lower" : "higher",
-                fit.converged ? "located from the contacts" : "not located again: as at CONTACT");
+  char text[200];
+  if (as_turned) {
+    // The wrist keeps its orientation; the object's lowest point goes where it was at rest.
+    pose.linear() = wrist_.linear();
+    const Eigen::Matrix3d now = (wrist_ * in_hand).linear(), rest = (grasp_ * object_in_hand_).linear();
+    const double raised = depthBelowCentre(shape, now) - depthBelowCentre(shape, rest);
+    const Eigen::Vector3d centre = rest_centre_ + Eigen::Vector3d(0.0, 0.0, raised);
+    pose.translation() = centre - pose.linear() * in_hand.translation();
+    std::snprintf(text, sizeof text, "putting down as it is turned: its centre %.1f mm %s than at rest (%s)",
+                  std::abs(raised) * 1e3, raised >= 0.0 ? "higher" : "lower", located);
+  } else {
+    // How far below (> 0) or above where it rested the object would be with the wrist at the grasp pose.
+    const double sank = rest_centre_.z() - (grasp_ * in_hand).translation().z();
+    pose.translation().z() += sank;
+    std::snprintf(text, sizeof text, "putting down: the object is %.1f mm %s in the hand than when grasped (%s)",
+                  std::abs(sank) * 1e3, sank >= 0.0 ? "lower" : "higher", located);
+  }
+  pose.translation().z() += settings_.sequence.put_down_clearance;
   out.events.push_back(text);
   return pose;
 }

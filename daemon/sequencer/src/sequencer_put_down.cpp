@@ -3,6 +3,8 @@
 // ABORT backing out with an empty hand, the torque relief, FAULT's reset (to HELD when the
 // object stayed in the hand) and HELD's release. See grasp_sequencer.hpp and docs/faults.md,
 // "Reactions by state".
+#include <cstdio>
+
 #include "sequencer/grasp_motion.hpp"
 #include "sequencer/grasp_sequencer.hpp"
 
@@ -17,16 +19,21 @@ double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what) {
   const control::LoopSnapshot& s = *in.loop;
   if (phase_ == 0) {
-    // A task left the object turned: back to the lifted pose first, still held and watched.
+    // A task left the object turned: back to the lifted pose first, still held and watched, on
+    // verified forces only. A torque relief waits for its forces (at most timeouts_s.force); with
+    // none verified the object is set down as it is turned: turning it moves its weight across
+    // the fingers, and the forces in force are not known to hold it there.
+    const bool turned = turnedFromGrasp(s);
+    if (turned && relief_generation_ != 0 && !relief_reported_ && seconds(in.now_ns - entered_ns_) <= settings_.timeouts.force)
+      return;
+    if (turned && relief_generation_ != 0 && !relief_verified_) {
+      out.events.push_back("torque relief: no verified forces to turn the object back with: it is set down as it is turned");
+      return beginPutDown(s, out, true);
+    }
     phase_ = 1;
-    if (turnedFromGrasp(s)) commandArmTurn(fromWristPose(s.arm.pose), lifted_, lifted_centre_, out);
+    if (turned) commandArmTurn(fromWristPose(s.arm.pose), lifted_, lifted_centre_, out);
   } else if (phase_ == 1 && (armAt(lifted_, s) || !turnedFromGrasp(s))) {
-    phase_ = 2;
-    // Coming down, the table takes the object's weight back and a contact may lift off: the
-    // forces stay, the loop stops judging lost contacts and slip.
-    commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
-    put_down_ = putDownPose(s, out);
-    commandArm(put_down_, true, out);
+    beginPutDown(s, out, false);
   } else if (phase_ == 2 && armAt(put_down_, s)) {
     phase_ = 3;
     out.set_force_task = true;
@@ -36,8 +43,8 @@ void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActio
     commandLoop(control::HandMode::MoveTo, preshape_, settings_.limits.opening_speed, out);
   } else if (phase_ == 3 && handAt(preshape_, s)) {
     phase_ = 4;
-    commandArm(pregrasp_, true, out);
-  } else if (phase_ == 4 && armAt(pregrasp_, s)) {
+    commandArm(back_out_, true, out);
+  } else if (phase_ == 4 && armAt(back_out_, s)) {
     phase_ = 5;
     commandArm(above_, false, out);
   } else if (phase_ == 5 && armAt(above_, s)) {
@@ -46,12 +53,24 @@ void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActio
   if (timedOut(settings_.timeouts.release, in.now_ns)) fault(std::string(what) + " did not complete in time", in.now_ns, out);
 }
 
+void GraspSequencer::beginPutDown(const control::LoopSnapshot& s, SequencerActions& out, bool as_turned) {
+  phase_ = 2;
+  // Coming down, the table takes the object's weight back and a contact may lift off: the
+  // forces stay, the loop stops judging lost contacts and slip.
+  commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
+  put_down_ = putDownPose(s, out, as_turned);
+  // The open hand leaves the way it came, in the hand's own frame: turned, the same retreat.
+  back_out_ = as_turned ? put_down_ * grasp_.inverse() * pregrasp_ : pregrasp_;
+  commandArm(put_down_, true, out);
+}
+
 void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out) {
   if (releasing_held_) return onReleaseFromHeld(in, out);
   putDownAndBackOut(in, out, "RELEASE");
 }
 
 void GraspSequencer::onAbort(const SequencerInputs& in, SequencerActions& out) {
+  if (relief_generation_ != 0) reportRelief(in, out);
   if (put_down_on_abort_) return putDownAndBackOut(in, out, "ABORT");
   // Nothing in the hand: stop the arm where it is, open, and back out the way the hand came.
   const control::LoopSnapshot& s = *in.loop;
@@ -88,10 +107,24 @@ void GraspSequencer::relieveTorque(const std::string& cause, std::int64_t now_ns
   // way back to the lifted pose (no task state's gravity beyond that): the least forces that
   // hold it there, solved afresh. Until they come the loop holds the motors where they are.
   startForceTask(out);
+  relief_force_task_ = task_->id;  // the setpoint that overloaded the finger is never applied again
   commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
   out.loop->clear_fault = true;
-  out.loop->min_force_task = task_->id;
   relief_generation_ = out.loop->generation;
+  relief_reported_ = relief_verified_ = false;
+}
+
+void GraspSequencer::reportRelief(const SequencerInputs& in, SequencerActions& out) {
+  if (relief_reported_ || in.forces == nullptr || !task_ || in.forces->task_id != task_->id) return;
+  relief_reported_ = true;
+  relief_verified_ = in.forces->applied;
+  char text[200];
+  if (in.forces->applied)
+    std::snprintf(text, sizeof text, "torque relief: the least forces that hold the object, %.1f N of normal force (the grasp's: %.1f N)",
+                  in.forces->sum_normal_force, forces_ ? forces_->sum_normal_force : 0.0);
+  else
+    std::snprintf(text, sizeof text, "torque relief: no verified forces, the motors hold where they are: %.120s", in.forces->reason.c_str());
+  out.events.push_back(text);
 }
 
 void GraspSequencer::onFault(const SequencerInputs& in, SequencerActions& out) {

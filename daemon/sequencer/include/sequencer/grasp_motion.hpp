@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "drivers/arm_driver.hpp"
+#include "planner/object_shape.hpp"
 #include "planner_online/hand_model.hpp"
 
 namespace graspd::sequencer {
@@ -49,6 +50,12 @@ Eigen::Vector3d gravityArcApex(const Eigen::Matrix3d& from, const Eigen::Matrix3
 std::vector<drivers::TrajectoryPoint> turnTrajectory(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to,
                                                      const Eigen::Vector3d& centre, double max_step,
                                                      double angular_speed, double speed);
+
+// How far the object's lowest surface point lies below its centre when {O} has the world
+// orientation `object_in_world` (m, ≥ 0 for a centre inside the object): the largest −z of
+// R·p over a 64 × 32 grid of the surface map (for the seed's cylinder on its side, within 3e-5 m of its radius).
+// Setting an object down turned puts its lowest point, not its centre, where it rested.
+double depthBelowCentre(const planner::ObjectShape& shape, const Eigen::Matrix3d& object_in_world);
 
 Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::VectorXd& open,
                               const Eigen::VectorXd& planned, double overshoot);

@@ -177,18 +177,23 @@ class GraspSequencer {
   // RELEASE, and ABORT with an object in the hand: turned back, put down where it was taken
   // (contact watching off), the hand opened, the arm back out; `what` names the state in a time-out.
   void putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what);
+  // Its phase 2: forces kept, contact watching off, the arm down to putDownPose(as_turned).
+  void beginPutDown(const control::LoopSnapshot& s, SequencerActions& out, bool as_turned);
   void onReleaseFromHeld(const SequencerInputs& in, SequencerActions& out);
   void finishReset(const SequencerInputs& in, SequencerActions& out);
   // torque_limit with the object in the hand: the hold's force problem (the least forces that
   // hold it as it is) and ABORT's put-down instead of opening in the air.
   void relieveTorque(const std::string& cause, std::int64_t now_ns, SequencerActions& out);
+  // The relief's first force answer, as an event: the forces it lowered to, or why none came.
+  void reportRelief(const SequencerInputs& in, SequencerActions& out);
   void reactToFault(const SequencerInputs& in, SequencerActions& out);
   HeldObject heldHere() const;  // the grasp of this process as a HeldObject
   void startPlan(std::shared_ptr<const config::PlannedGrasp> plan, std::int64_t now_ns, SequencerActions& out);
   void startForceTask(SequencerActions& out);
   // The wrist pose that sets the object down where it rested (plus put_down_clearance), with the
-  // object located in the hand again from the contacts of `s`.
-  Eigen::Isometry3d putDownPose(const control::LoopSnapshot& s, SequencerActions& out) const;
+  // object located in the hand again from the contacts of `s`: in the grasp's orientation, or
+  // `as_turned` in the wrist's present one (its lowest point where that rested).
+  Eigen::Isometry3d putDownPose(const control::LoopSnapshot& s, SequencerActions& out, bool as_turned = false) const;
   void nextTaskState(std::int64_t now_ns, SequencerActions& out);
   config::Json recordJson(std::int64_t now_ns) const;
   // HOLDING and TASK: takes the worker's newest answer; false when the grasp failed on it.
@@ -227,11 +232,15 @@ class GraspSequencer {
   bool put_down_on_abort_ = false;    // ABORT puts the held object down first
   bool releasing_held_ = false;       // RELEASE from HELD (held_object_'s poses)
   std::uint64_t relief_generation_ = 0;  // the torque relief's loop command (its clear_fault)
+  bool relief_reported_ = false;         // the relief's first force answer was reported…
+  bool relief_verified_ = false;         // …and it was verified (applied)
+  std::uint64_t relief_force_task_ = 0;  // the relief's force task: no earlier setpoint applies after it
   std::optional<HeldObject> held_object_;  // HELD: what may be in the hand
   bool reached_grasp_ = false;        // the arm reached the grasp pose
   Eigen::Isometry3d pregrasp_, grasp_, lifted_, task_pose_, turn_pose_, above_;
   Eigen::Isometry3d task_from_ = Eigen::Isometry3d::Identity();  // the wrist pose a task state turns from
   Eigen::Isometry3d put_down_ = Eigen::Isometry3d::Identity();   // where RELEASE lowers the wrist to
+  Eigen::Isometry3d back_out_ = Eigen::Isometry3d::Identity();   // where the open hand then retreats to
   Eigen::Vector3d rest_centre_ = Eigen::Vector3d::Zero();         // {W}: the object located at CONTACT
   Eigen::VectorXd open_, preshape_, closing_target_;
   std::string approach_;
