@@ -113,8 +113,9 @@ constexpr double kOverloadShift = 0.10;
 // measured contacts fail. Which reaction follows depends on how the link and the object move:
 //   torque_limit      the law left its window for 20 cycles: ABORT's put-down;
 //   force_infeasible  no verified re-solve for timeouts_s.force: ABORT's put-down;
-//   neither           verified re-solves at the new posture came between the failed ones (seen
-//                     in 2 of 8 sanitized runs): the grasp holds, and an abort puts it down.
+//   neither           verified re-solves at the new posture came between the failed ones (about
+//                     1 sanitized run in 5 of this test's earlier form, 1 in 9 of this one): the
+//                     grasp holds, and an abort puts it down.
 // What is judged in every case is the object: never dropped, set down on the table.
 void overloadNeverDrops(bool skip_task) {
   graspd::testing::GraspdRig rig;

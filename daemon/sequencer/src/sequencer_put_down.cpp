@@ -24,14 +24,14 @@ void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActio
     // none verified the object is set down as it is turned: turning it moves its weight across
     // the fingers, and the forces in force are not known to hold it there.
     const bool turned = turnedFromGrasp(s);
-    if (turned && relief_generation_ != 0 && !relief_reported_ && seconds(in.now_ns - entered_ns_) <= settings_.timeouts.force)
-      return;
-    if (turned && relief_generation_ != 0 && !relief_verified_) {
+    const bool relief_turned = turned && relief_generation_ != 0;
+    if (relief_turned && !relief_reported_ && seconds(in.now_ns - entered_ns_) <= settings_.timeouts.force) return;
+    if (relief_turned && !relief_verified_) {
       out.events.push_back("torque relief: no verified forces to turn the object back with: it is set down as it is turned");
       return beginPutDown(s, out, true);
     }
     phase_ = 1;
-    if (turned) commandArmTurn(fromWristPose(s.arm.pose), lifted_, lifted_centre_, out);
+    if (turned) commandArmTurn(wrist_, lifted_, lifted_centre_, out);
   } else if (phase_ == 1 && (armAt(lifted_, s) || !turnedFromGrasp(s))) {
     beginPutDown(s, out, false);
   } else if (phase_ == 2 && armAt(put_down_, s)) {

@@ -52,9 +52,10 @@ std::vector<drivers::TrajectoryPoint> turnTrajectory(const Eigen::Isometry3d& fr
                                                      double angular_speed, double speed);
 
 // How far the object's lowest surface point lies below its centre when {O} has the world
-// orientation `object_in_world` (m, ≥ 0 for a centre inside the object): the largest −z of
-// R·p over a 64 × 32 grid of the surface map (for the seed's cylinder on its side, within 3e-5 m of its radius).
-// Setting an object down turned puts its lowest point, not its centre, where it rested.
+// orientation `object_in_world` (m, ≥ 0 for a centre inside the object): the largest −z of R·p
+// over a 64 × 32 grid of the surface map (the seed's cylinder on its side: within 3e-5 m of its
+// radius; tilted, within 1 mm, the rim falling between samples). Setting an object down turned
+// puts its lowest point, not its centre, where it rested.
 double depthBelowCentre(const planner::ObjectShape& shape, const Eigen::Matrix3d& object_in_world);
 
 Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::VectorXd& open,

@@ -243,8 +243,8 @@ class GraspSequencer {
   Eigen::Isometry3d back_out_ = Eigen::Isometry3d::Identity();   // where the open hand then retreats to
   Eigen::Vector3d rest_centre_ = Eigen::Vector3d::Zero();         // {W}: the object located at CONTACT
   Eigen::VectorXd open_, preshape_, closing_target_;
-  std::string approach_;
-  Eigen::Isometry3d start_wrist_ = Eigen::Isometry3d::Identity();  // where the arm was at PLANNING  // which approach line the plan's grasp is reached along
+  std::string approach_;  // which approach line the plan's grasp is reached along
+  Eigen::Isometry3d start_wrist_ = Eigen::Isometry3d::Identity();  // where the arm was at PLANNING
   Eigen::Vector3d lifted_centre_ = Eigen::Vector3d::Zero();
   Eigen::Isometry3d wrist_ = Eigen::Isometry3d::Identity();  // the arm's measured pose at this step
   double contact_uncertainty_ = 0.0;
