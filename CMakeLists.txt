@@ -12,6 +12,10 @@ endif()
 
 option(GRASPD_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 option(GRASPD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRASPD_SANITIZE_THREAD "Build with ThreadSanitizer (tests/sanitizers/run_service_tsan.sh builds it with clang)" OFF)
+if(GRASPD_SANITIZE AND GRASPD_SANITIZE_THREAD)
+  message(FATAL_ERROR "GRASPD_SANITIZE (ASan + UBSan) and GRASPD_SANITIZE_THREAD cannot share a build")
+endif()
 option(GRASPD_BUILD_TESTS "Build the Catch2 tests" ON)
 option(GRASPD_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
@@ -30,6 +34,15 @@ if(GRASPD_SANITIZE)
       -fno-sanitize=alignment,null,pointer-overflow,object-size)
   add_compile_options(${graspd_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
   add_link_options(${graspd_sanitizers})
+endif()
+if(GRASPD_SANITIZE_THREAD)
+  # graspd's threads (loop, supervisor, worker, intake, the drivers' I/O threads and the
+  # simulated world) under ThreadSanitizer. planner_core's two libraries are left uninstrumented:
+  # they are functions of their arguments, one plan under TSan ran out of its minute, and the
+  # planner's threads hand results over by mutex and join, which TSan still sees through its
+  # interceptors.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

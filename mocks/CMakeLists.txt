@@ -8,6 +8,11 @@ add_library(mock_world_lib STATIC
   world/src/stream_server.cpp world/src/mock_world.cpp)
 target_include_directories(mock_world_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/world/include)
 target_link_libraries(mock_world_lib PUBLIC graspd::config graspd::planner graspd::wire graspd::transport graspd::rt)
+if(GRASPD_SANITIZE_THREAD)
+  # The world is the test's, not graspd's: it talks to graspd only over sockets, and its 10 kHz
+  # physics under ThreadSanitizer fell so far behind real time that fingers overshot their contacts.
+  target_compile_options(mock_world_lib PRIVATE -fno-sanitize=thread)
+endif()
 
 add_executable(mock_world mock_world_main.cpp)
 target_link_libraries(mock_world PRIVATE mock_world_lib)

@@ -3,7 +3,8 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-add_library(test_support STATIC support/test_main.cpp support/random_grasps.cpp support/lp_oracles.cpp)
+add_library(test_support STATIC support/test_main.cpp support/random_grasps.cpp support/lp_oracles.cpp
+            support/reference_plan.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_support PUBLIC graspd::planner graspd::config Catch2::Catch2)
 target_compile_definitions(test_support PUBLIC GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -22,6 +23,9 @@ function(graspd_test_options target)
   if(GRASPD_SANITIZE)
     target_compile_options(${target} PRIVATE -O1)
     target_compile_definitions(${target} PRIVATE GRASPD_SANITIZED=1)
+  endif()
+  if(GRASPD_SANITIZE_THREAD)
+    target_compile_definitions(${target} PRIVATE GRASPD_THREAD_SANITIZED=1)
   endif()
 endfunction()
 graspd_test_options(test_support)
@@ -76,6 +80,15 @@ add_subdirectory(build)
 # buffers under ThreadSanitizer, and a libFuzzer target per decoder, 20 s each.
 add_test(NAME "sanitizers: ThreadSanitizer stress of the lock-free buffers"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh tsan ${CMAKE_BINARY_DIR}/sanitizer-tsan)
+# graspd's threads under ThreadSanitizer (the whole project built with clang and TSan, the
+# held-object tests run): built beside the other tests, run alone (the simulated world is timed).
+add_test(NAME "sanitizers: ThreadSanitizer build of graspd's threads"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_service_tsan.sh build ${CMAKE_BINARY_DIR}/sanitizer-tsan-service)
+set_tests_properties("sanitizers: ThreadSanitizer build of graspd's threads" PROPERTIES FIXTURES_SETUP service_tsan COST 400)
+add_test(NAME "sanitizers: ThreadSanitizer on SIGHUP storms and a stop while a grasp holds"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_service_tsan.sh run ${CMAKE_BINARY_DIR}/sanitizer-tsan-service)
+set_tests_properties("sanitizers: ThreadSanitizer on SIGHUP storms and a stop while a grasp holds" PROPERTIES
+                     FIXTURES_REQUIRED service_tsan RUN_SERIAL TRUE)
 add_test(NAME "sanitizers: libFuzzer on every decoder, 20 s each"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh fuzz ${CMAKE_BINARY_DIR}/sanitizer-fuzz 20)
 set_tests_properties("sanitizers: ThreadSanitizer stress of the lock-free buffers"

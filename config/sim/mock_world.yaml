@@ -12,6 +12,7 @@ object:
     orientation: [0.7071067811865476, 0.7071067811865476, 0, 0]
   mass: 0.1
   friction: 0.3
+  rolling_resistance: 0.01     # on the table, ASSUMED (mocks/world/include/mocks/rigid_object.hpp)
 table_height: 0.2275          # the cylinder rests on it: 0.25 − its radius
 wrist:
   position: [0.30, 0.0, 0.45]

@@ -25,6 +25,9 @@ add_library(planner_online
 add_library(graspd::planner_online ALIAS planner_online)
 target_include_directories(planner_online PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_online PUBLIC Eigen3::Eigen)
+if(GRASPD_SANITIZE_THREAD)
+  target_compile_options(planner_online PRIVATE -fno-sanitize=thread)  # why: the top-level CMakeLists.txt
+endif()
 
 get_target_property(online_links planner_online LINK_LIBRARIES)
 if(NOT online_links STREQUAL "Eigen3::Eigen")

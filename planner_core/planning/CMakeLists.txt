@@ -36,3 +36,6 @@ target_include_directories(planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner
   PUBLIC graspd::planner_online Threads::Threads
   PRIVATE Qhull::qhull_r glpk::glpk nlopt::nlopt)
+if(GRASPD_SANITIZE_THREAD)
+  target_compile_options(planner PRIVATE -fno-sanitize=thread)  # why: the top-level CMakeLists.txt
+endif()

@@ -16,6 +16,7 @@
 
 #include "graspd_rig.hpp"
 #include "service/grasp_state_file.hpp"
+#include "support/reference_plan.hpp"
 
 using graspd::sequencer::GraspState;
 using graspd::sequencer::Outcome;
@@ -31,6 +32,13 @@ graspd::service::GoalRequest seedTask(bool skip_task) {
   goal.center_of_mass_uncertainty = 0.02;  // what the thumb's distal joint holds turned (README)
   goal.skip_task = skip_task;
   if (skip_task) goal.hold_time = 600.0;   // HOLDING until the test acts
+#if GRASPD_THREAD_SANITIZED
+  // Under ThreadSanitizer the plan would take a minute (TSan checks the planner's every memset,
+  // memcpy and free too), and clang's planner reaches another posture than g++'s: the goal
+  // carries the stored plan the other builds make (PLANNING then lasts a step).
+  goal.plan = graspd::testing::readReferencePlan(
+      "seed_cylinder_task", graspd::config::readPlanRequest(graspd::testing::configPath("scenarios/seed_cylinder_task.yaml")));
+#endif
   return goal;
 }
 
@@ -159,12 +167,20 @@ TEST_CASE("An overloaded finger while holding never drops the object: held on ve
   overloadNeverDrops(true);
 }
 
-// Hidden from the default run (and so from CI): an open defect of the relief in a turned state,
-// not of this test. Before the relief turned back only on verified forces, 3 of 6 sanitized runs
-// dropped the object from lift height during the turn back (0.55–0.66 m/s). Now the relief finds
-// no verified forces there and sets the object down as it is turned: in 4 sanitized runs none
-// fell from lift height, but 2 failed, one slipping the last 4 mm above the table (0.29 m/s),
-// one rolling 15 cm once the turned hand opened. Run it by name.
+// Hidden from the default run (and so from CI): an open defect of the relief in a turned state
+// (the task's first, 30° about the lying cylinder's axis), not of this test. The relief's first
+// answer, solved at the contacts the overload displaced, is not verified there, and the object
+// is set down as it is turned on the grip that is left. Measured in sanitized runs:
+//   turning back on verified forces instead dropped it from the hand: 3 of 6 (0.55–0.66 m/s);
+//   waiting for a later verified re-solve (0.06–0.2 s after the fault) and turning back on it:
+//   2 of 2 (0.41, 0.63 m/s);
+//   set down turned, opening to the pre-shape only: 4 of 7 failed, 3 ending 12–19 cm away (a
+//   finger touched the cylinder on the way out and, the world then without rolling resistance,
+//   it rolled on), 1 slipping the last 4 mm (0.29 m/s);
+//   now (opening fully before backing out, the world's rolling resistance): 14 of 16 passed;
+//   2 slipped out of the pinch the grip had become just above the table (0.29, 0.55 m/s). The
+//   hold-in-place problem without the way back (tried as a second relief) was infeasible too.
+// Run it by name.
 TEST_CASE("torque_limit in the task puts the object down where it was taken, never dropped", "[.][integration][known_defect]") {
   overloadNeverDrops(false);
 }
@@ -284,11 +300,16 @@ class ForceLog : public graspd::service::GraspListener {
 };
 
 TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and the next goal's forces are its own", "[integration]") {
-  ForceLog forces;
-  graspd::testing::GraspdRig rig([&](graspd::service::GraspService&, const graspd::config::DaemonConfig&) { return &forces; });
   auto goal = seedTask(true);
   goal.id = "first";
   goal.hold_time = 0.5;
+#if GRASPD_THREAD_SANITIZED
+  const std::vector<const char*> states{"REACHING", "HOLDING", "RELEASE"};  // the plan came with the goal
+#else
+  const std::vector<const char*> states{"PLANNING", "REACHING", "HOLDING", "RELEASE"};
+#endif
+  ForceLog forces;
+  graspd::testing::GraspdRig rig([&](graspd::service::GraspService&, const graspd::config::DaemonConfig&) { return &forces; });
   REQUIRE(rig.daemon->submitGoal(goal));
   // A reload every 50 ms through the whole goal, as a SIGHUP storm would ask.
   std::atomic<bool> done{false};
@@ -321,7 +342,7 @@ TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and
   }
   CHECK(asked > 20);
   // Refused in the states the goal went through (at 50 ms apart, at least these).
-  for (const char* state : {"PLANNING", "REACHING", "HOLDING", "RELEASE"}) CHECK(refused_in.count(state) == 1);
+  for (const char* state : states) CHECK(refused_in.count(state) == 1);
   // One in IDLE now, then a second goal: its forces are solved for force tasks of its own only.
   REQUIRE(rig.daemon->requestReload().empty());
   REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Reload && e.text.empty(); }, 5.0) >= 0);
@@ -329,7 +350,7 @@ TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and
   for (const auto& [id, task] : forces.tasks()) first_max = std::max(first_max, id == "first" ? task : 0);
   REQUIRE(first_max > 0);
   goal.id = "second";
-  goal.plan = forces.plan();  // the first goal's: the object is placed where it was planned for
+  if (!goal.plan) goal.plan = forces.plan();  // the first goal's: the object is placed where it was planned for
   REQUIRE(goal.plan);
   // The first goal put the cylinder down where it lay, give or take a roll: set it up again
   // where the goal says it is (the arm has backed out above it).

@@ -1,6 +1,7 @@
 // A held object is never let go in the air nor forgotten (docs/faults.md, "Reactions by state"),
 // against the sequencer's fake world (sequencer_rig.hpp): torque_limit with the object lifted
-// puts it down through ABORT with the hold's least forces, a second one holds; a shutdown puts
+// puts it down through ABORT with the hold's least forces (turned, without verified ones, as it
+// is turned, opening fully before the hand backs out), a second one holds; a shutdown puts
 // it down first; HELD refuses goals until a release or confirm-empty; a reload applies in IDLE
 // only and no counter starts again.
 #include <catch2/catch.hpp>
@@ -87,6 +88,51 @@ TEST_CASE("torque_limit with the object lifted puts it down with the hold's forc
   REQUIRE(open >= 0);
   CHECK(down < open);
   CHECK_FALSE(rig.seq.heldObject());
+}
+
+// Turned by the task, with no verified relief forces for the way back, the object is set down as
+// it is turned: the wrist keeps its orientation on the way down, the hand opens to its pre-shape
+// and then to the open posture before the arm moves again (the pre-shape's standoffs were planned
+// for the object where the grasp found it), and it backs out along the grasp's retreat in the
+// hand's frame.
+TEST_CASE("torque_limit turned in the task without verified relief forces sets the object down as it is turned, opens fully, backs out the hand's way", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Task && !rig.arm_trajectories.empty(); }));
+  rig.runUntil([] { return false; }, 0.05);
+  const Eigen::Isometry3d turned = graspd::sequencer::fromWristPose(rig.snap.arm.pose);
+  const Eigen::Isometry3d grasp = rig.plan->wrist_in_world;
+  REQUIRE(Eigen::AngleAxisd(turned.linear().transpose() * grasp.linear()).angle() > 20.0 * M_PI / 180.0);
+  rig.fail_force_from_task = static_cast<int>(rig.force_tasks.back()->id) + 1;  // the relief's answers
+  const std::size_t at = rig.actions.size();
+  rig.snap.fault = LoopFault::TorqueLimit;
+  rig.step();
+  REQUIRE(rig.runUntilState(GraspState::Idle));
+  CHECK(rig.seq.outcome() == Outcome::Fault);
+  // Arm moves after the fault: the put-down, the back-out, then above.
+  std::vector<int> moves, openings;
+  for (std::size_t k = at; k < rig.actions.size(); ++k) {
+    if (movesArm(rig.actions[k])) moves.push_back(static_cast<int>(k));
+    if (opens(rig.actions[k])) openings.push_back(static_cast<int>(k));
+  }
+  REQUIRE(moves.size() >= 2);
+  const Eigen::Isometry3d down = graspd::sequencer::fromWristPose(rig.actions[static_cast<std::size_t>(moves[0])].arm.pose);
+  const Eigen::Isometry3d out = graspd::sequencer::fromWristPose(rig.actions[static_cast<std::size_t>(moves[1])].arm.pose);
+  CHECK(Eigen::AngleAxisd(down.linear().transpose() * turned.linear()).angle() < 1e-9);  // not turned back
+  // Two openings between the put-down and the back-out: the pre-shape, then the open posture.
+  REQUIRE(openings.size() == 2);
+  CHECK(openings[0] > moves[0]);
+  CHECK(openings[1] < moves[1]);
+  const Eigen::VectorXd first = Eigen::Map<const Eigen::VectorXd>(rig.actions[static_cast<std::size_t>(openings[0])].loop->target.data(), rig.snap.joint_count);
+  const Eigen::VectorXd second = Eigen::Map<const Eigen::VectorXd>(rig.actions[static_cast<std::size_t>(openings[1])].loop->target.data(), rig.snap.joint_count);
+  CHECK((second - graspd::testing::rigSettings().sequence.open_posture).norm() < 1e-12);
+  CHECK((first - second).norm() > 0.1);  // the pre-shape is not the open posture
+  // The retreat in the hand's frame: from the put-down as the pre-grasp (arm target 2 of the
+  // approach) is from the grasp (target 3), each seen from its own wrist.
+  const Eigen::Isometry3d pregrasp = rig.arm_targets[2], grasp_pose = rig.arm_targets[3];
+  CHECK(grasp_pose.isApprox(grasp, 1e-9));
+  CHECK((down.inverse() * out).isApprox(grasp_pose.inverse() * pregrasp, 1e-9));
+  CHECK((out.translation() - down.translation()).norm() == Approx(graspd::testing::rigSettings().sequence.approach_distance).margin(1e-9));
 }
 
 TEST_CASE("A second torque_limit while the object is put down holds it, and the reset leads to HELD", "[sequencer]") {

@@ -2,7 +2,8 @@
 // pressed past contact settles where K(θ − q) balances gravity and the contact force (checked
 // with a finite-difference Jacobian and gravity from the potential energy); a pinch with too
 // little normal force slips at the acceleration Coulomb friction leaves, one with enough holds;
-// a push within static friction leaves a box at rest; the wrist turns at its speed limit.
+// a push within static friction leaves a box at rest; a rolling cylinder slows by its rolling
+// resistance; the wrist turns at its speed limit.
 #include <cmath>
 
 #include <catch2/catch.hpp>
@@ -227,4 +228,36 @@ TEST_CASE("The wrist turns 157 degrees at its angular speed limit and stays a ro
   CHECK(steps * dt == Approx(angle / 0.5).margin(2 * dt));
   CHECK(Eigen::Quaterniond(arm.pose().linear()).angularDistance(target) < 1e-9);
   CHECK(worst_orthogonality < 1e-12);
+}
+
+// A lying cylinder rolling on the table slows at (2/3)·c_rr·g: a resisting torque c_rr·N·r with
+// N = m g about its axis, and rolling without slip (a = r ω̇, friction F = m a at the contact):
+// (I + m r²) ω̇ = −c_rr m g r with I = m r²/2 gives a = −(2/3) c_rr g. Without it, it rolls on.
+TEST_CASE("A rolling cylinder slows at two thirds of c_rr g and stops, without rolling resistance it rolls on", "[mocks][physics]") {
+  mocks::WorldConfig config = testing::privateWorldConfig();
+  config.wrist.translation() = Vector3(-1.0, 0.0, 1.0);  // the hand far away
+  const double c_rr = GENERATE(0.01, 0.0);
+  config.object.rolling_resistance = c_rr;
+  mocks::WorldSimulation world(config);
+  for (int i = 0; i < 2000; ++i) world.step();  // settle
+  // 0.5 N for 0.05 s at the centre, across the axis (world y): a roll along x.
+  world.push({Vector3(0.5, 0, 0), Vector3::Zero(), 0.05});
+  for (int i = 0; i < 600; ++i) world.step();  // the push and 10 ms more
+  const double x1 = world.object().pose().translation().x(), v1 = world.object().velocity().x();
+  REQUIRE(v1 > 0.05);
+  for (int i = 0; i < 30000; ++i) world.step();  // 3 s
+  CAPTURE(c_rr, v1);
+  // The table is a ring of support points the cylinder rolls over, not a line: each bump trades
+  // some speed back and forth (v varies ±15 % along the way), so the distance is bounded, not
+  // matched: v1²/(2a) = 4.0 cm here.
+  const double stopping = v1 * v1 / (2.0 * 2.0 / 3.0 * 0.01 * 9.81);
+  const double rolled = world.object().pose().translation().x() - x1;
+  if (c_rr > 0.0) {
+    CHECK(rolled > 0.8 * stopping);
+    CHECK(rolled < 1.6 * stopping);
+    CHECK(world.object().velocity().norm() < 1e-3);
+  } else {
+    CHECK(rolled > 3.0 * stopping);  // 3 s at about v1
+    CHECK(world.object().velocity().x() > 0.5 * v1);
+  }
 }

@@ -40,8 +40,12 @@ void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActio
     out.force_task = nullptr;
     task_.reset();
     held_ = false;  // it rests on the table: opening now lets go of nothing in the air
-    commandLoop(control::HandMode::MoveTo, preshape_, settings_.limits.opening_speed, out);
-  } else if (phase_ == 3 && handAt(preshape_, s)) {
+    commandLoop(control::HandMode::MoveTo, put_down_opening_, settings_.limits.opening_speed, out);
+  } else if (phase_ == 3 && handAt(put_down_opening_, s) && open_fully_after_) {
+    open_fully_after_ = false;
+    put_down_opening_ = open_;
+    commandLoop(control::HandMode::MoveTo, open_, settings_.limits.opening_speed, out);
+  } else if (phase_ == 3 && handAt(put_down_opening_, s)) {
     phase_ = 4;
     commandArm(back_out_, true, out);
   } else if (phase_ == 4 && armAt(back_out_, s)) {
@@ -60,7 +64,13 @@ void GraspSequencer::beginPutDown(const control::LoopSnapshot& s, SequencerActio
   commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
   put_down_ = putDownPose(s, out, as_turned);
   // The open hand leaves the way it came, in the hand's own frame: turned, the same retreat.
+  // Turned, it then opens fully before it backs out: the pre-shape's standoffs were planned for
+  // the object where the grasp found it, and a task that ends in a torque fault has moved it in
+  // the hand (in mock_world a finger touched the lying cylinder on the way out and set it
+  // rolling). Not in one move from the grasp: that release pushed it rolling too.
   back_out_ = as_turned ? put_down_ * grasp_.inverse() * pregrasp_ : pregrasp_;
+  put_down_opening_ = preshape_.size() ? preshape_ : open_;
+  open_fully_after_ = as_turned && preshape_.size();
   commandArm(put_down_, true, out);
 }
 

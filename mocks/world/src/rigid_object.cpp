@@ -90,6 +90,15 @@ void RigidObject::tableForces(Vector3& force, Vector3& torque) const {
   }
 }
 
+Vector3 RigidObject::rollingResistance(double table_normal, const Eigen::Matrix3d& inertia_world, double dt) const {
+  const Vector3 roll(angular_velocity_.x(), angular_velocity_.y(), 0.0);  // about horizontal axes
+  if (table_normal <= 0.0 || roll.norm() == 0.0 || !settings_.table_height) return Vector3::Zero();
+  const double lever = std::max(0.0, pose_.translation().z() - *settings_.table_height);
+  // Never more than stops the roll within this step: resistance slows, it does not turn back.
+  const double stopping = (inertia_world * roll).norm() / dt;
+  return -std::min(settings_.rolling_resistance * table_normal * lever, stopping) * roll.normalized();
+}
+
 void RigidObject::step(double dt, const std::vector<ContactProbe>& probes, std::vector<ContactState>& contacts,
                        const Vector3& external_force, const Vector3& external_torque) {
   contacts.resize(probes.size());
@@ -121,6 +130,7 @@ void RigidObject::step(double dt, const std::vector<ContactProbe>& probes, std::
   torque += table_torque;
   const Eigen::Matrix3d rotation = pose_.linear();
   const Eigen::Matrix3d inertia_world = rotation * inertia_body_ * rotation.transpose();
+  torque += rollingResistance(table_normal, inertia_world, dt);
   velocity_ += dt * force / settings_.mass;
   angular_velocity_ += dt * inertia_world.inverse() * (torque - angular_velocity_.cross(inertia_world * angular_velocity_));
   pose_.translation() += dt * velocity_;

@@ -96,10 +96,15 @@ WorldConfig parseWorldConfig(const Json& d, const std::string& base_dir) {
   Json shape_part = Json::object();
   for (const char* key : {"shape", "dimensions", "pose"})
     if (object.contains(key)) shape_part[key] = object.at(key);
-  config::rejectUnknownKeys(object, "object", {"shape", "dimensions", "pose", "mass", "friction"});
+  config::rejectUnknownKeys(object, "object", {"shape", "dimensions", "pose", "mass", "friction", "rolling_resistance"});
   c.object_model = config::parseObjectRequest(shape_part);
   c.object.mass = positive(object, "mass", c.object.mass, "object");
   c.object.friction = positive(object, "friction", c.object.friction, "object");
+  if (object.contains("rolling_resistance")) {
+    c.object.rolling_resistance = readNumber(object.at("rolling_resistance"), "object.rolling_resistance");
+    if (!(c.object.rolling_resistance >= 0.0 && c.object.rolling_resistance <= 1.0))
+      throw online::InvalidInput("object.rolling_resistance", "expected a coefficient in [0, 1]");
+  }
   if (d.contains("table_height")) c.object.table_height = readNumber(d.at("table_height"), "table_height");
   if (d.contains("wrist")) c.wrist = readPose(d.at("wrist"), "wrist");
   if (d.contains("priority")) {

@@ -243,6 +243,8 @@ class GraspSequencer {
   Eigen::Isometry3d back_out_ = Eigen::Isometry3d::Identity();   // where the open hand then retreats to
   Eigen::Vector3d rest_centre_ = Eigen::Vector3d::Zero();         // {W}: the object located at CONTACT
   Eigen::VectorXd open_, preshape_, closing_target_;
+  Eigen::VectorXd put_down_opening_;  // the hand's opening once the object rests: preshape_, then open_ when set down turned
+  bool open_fully_after_ = false;     // set down turned: open_ follows preshape_ before the hand backs out
   std::string approach_;  // which approach line the plan's grasp is reached along
   Eigen::Isometry3d start_wrist_ = Eigen::Isometry3d::Identity();  // where the arm was at PLANNING
   Eigen::Vector3d lifted_centre_ = Eigen::Vector3d::Zero();

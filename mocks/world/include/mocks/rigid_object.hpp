@@ -62,6 +62,10 @@ struct RigidObjectSettings {
   std::optional<double> table_height;  // z of the table in {W}; none: no table
   double gravity = 9.81;     // m/s²
   double rest_speed = 0.002; // m/s: below it an object on the table can stick (static friction)
+  // Rolling resistance on the table, c_rr: a torque c_rr · N · ρ against the object's roll (ρ its
+  // centre's height over the table). ASSUMED 0.01 (hard plastic on a lab table: 0.005–0.02):
+  // without it a rolling object never slows, and a 0.1 N touch sent the lying cylinder off the table.
+  double rolling_resistance = 0.01;
   ContactLaw law;
 };
 
@@ -91,6 +95,7 @@ class RigidObject {
  private:
   void contactForce(const ContactProbe& probe, ContactState& state) const;
   void tableForces(Vector3& force, Vector3& torque) const;
+  Vector3 rollingResistance(double table_normal, const Eigen::Matrix3d& inertia_world, double dt) const;  // N·m, {W}
 
   std::shared_ptr<const planner::ObjectShape> shape_;
   Eigen::Isometry3d pose_;
