@@ -177,9 +177,10 @@ TEST_CASE("An overloaded finger while holding never drops the object: held on ve
 //   set down turned, opening to the pre-shape only: 4 of 7 failed, 3 ending 12–19 cm away (a
 //   finger touched the cylinder on the way out and, the world then without rolling resistance,
 //   it rolled on), 1 slipping the last 4 mm (0.29 m/s);
-//   now (opening fully before backing out, the world's rolling resistance): 14 of 16 passed;
-//   2 slipped out of the pinch the grip had become just above the table (0.29, 0.55 m/s). The
-//   hold-in-place problem without the way back (tried as a second relief) was infeasible too.
+//   now (opening fully before backing out, the world's rolling resistance): 8 of 9 passed, and
+//   of 10 more judged against a 1 cm fall (0.44 m/s) 9 passed; twice the object slipped out of
+//   the pinch the grip had become just above the table (0.29, 0.55 m/s). The hold-in-place
+//   problem without the way back (tried as a second relief) was infeasible too.
 // Run it by name.
 TEST_CASE("torque_limit in the task puts the object down where it was taken, never dropped", "[.][integration][known_defect]") {
   overloadNeverDrops(false);
