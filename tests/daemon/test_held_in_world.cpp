@@ -4,12 +4,16 @@
 // a fault while HOLDING, a reset and a goal: the goal is refused naming the held object until a
 // release puts it down; a stop
 // (SIGTERM's path) while holding puts it down first; the status shows a fault within 20 ms of
-// the loop's latch; SIGHUP's reload in every state of a goal is refused outside IDLE, and the
-// next goal's forces are its own. The world's own state (object pose and velocity) is the judge.
+// the loop's latch; a stuck control loop stops the moving arm; SIGHUP's reload in every state of
+// a goal is refused outside IDLE, and the next goal's forces are its own. The world's own state
+// (object pose and velocity, the wrist) is the judge.
 #include <catch2/catch.hpp>
 
 #include <atomic>
 #include <cmath>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,6 +21,9 @@
 #include "graspd_rig.hpp"
 #include "service/grasp_state_file.hpp"
 #include "support/reference_plan.hpp"
+
+#include <sys/syscall.h>
+#include <unistd.h>
 
 using graspd::sequencer::GraspState;
 using graspd::sequencer::Outcome;
@@ -184,6 +191,66 @@ TEST_CASE("An overloaded finger while holding never drops the object: held on ve
 // Run it by name.
 TEST_CASE("torque_limit in the task puts the object down where it was taken, never dropped", "[.][integration][known_defect]") {
   overloadNeverDrops(false);
+}
+
+namespace {
+
+// The thread of this process named `name` (/proc/self/task/*/comm), or -1.
+pid_t threadNamed(const std::string& name) {
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream comm(task.path() / "comm");
+    std::string line;
+    if (std::getline(comm, line) && line == name) return static_cast<pid_t>(std::stol(task.path().filename().string()));
+  }
+  return -1;
+}
+
+// SIGUSR2's handler: the thread it is delivered to sleeps for 1 s (nanosleep is async-signal-safe).
+void stallOneSecond(int) {
+  timespec t{1, 0};
+  while (nanosleep(&t, &t) != 0) {}
+}
+
+}  // namespace
+
+// A control loop that stops publishing (here: its thread alone put to sleep for 1 s by a signal
+// sent to it, as a driver stuck in a call would hold it) is seen by the supervisor within 200 ms
+// and a tick: the arm, moving to the grasp, is stopped at once and the grasp goes to FAULT
+// naming the silence; once the loop runs again nothing moves the arm until a reset.
+TEST_CASE("A stuck control loop stops the moving arm at once and faults the grasp naming how long it was silent", "[integration]") {
+  graspd::testing::GraspdRig rig;
+  REQUIRE(rig.daemon->submitGoal(seedTask(true)));
+  REQUIRE(rig.waitStatus([](const auto& st) { return st.state == GraspState::Reaching; }, 900.0));
+  // Moving: the wrist covers ground between two looks.
+  const auto moved = [&](double seconds) {
+    const Eigen::Vector3d a = rig.world.snapshot().wrist.translation();
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    return (rig.world.snapshot().wrist.translation() - a).norm();
+  };
+  REQUIRE(moved(0.1) > 0.002);
+  const pid_t loop = threadNamed("graspd_loop");
+  REQUIRE(loop > 0);
+  struct sigaction action{};
+  action.sa_handler = stallOneSecond;
+  REQUIRE(sigaction(SIGUSR2, &action, nullptr) == 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  REQUIRE(syscall(SYS_tgkill, getpid(), loop, SIGUSR2) == 0);
+  REQUIRE(rig.waitStatus([](const auto& st) { return st.state == GraspState::Fault; }, 0.9));
+  const double seen = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto st = rig.daemon->status();
+  CHECK_THAT(st.cause, Catch::StartsWith("loop_stuck: the control loop published nothing for"));
+  // 200 ms of silence and one 5 ms tick; sanitized, beside the world, up to 0.2 s more.
+  CHECK(seen < 0.45);
+  // Still within the stall: the arm has stopped (the stop reaches the world over its link).
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  CHECK(moved(0.3) < 1e-4);
+  // The loop runs again after its second; the grasp stays in FAULT and the arm stays put.
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  CHECK(moved(0.5) < 1e-4);
+  CHECK(rig.daemon->status().state == GraspState::Fault);
+  signal(SIGUSR2, SIG_DFL);
+  REQUIRE(rig.daemon->command(CommandKind::Reset));
+  CHECK(rig.waitStatus([](const auto& s2) { return s2.state == GraspState::Idle; }, 10.0));
 }
 
 TEST_CASE("A fault while holding, a reset and a goal: refused naming the held object until a release puts it down", "[integration]") {
