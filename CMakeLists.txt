@@ -38,9 +38,9 @@ endif()
 if(GRASPD_SANITIZE_THREAD)
   # graspd's threads (loop, supervisor, worker, intake, the drivers' I/O threads and the
   # simulated world) under ThreadSanitizer. planner_core's two libraries are left uninstrumented:
-  # they are functions of their arguments, one plan under TSan ran out of its minute, and the
-  # planner's threads hand results over by mutex and join, which TSan still sees through its
-  # interceptors.
+  # they are functions of their arguments (the worker's force LP among them), instrumented they
+  # ran the seed task's plan out of its 60 s budget, and the planner's threads hand results over
+  # by mutex and join, which TSan still sees through its interceptors.
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=thread)
 endif()

@@ -10,7 +10,7 @@ target_include_directories(mock_world_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/wor
 target_link_libraries(mock_world_lib PUBLIC graspd::config graspd::planner graspd::wire graspd::transport graspd::rt)
 if(GRASPD_SANITIZE_THREAD)
   # The world is the test's, not graspd's: it talks to graspd only over sockets, and its 10 kHz
-  # physics under ThreadSanitizer fell so far behind real time that fingers overshot their contacts.
+  # physics must keep real time beside an instrumented graspd on two cores.
   target_compile_options(mock_world_lib PRIVATE -fno-sanitize=thread)
 endif()
 

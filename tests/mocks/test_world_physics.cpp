@@ -12,6 +12,7 @@
 #include "mocks/rigid_object.hpp"
 #include "mocks/world_simulation.hpp"
 #include "planner/object_shape.hpp"
+#include "config/document_file.hpp"
 #include "support/mock_world_config.hpp"
 
 using namespace graspd;
@@ -233,10 +234,14 @@ TEST_CASE("The wrist turns 157 degrees at its angular speed limit and stays a ro
 // A lying cylinder rolling on the table slows at (2/3)·c_rr·g: a resisting torque c_rr·N·r with
 // N = m g about its axis, and rolling without slip (a = r ω̇, friction F = m a at the contact):
 // (I + m r²) ω̇ = −c_rr m g r with I = m r²/2 gives a = −(2/3) c_rr g. Without it, it rolls on.
+namespace {
+constexpr double kRollingResistance = 0.01;  // the reference run's; the other has none
+}  // namespace
+
 TEST_CASE("A rolling cylinder slows at two thirds of c_rr g and stops, without rolling resistance it rolls on", "[mocks][physics]") {
   mocks::WorldConfig config = testing::privateWorldConfig();
   config.wrist.translation() = Vector3(-1.0, 0.0, 1.0);  // the hand far away
-  const double c_rr = GENERATE(0.01, 0.0);
+  const double c_rr = GENERATE(kRollingResistance, 0.0);
   config.object.rolling_resistance = c_rr;
   mocks::WorldSimulation world(config);
   for (int i = 0; i < 2000; ++i) world.step();  // settle
@@ -250,7 +255,7 @@ TEST_CASE("A rolling cylinder slows at two thirds of c_rr g and stops, without r
   // The table is a ring of support points the cylinder rolls over, not a line: each bump trades
   // some speed back and forth (v varies ±15 % along the way), so the distance is bounded, not
   // matched: v1²/(2a) = 4.0 cm here.
-  const double stopping = v1 * v1 / (2.0 * 2.0 / 3.0 * 0.01 * 9.81);
+  const double stopping = v1 * v1 / (2.0 * 2.0 / 3.0 * kRollingResistance * 9.81);
   const double rolled = world.object().pose().translation().x() - x1;
   if (c_rr > 0.0) {
     CHECK(rolled > 0.8 * stopping);
@@ -259,5 +264,17 @@ TEST_CASE("A rolling cylinder slows at two thirds of c_rr g and stops, without r
   } else {
     CHECK(rolled > 3.0 * stopping);  // 3 s at about v1
     CHECK(world.object().velocity().x() > 0.5 * v1);
+  }
+}
+
+TEST_CASE("The world file's rolling resistance is a coefficient in [0, 1], refused by name otherwise", "[mocks][config]") {
+  const std::string path = std::string(GRASPD_SOURCE_DIR) + "/config/sim/mock_world.yaml";
+  config::Json doc = config::readDocumentFile(path);
+  const std::string base = std::string(GRASPD_SOURCE_DIR) + "/config/sim";
+  CHECK(mocks::parseWorldConfig(doc, base).object.rolling_resistance == 0.01);  // as the file says
+  for (const config::Json& bad : {config::Json(-0.1), config::Json(1.5), config::Json("high")}) {
+    doc["object"]["rolling_resistance"] = bad;
+    CAPTURE(bad.dump());
+    CHECK_THROWS_WITH(mocks::parseWorldConfig(doc, base), Catch::Contains("object.rolling_resistance"));
   }
 }
