@@ -128,7 +128,9 @@ struct GraspdRig {
   std::unique_ptr<service::GraspService> daemon;
   std::thread supervisor;
 
-  explicit GraspdRig(const ListenerFactory& attach = nullptr) {
+  // under_systemd: graspd tells systemd its state and pings the watchdog, through sd_notify to
+  // whatever $NOTIFY_SOCKET and $WATCHDOG_USEC name (a test's NotifySocket).
+  explicit GraspdRig(const ListenerFactory& attach = nullptr, bool under_systemd = false) {
     world.start();
     config::DaemonConfig& c = config;
     c = config::loadDaemonConfig(configPath("sim/graspd.yaml"));
@@ -149,7 +151,7 @@ struct GraspdRig {
     c.path = writeReloadConfig(reload, c);
     auto logger = std::make_shared<spdlog::logger>("graspd-test", std::make_shared<spdlog::sinks::null_sink_mt>());
     service::ServiceOptions options;
-    options.notify_systemd = false;
+    options.notify_systemd = under_systemd;
     daemon = std::make_unique<service::GraspService>(c, options, logger);
     if (attach) events.forwardTo(attach(*daemon, config));
     daemon->setListener(&events);

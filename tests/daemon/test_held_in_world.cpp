@@ -2,17 +2,19 @@
 // real drivers against an in-process MockWorld. An overloaded finger in HOLDING (and, hidden as
 // a known defect, in TASK) ends with the object on the table where it was taken, never dropped;
 // a fault while HOLDING, a reset and a goal: the goal is refused naming the held object until a
-// release puts it down; a stop
-// (SIGTERM's path) while holding puts it down first; the status shows a fault within 20 ms of
-// the loop's latch; a stuck control loop stops the moving arm; SIGHUP's reload in every state of
-// a goal is refused outside IDLE, and the next goal's forces are its own. The world's own state
-// (object pose and velocity, the wrist) is the judge.
+// release puts it down; a stop (SIGTERM's path) while holding puts it down first; the status
+// shows a fault within 20 ms of the loop's latch; a stuck control loop stops the moving arm and
+// the watchdog's pings; SIGHUP's reload in every state of a goal is refused outside IDLE, and the
+// next goal's forces are its own. The world's own state (object pose and velocity, the wrist) is
+// the judge.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
 #include <ctime>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -20,6 +22,7 @@
 
 #include "graspd_rig.hpp"
 #include "service/grasp_state_file.hpp"
+#include "support/notify_socket.hpp"
 #include "support/reference_plan.hpp"
 
 #include <sys/syscall.h>
@@ -216,9 +219,16 @@ void stallOneSecond(int) {
 // A control loop that stops publishing (here: its thread alone put to sleep for 1 s by a signal
 // sent to it, as a driver stuck in a call would hold it) is seen by the supervisor within 200 ms
 // and a tick: the arm, moving to the grasp, is stopped at once and the grasp goes to FAULT
-// naming the silence; once the loop runs again nothing moves the arm until a reset.
-TEST_CASE("A stuck control loop stops the moving arm at once and faults the grasp naming how long it was silent", "[integration]") {
-  graspd::testing::GraspdRig rig;
+// naming the silence; once the loop runs again nothing moves the arm until a reset. Under
+// systemd's watchdog (WatchdogSec=0.4 here: a ping every quarter, 0.1 s) the pings stop while
+// the loop is silent, so that systemd would restart graspd, and resume once it runs again.
+TEST_CASE("A stuck control loop stops the moving arm at once, faults the grasp naming how long it was silent, and stops the watchdog's pings", "[integration]") {
+  using Clock = std::chrono::steady_clock;
+  graspd::testing::ScratchDirectory dir("notify");
+  const graspd::testing::NotifyListener systemd(dir.file("notify.sock"));
+  setenv("NOTIFY_SOCKET", systemd.path().c_str(), 1);
+  setenv("WATCHDOG_USEC", "400000", 1);
+  graspd::testing::GraspdRig rig(nullptr, true);
   REQUIRE(rig.daemon->submitGoal(seedTask(true)));
   REQUIRE(rig.waitStatus([](const auto& st) { return st.state == GraspState::Reaching; }, 900.0));
   // Moving: the wrist covers ground between two looks.
@@ -233,10 +243,11 @@ TEST_CASE("A stuck control loop stops the moving arm at once and faults the gras
   struct sigaction action{};
   action.sa_handler = stallOneSecond;
   REQUIRE(sigaction(SIGUSR2, &action, nullptr) == 0);
-  const auto t0 = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // pings before the stall
+  const auto t0 = Clock::now();
   REQUIRE(syscall(SYS_tgkill, getpid(), loop, SIGUSR2) == 0);
   REQUIRE(rig.waitStatus([](const auto& st) { return st.state == GraspState::Fault; }, 0.9));
-  const double seen = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seen = std::chrono::duration<double>(Clock::now() - t0).count();
   const auto st = rig.daemon->status();
   CHECK_THAT(st.cause, Catch::StartsWith("loop_stuck: the control loop published nothing for"));
   // 200 ms of silence and one 5 ms tick; sanitized, beside the world, up to 0.2 s more.
@@ -248,7 +259,22 @@ TEST_CASE("A stuck control loop stops the moving arm at once and faults the gras
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   CHECK(moved(0.5) < 1e-4);
   CHECK(rig.daemon->status().state == GraspState::Fault);
+  // The watchdog: pinged before the stall; silent from the snapshot the loop published last
+  // (one ping may still carry it, within a tick of t0) until the loop wakes 1 s after t0;
+  // pinged again after, in FAULT, where both heartbeats are fresh.
+  const auto pings = graspd::testing::NotifySocket::times(systemd.lines(), "WATCHDOG=1");
+  const auto count = [&](double from, double to) {
+    return std::count_if(pings.begin(), pings.end(), [&](Clock::time_point p) {
+      const double at = std::chrono::duration<double>(p - t0).count();
+      return at >= from && at < to;
+    });
+  };
+  CHECK(count(-0.5, 0.0) >= 2);   // 0.5 s at one ping per 0.1 s
+  CHECK(count(0.05, 0.95) == 0);  // the loop silent
+  CHECK(count(1.0, 1.6) >= 2);    // the loop back
   signal(SIGUSR2, SIG_DFL);
+  unsetenv("NOTIFY_SOCKET");
+  unsetenv("WATCHDOG_USEC");
   REQUIRE(rig.daemon->command(CommandKind::Reset));
   CHECK(rig.waitStatus([](const auto& s2) { return s2.state == GraspState::Idle; }, 10.0));
 }

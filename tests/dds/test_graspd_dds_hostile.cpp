@@ -10,10 +10,6 @@
 // at SIGTERM.
 #include <catch2/catch.hpp>
 
-#include <poll.h>
-#include <sys/socket.h>
-#include <sys/un.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -21,8 +17,10 @@
 #include <set>
 
 #include "dds_rig.hpp"
+#include "support/notify_socket.hpp"
 
 using namespace graspd::testing::dds_rig;
+using graspd::testing::NotifySocket;
 
 namespace {
 
@@ -246,51 +244,6 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   CHECK((after - rest).head<2>().norm() < 0.03);
 }
 
-namespace {
-
-// systemd's end of sd_notify: a datagram socket graspd finds in $NOTIFY_SOCKET.
-class NotifySocket {
- public:
-  explicit NotifySocket(std::string path) : path_(std::move(path)) {
-    fd_ = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    REQUIRE(fd_ >= 0);
-    sockaddr_un address{};
-    address.sun_family = AF_UNIX;
-    REQUIRE(path_.size() < sizeof address.sun_path);
-    std::copy(path_.begin(), path_.end(), address.sun_path);
-    REQUIRE(bind(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0);
-  }
-  ~NotifySocket() { close(fd_); }
-  NotifySocket(const NotifySocket&) = delete;
-  NotifySocket& operator=(const NotifySocket&) = delete;
-  // Every line of every message received within `seconds`, with when it came.
-  std::vector<std::pair<Clock::time_point, std::string>> receive(double seconds) const {
-    std::vector<std::pair<Clock::time_point, std::string>> lines;
-    const auto until = Clock::now() + std::chrono::duration<double>(seconds);
-    while (Clock::now() < until) {
-      pollfd p{fd_, POLLIN, 0};
-      if (poll(&p, 1, 20) <= 0) continue;
-      char buffer[4096];
-      const ssize_t n = recv(fd_, buffer, sizeof buffer, 0);
-      if (n <= 0) continue;
-      std::istringstream text(std::string(buffer, static_cast<std::size_t>(n)));
-      for (std::string line; std::getline(text, line);) lines.emplace_back(Clock::now(), line);
-    }
-    return lines;
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-  int fd_ = -1;
-};
-
-int count(const std::vector<std::pair<Clock::time_point, std::string>>& lines, const std::string& line) {
-  return static_cast<int>(std::count_if(lines.begin(), lines.end(), [&](const auto& l) { return l.second == line; }));
-}
-
-}  // namespace
-
 TEST_CASE("Under systemd's watchdog graspd says READY with its state, pings at least every half interval while it serves a goal, and says STOPPING at SIGTERM") {
   ScratchDirectory dir("notify");
   const NotifySocket systemd(dir.file("notify.sock"));
@@ -304,12 +257,10 @@ TEST_CASE("Under systemd's watchdog graspd says READY with its state, pings at l
   REQUIRE(rig.client->send(heldGoal("watched")));
   const auto lines = systemd.receive(6.0);
   INFO("graspd's log:\n" << rig.graspd->output());
-  CHECK(count(lines, "READY=1") == 1);
+  CHECK(NotifySocket::count(lines, "READY=1") == 1);
   CHECK(std::any_of(lines.begin(), lines.end(), [](const auto& l) { return l.second.rfind("STATUS=IDLE", 0) == 0; }));
   CHECK(std::any_of(lines.begin(), lines.end(), [](const auto& l) { return l.second == "STATUS=PLANNING watched"; }));
-  std::vector<Clock::time_point> pings;
-  for (const auto& [when, line] : lines)
-    if (line == "WATCHDOG=1") pings.push_back(when);
+  const auto pings = NotifySocket::times(lines, "WATCHDOG=1");
   REQUIRE(pings.size() >= 8);  // 6 s at one ping per 0.5 s, the first after READY
   double widest = 0.0;
   for (std::size_t k = 1; k < pings.size(); ++k)
@@ -317,6 +268,6 @@ TEST_CASE("Under systemd's watchdog graspd says READY with its state, pings at l
   CHECK(widest < 1.0);  // systemd kills at 2 s; a planning goal never holds the pings up
   rig.graspd->signal(SIGTERM);
   const auto stopping = systemd.receive(3.0);
-  CHECK(count(stopping, "STOPPING=1") == 1);
+  CHECK(NotifySocket::count(stopping, "STOPPING=1") == 1);
   CHECK(rig.graspd->wait(25.0) == std::optional<int>(0));
 }
