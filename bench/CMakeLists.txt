@@ -23,7 +23,7 @@ target_link_libraries(bench_drivers PRIVATE graspd::wire graspd::driver_loader m
 target_compile_definitions(bench_drivers PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(bench_drivers graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)
 
-add_executable(bench_graspd bench_graspd.cpp)
+add_executable(bench_graspd bench_graspd.cpp cyclictest_floor.cpp)
 target_link_libraries(bench_graspd PRIVATE graspd::worker graspd::sequencer graspd::control graspd::fake_drivers benchmark::benchmark)
 target_compile_definitions(bench_graspd PRIVATE GRASPD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -192,16 +192,24 @@ void BM_ContactToForcesOverDds(benchmark::State& state) {
     graspd::GraspGoal goal = seedGoal("forces");
     goal.options().hold_time(envSeconds("GRASPD_BENCH_HOLD_S", 10.0));
     (void)graspd.client.send(goal);
-    graspd::GraspStatus s;
-    while (graspd.client.nextStatus(s, 1.0) && !(s.goal_id() == "forces" && (s.state() == "IDLE" || s.state() == "FAULT"))) {
+    // Forces are taken the moment they arrive, on a thread of their own, as a client that
+    // follows them would; the status tells when the goal is over.
+    std::atomic<bool> over{false};
+    std::thread follower([&] {
       graspd::GraspForces f;
-      while (graspd.client.takeForces(f)) {
+      while (!over.load()) {
+        if (!graspd.client.nextForces(f, 0.05)) continue;
         const std::int64_t now = rt::monotonicNowNs();
         if (!f.feasible() || f.contact_stamp_ns() <= 0) continue;
         arrival.push_back(static_cast<double>(now - f.contact_stamp_ns()) * 1e-6);
         solve.push_back(f.solve_time() * 1e3);
       }
+    });
+    graspd::GraspStatus s;
+    while (graspd.client.nextStatus(s, 1.0) && !(s.goal_id() == "forces" && (s.state() == "IDLE" || s.state() == "FAULT"))) {
     }
+    over.store(true);
+    follower.join();
     state.counters["outcome_succeeded"] = s.outcome() == "succeeded" ? 1.0 : 0.0;
   }
   state.counters["solutions"] = static_cast<double>(arrival.size());

@@ -8,15 +8,21 @@
 //                          p50/p99/p99.9/max, execution p50/max, overruns and missed deadlines
 //   BM_ContactToForces     a contact moved by 2 mm on the fingertip: the time from the loop's
 //                          snapshot of it to the loop applying the worker's new forces
+//   BM_LoopAgainstCyclictest  cyclictest (rt-tests) with the loop's priority and period, then
+//                          the loop holding, GRASPD_BENCH_FLOOR_S seconds each (30 by default):
+//                          both wake-up latency distributions and the ratio of their p99
 // Run: build-bench/bench/bench_graspd --benchmark_repetitions=1 (docs/benchmarks.md).
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <algorithm>
 #include <cstdlib>
+#include <string>
 #include <memory>
 #include <thread>
 
 #include "config/plan_request.hpp"
+#include "cyclictest_floor.hpp"
 #include "config/planned_grasp.hpp"
 #include "control/control_loop.hpp"
 #include "mocks/fake_drivers.hpp"
@@ -98,37 +104,49 @@ double envSeconds(const char* name, double fallback) {
   return v != nullptr ? std::atof(v) : fallback;
 }
 
+// What a hold at 1 kHz measured.
+struct HoldTiming {
+  rt::TimingStats wake, exec;
+  std::uint64_t cycles = 0, overruns = 0, missed = 0;
+  std::string realtime;  // what the thread's set-up was granted
+};
+
+// The loop holds the rig's grasp on a real-time thread set up as graspd sets up its own.
+HoldTiming holdFor(HoldRig& rig, double seconds) {
+  rt::PeriodicLoop clock(1'000'000);
+  std::atomic<bool> running{true};
+  rt::RealtimeReport report;
+  std::thread loop_thread([&] {
+    rt::RealtimeSettings s;
+    s.thread_name = "bench_loop";
+    report = rt::setUpRealtimeThread(s);
+    clock.run(running, [&](const rt::CycleTiming& t) { rig.loop->cycle(t.wake_ns, t.missed_before, t.wake_ns - t.deadline_ns); });
+  });
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  running.store(false);
+  loop_thread.join();
+  return {clock.wakeLatency().stats(), clock.execution().stats(), clock.cycles(), clock.overruns(), clock.missedDeadlines(), report.summary()};
+}
+
 void BM_HoldAt1kHz(benchmark::State& state) {
   HoldRig rig;
   rig.hold();
   const double seconds = envSeconds("GRASPD_BENCH_HOLD_S", 60.0);
   for (auto _ : state) {
-    rt::PeriodicLoop clock(1'000'000);
-    std::atomic<bool> running{true};
-    rt::RealtimeReport report;
-    std::thread loop_thread([&] {
-      rt::RealtimeSettings s;
-      s.thread_name = "bench_loop";
-      report = rt::setUpRealtimeThread(s);
-      clock.run(running, [&](const rt::CycleTiming& t) { rig.loop->cycle(t.wake_ns, t.missed_before, t.wake_ns - t.deadline_ns); });
-    });
-    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-    running.store(false);
-    loop_thread.join();
-    const rt::TimingStats wake = clock.wakeLatency().stats(), exec = clock.execution().stats();
-    state.counters["cycles"] = static_cast<double>(clock.cycles());
-    state.counters["wake_p50_us"] = static_cast<double>(wake.p50_ns) * 1e-3;
-    state.counters["wake_p99_us"] = static_cast<double>(wake.p99_ns) * 1e-3;
-    state.counters["wake_p999_us"] = static_cast<double>(wake.p999_ns) * 1e-3;
-    state.counters["wake_max_us"] = static_cast<double>(wake.max_ns) * 1e-3;
-    state.counters["exec_p50_us"] = static_cast<double>(exec.p50_ns) * 1e-3;
-    state.counters["exec_max_us"] = static_cast<double>(exec.max_ns) * 1e-3;
-    state.counters["overruns"] = static_cast<double>(clock.overruns());
-    state.counters["missed"] = static_cast<double>(clock.missedDeadlines());
+    const HoldTiming t = holdFor(rig, seconds);
+    state.counters["cycles"] = static_cast<double>(t.cycles);
+    state.counters["wake_p50_us"] = static_cast<double>(t.wake.p50_ns) * 1e-3;
+    state.counters["wake_p99_us"] = static_cast<double>(t.wake.p99_ns) * 1e-3;
+    state.counters["wake_p999_us"] = static_cast<double>(t.wake.p999_ns) * 1e-3;
+    state.counters["wake_max_us"] = static_cast<double>(t.wake.max_ns) * 1e-3;
+    state.counters["exec_p50_us"] = static_cast<double>(t.exec.p50_ns) * 1e-3;
+    state.counters["exec_max_us"] = static_cast<double>(t.exec.max_ns) * 1e-3;
+    state.counters["overruns"] = static_cast<double>(t.overruns);
+    state.counters["missed"] = static_cast<double>(t.missed);
     state.counters["holding"] = rig.loop->snapshot().force_generation > 0 && rig.loop->snapshot().fault == control::LoopFault::None;
     state.counters["fault"] = static_cast<double>(rig.loop->snapshot().fault);
     state.counters["force_solves"] = static_cast<double>(rig.loop->snapshot().force_generation);
-    state.SetLabel(report.summary());
+    state.SetLabel(t.realtime);
   }
   rig.worker->stop();
 }
@@ -168,6 +186,41 @@ void BM_ContactToForces(benchmark::State& state) {
   state.counters["max_ms"] = latencies.back();
 }
 BENCHMARK(BM_ContactToForces)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(50);
+
+// The machine's floor first: cyclictest at the loop's priority and period, one thread, memory
+// locked; then graspd's loop holding the grasp, as long. p99_ratio is the loop's wake-up p99 over
+// cyclictest's (target ≤ 1.5): what the loop's own thread, work and memory add to the wake-up.
+void BM_LoopAgainstCyclictest(benchmark::State& state) {
+  const double seconds = envSeconds("GRASPD_BENCH_FLOOR_S", 30.0);
+  HoldRig rig;
+  for (auto _ : state) {
+    bench::CyclictestSettings settings;
+    settings.seconds = seconds;
+    settings.priority = rt::RealtimeSettings{}.priority;
+    const bench::CyclictestFloor floor = bench::runCyclictest(settings);
+    if (!floor.error.empty()) {
+      state.SkipWithError(floor.error.c_str());
+      break;
+    }
+    rig.hold();
+    const HoldTiming loop = holdFor(rig, seconds);
+    const auto us = [](std::int64_t ns) { return static_cast<double>(ns) * 1e-3; };
+    state.counters["floor_n"] = static_cast<double>(floor.count);
+    state.counters["floor_p50_us"] = us(floor.p50_ns);
+    state.counters["floor_p99_us"] = us(floor.p99_ns);
+    state.counters["floor_p999_us"] = us(floor.p999_ns);
+    state.counters["floor_max_us"] = us(floor.max_ns);
+    state.counters["loop_n"] = static_cast<double>(loop.wake.count);
+    state.counters["loop_p50_us"] = us(loop.wake.p50_ns);
+    state.counters["loop_p99_us"] = us(loop.wake.p99_ns);
+    state.counters["loop_p999_us"] = us(loop.wake.p999_ns);
+    state.counters["loop_max_us"] = us(loop.wake.max_ns);
+    state.counters["p99_ratio"] = us(loop.wake.p99_ns) / std::max(us(floor.p99_ns), 1.0);
+    state.SetLabel("loop: " + loop.realtime);
+  }
+  rig.worker->stop();
+}
+BENCHMARK(BM_LoopAgainstCyclictest)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

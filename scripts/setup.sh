@@ -28,6 +28,7 @@ packages=(
   libcli11-dev         # CLI11 (header-only): the command lines of graspd and graspctl, --help on each subcommand
   fastddsgen           # compiles daemon/dds/graspd.idl into C++ types at build time (needs a Java runtime, which it pulls in)
   stress-ng            # the CPU load of scripts/soak.sh --load (streams that keep up under load)
+  rt-tests             # cyclictest: the machine's own wake-up floor, beside graspd's loop (bench_graspd)
 )
 
 missing=()

@@ -82,16 +82,13 @@ add_test(NAME "sanitizers: ThreadSanitizer stress of the lock-free buffers"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh tsan ${CMAKE_BINARY_DIR}/sanitizer-tsan)
 # graspd's threads under ThreadSanitizer (the whole project built with clang and TSan, the
 # held-object tests run): built beside the other tests, run alone (the simulated world is timed).
-# Label service_tsan: scripts/test.sh builds them in the background at SCHED_IDLE and runs this
-# label last, when the fixture's build finds everything up to date.
 add_test(NAME "sanitizers: ThreadSanitizer build of graspd's threads"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_service_tsan.sh build ${CMAKE_BINARY_DIR}/sanitizer-tsan-service)
-set_tests_properties("sanitizers: ThreadSanitizer build of graspd's threads" PROPERTIES FIXTURES_SETUP service_tsan COST 400
-                     LABELS service_tsan)
+set_tests_properties("sanitizers: ThreadSanitizer build of graspd's threads" PROPERTIES FIXTURES_SETUP service_tsan COST 400)
 add_test(NAME "sanitizers: ThreadSanitizer on SIGHUP storms and a stop while a grasp holds"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_service_tsan.sh run ${CMAKE_BINARY_DIR}/sanitizer-tsan-service)
 set_tests_properties("sanitizers: ThreadSanitizer on SIGHUP storms and a stop while a grasp holds" PROPERTIES
-                     FIXTURES_REQUIRED service_tsan RUN_SERIAL TRUE LABELS service_tsan)
+                     FIXTURES_REQUIRED service_tsan RUN_SERIAL TRUE)
 add_test(NAME "sanitizers: libFuzzer on every decoder, 20 s each"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh fuzz ${CMAKE_BINARY_DIR}/sanitizer-fuzz 20)
 set_tests_properties("sanitizers: ThreadSanitizer stress of the lock-free buffers"

@@ -1,5 +1,5 @@
 # graspd::service and graspd: the process — the threads wired together, the drivers through
-# their lifecycle, sd_notify (libsystemd), signals; graspd's main().
+# their lifecycle, sd_notify's protocol (libsystemd for the watchdog's interval), signals; graspd's main().
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_library(graspd_service STATIC

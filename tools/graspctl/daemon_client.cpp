@@ -67,8 +67,13 @@ bool DaemonClient::send(const graspd::GraspCommand& command) {
   return participant_.writer(dds::Topic::Command).write(&copy);
 }
 
-bool DaemonClient::nextStatus(graspd::GraspStatus& out, double seconds) {
-  auto& reader = participant_.reader(dds::Topic::Status);
+namespace {
+
+// The next sample of `topic`'s reader within `seconds`, waiting on the reader (at most 0.1 s at a
+// time, so that an interrupt is seen).
+template <class Message>
+bool nextSample(dds::DdsParticipant& participant, dds::Topic topic, Message& out, double seconds) {
+  auto& reader = participant.reader(topic);
   const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
   while (!interrupted.load()) {
     if (dds::takeNext(reader, out)) return true;
@@ -77,6 +82,16 @@ bool DaemonClient::nextStatus(graspd::GraspStatus& out, double seconds) {
     (void)dds::waitForData(reader, std::min(left, 0.1));
   }
   return false;
+}
+
+}  // namespace
+
+bool DaemonClient::nextStatus(graspd::GraspStatus& out, double seconds) {
+  return nextSample(participant_, dds::Topic::Status, out, seconds);
+}
+
+bool DaemonClient::nextForces(graspd::GraspForces& out, double seconds) {
+  return nextSample(participant_, dds::Topic::Forces, out, seconds);
 }
 
 bool DaemonClient::takePlan(graspd::GraspPlan& out) { return dds::takeNext(participant_.reader(dds::Topic::Plan), out); }

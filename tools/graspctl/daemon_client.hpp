@@ -42,6 +42,8 @@ class DaemonClient {
   bool nextStatus(graspd::GraspStatus& out, double seconds);
   bool takePlan(graspd::GraspPlan& out);
   bool takeForces(graspd::GraspForces& out);
+  // The next forces sample within `seconds`, taken as soon as it arrives (false: none came).
+  bool nextForces(graspd::GraspForces& out, double seconds);
   bool takeRefusal(graspd::GraspRefusal& out);
 
  private:

@@ -9,8 +9,9 @@
 
 namespace graspd::service {
 
-GoalIntakeThread::GoalIntakeThread(std::shared_ptr<const config::DaemonConfig> config, std::function<std::string()> busy)
-    : busy_(std::move(busy)), config_(std::move(config)) {}
+GoalIntakeThread::GoalIntakeThread(std::shared_ptr<const config::DaemonConfig> config, std::function<std::string()> busy,
+                                   std::function<void()> answered)
+    : busy_(std::move(busy)), answered_(std::move(answered)), config_(std::move(config)) {}
 
 GoalIntakeThread::~GoalIntakeThread() { stop(); }
 
@@ -82,8 +83,9 @@ void GoalIntakeThread::run() {
       --waiting_;
     }
     auto answer = std::make_shared<const IntakeAnswer>(take(*request));
-    // The supervisor takes answers every step (5 ms); wait for room rather than lose one.
+    // The supervisor takes answers when woken and every step (5 ms); wait for room rather than lose one.
     while (running_.load() && !answers_.tryPush(answer)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (answered_) answered_();
   }
 }
 

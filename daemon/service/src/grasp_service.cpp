@@ -70,7 +70,8 @@ GraspService::GraspService(config::DaemonConfig config, ServiceOptions options, 
   records_ = std::make_unique<records::RecordDirectory>(config_.record_directory, config_.flight_records_kept);
   writer_ = std::make_unique<RecordWriter>(*records_, *recorder_, config_.state_directory, stateNames());
   intake_ = std::make_unique<GoalIntakeThread>(std::make_shared<const config::DaemonConfig>(config_),
-                                               [this] { return busyReason(); });
+                                               [this] { return busyReason(); }, [this] { wakeup_.notifyFromNonRt(); });
+  worker_->setAnswerListener([this] { wakeup_.notifyFromNonRt(); });
   notifier_ = std::make_unique<SystemdNotifier>();
   joint_names_ = jointNames(config_.hand);
 }
@@ -184,7 +185,11 @@ void GraspService::stopThreads() {
 
 bool GraspService::submitGoal(GoalRequest goal) { return intake_->submitFromAdapter(std::move(goal)); }
 
-bool GraspService::command(CommandKind kind) { return commands_.tryPush(kind); }
+bool GraspService::command(CommandKind kind) {
+  if (!commands_.tryPush(kind)) return false;
+  wakeup_.notifyFromNonRt();
+  return true;
+}
 
 // Why a goal would be refused now without a look at it ("" when it would be taken).
 std::string GraspService::busyReason() const {
@@ -222,12 +227,17 @@ GraspStateRecord GraspService::stateRecord() const {
 void GraspService::run() {
   last_snapshot_ns_ = last_step_ns_ = rt::monotonicNowNs();
   std::int64_t next = rt::monotonicNowNs();
+  // A step every 5 ms on a fixed grid, and one more whenever a worker answer, a goal's intake
+  // answer or a command wakes the supervisor in between (acted on at once, not at the tick).
   const auto tick = [&] {
     superviseOnce(rt::monotonicNowNs());
     next += kSupervisorPeriodNs;
-    const std::int64_t wait = next - rt::monotonicNowNs();
-    if (wait > 0) sleepNs(wait);
-    else next = rt::monotonicNowNs();
+    std::int64_t wait = next - rt::monotonicNowNs();
+    if (wait <= 0) next = rt::monotonicNowNs();  // behind: skip, do not burst
+    while (wait > 0 && wakeup_.waitFromSupervisor(wait)) {
+      superviseOnce(rt::monotonicNowNs());
+      wait = next - rt::monotonicNowNs();
+    }
   };
   while (!stop_requested_.load()) tick();
   stopping_.store(true);

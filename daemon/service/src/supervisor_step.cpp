@@ -19,6 +19,7 @@ namespace {
 
 constexpr std::int64_t kLoopSilentNs = 200'000'000;   // no new snapshot this long: the loop is stuck
 constexpr std::int64_t kResetWaitNs = 3'000'000'000;  // a reset waits this long for the devices
+constexpr std::int64_t kNotifyLogIntervalNs = 1'000'000'000;  // undelivered sd_notify messages: one warning a second at most
 constexpr int kGoalsPerStep = 16;  // intake answers per step: a burst waits (its intake fills and refuses), the step stays short
 
 }  // namespace
@@ -258,6 +259,14 @@ void GraspService::notifySystemd(std::int64_t now_ns) {
   if (!options_.notify_systemd) return;
   if (sequencer_->state() != last_state_) notifier_->status(std::string(sequencer::toString(sequencer_->state())) +
                                                             (sequencer_->goalId().empty() ? "" : " " + logging::printable(sequencer_->goalId())));
+  // Messages systemd did not take (its socket's queue full, or the socket gone): said at most
+  // once a second, since a systemd that does not read would otherwise be told every tick.
+  if (notifier_->dropped() != notify_dropped_logged_ && now_ns >= next_notify_log_ns_) {
+    logger_->warn("systemd did not take {} notifications (its socket full or gone); graspd went on without waiting",
+                  notifier_->dropped() - notify_dropped_logged_);
+    notify_dropped_logged_ = notifier_->dropped();
+    next_notify_log_ns_ = now_ns + kNotifyLogIntervalNs;
+  }
   const auto interval = notifier_->watchdogInterval();
   if (interval.count() == 0) return;
   // Ping only while both heartbeats are fresh: the loop's (a new snapshot since the last ping)

@@ -45,9 +45,10 @@ bool GraspWorker::setForceTask(std::shared_ptr<const ForceTask> task) {
 bool GraspWorker::pollResult(WorkerResult& out) { return results_.tryPop(out); }
 
 void GraspWorker::deliver(const WorkerResult& result) {
-  // The supervisor polls every 5 ms and the queue holds 64 answers: a full queue means it is
-  // busy (writing a record); wait for room rather than lose a plan or a force verdict.
+  // The supervisor takes answers at once (woken) and at least every 5 ms, and the queue holds 64:
+  // a full queue means it is busy; wait for room rather than lose a plan or a force verdict.
   while (running_.load() && !results_.tryPush(result)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (on_answer_) on_answer_();
 }
 
 void GraspWorker::run() {

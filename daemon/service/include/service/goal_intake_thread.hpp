@@ -40,7 +40,10 @@ struct IntakeAnswer {
 class GoalIntakeThread {
  public:
   // `busy` says why graspd takes no goal now ("" when it would): called before any parse.
-  GoalIntakeThread(std::shared_ptr<const config::DaemonConfig> config, std::function<std::string()> busy);
+  // `answered` is called on the intake thread after each answer is queued (the supervisor's
+  // wake-up; may be empty).
+  GoalIntakeThread(std::shared_ptr<const config::DaemonConfig> config, std::function<std::string()> busy,
+                   std::function<void()> answered = {});
   ~GoalIntakeThread();
   GoalIntakeThread(const GoalIntakeThread&) = delete;
   GoalIntakeThread& operator=(const GoalIntakeThread&) = delete;
@@ -58,6 +61,7 @@ class GoalIntakeThread {
   IntakeAnswer take(const GoalRequest& request);
 
   std::function<std::string()> busy_;
+  std::function<void()> answered_;
   std::mutex config_mutex_;  // the config pointer only (copied under it, used outside)
   std::shared_ptr<const config::DaemonConfig> config_;
   rt::SpscQueue<std::shared_ptr<const GoalRequest>, 16> requests_;

@@ -4,7 +4,9 @@
 //                 config asks; with warnings where privileges are missing)
 //   worker        GraspWorker: the planner for new goals, the force LP while holding
 //   driver I/O    inside the driver plugins (DeviceSet)
-//   supervisor    run(): the GraspSequencer stepped every 5 ms on the newest loop snapshot, its
+//   supervisor    run(): the GraspSequencer stepped every 5 ms on the newest loop snapshot, and
+//                 at once when a worker answer, an intake answer or a command wakes it
+//                 (SupervisorWakeup; the loop never wakes it), its
 //                 actions carried out (loop commands, arm commands, worker jobs), the RT log
 //                 drained, sd_notify READY/STATUS/WATCHDOG, stop and reload requests applied
 //                 between steps; nothing in a step blocks or grows with what a client sends
@@ -42,6 +44,7 @@
 #include "service/goal_intake.hpp"
 #include "service/goal_intake_thread.hpp"
 #include "service/record_writer.hpp"
+#include "service/supervisor_wakeup.hpp"
 #include "worker/grasp_worker.hpp"
 
 namespace spdlog {
@@ -209,6 +212,7 @@ class GraspService {
   rt::FromRtBuffer<control::LoopSnapshot> worker_snapshots_;
   rt::FromRtBuffer<control::LoopSnapshot> status_snapshots_;
   rt::RtLogQueue rt_log_;
+  SupervisorWakeup wakeup_;  // worker and intake answers, commands: a step at once
   std::unique_ptr<control::FlightRecorder> recorder_;
   std::unique_ptr<control::ControlLoop> loop_;
   std::unique_ptr<rt::PeriodicLoop> clock_;
@@ -245,6 +249,8 @@ class GraspService {
   sequencer::GraspState last_state_ = sequencer::GraspState::Idle;
   std::uint64_t last_heartbeat_ = 0;
   std::int64_t last_watchdog_ns_ = 0, last_snapshot_ns_ = 0;
+  std::uint64_t notify_dropped_logged_ = 0;  // messages systemd did not take, as last logged
+  std::int64_t next_notify_log_ns_ = 0;
   std::vector<std::string> joint_names_;  // "index.flexion_1", for fault texts
   std::string fault_description_;         // the latched loop fault in words, once per fault
   std::int64_t next_health_ns_ = 0;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -51,6 +52,9 @@ class GraspWorker {
   GraspWorker(const GraspWorker&) = delete;
   GraspWorker& operator=(const GraspWorker&) = delete;
 
+  // Called on the worker thread after each answer is queued for pollResult (the supervisor's
+  // wake-up). Set before start().
+  void setAnswerListener(std::function<void()> listener) { on_answer_ = std::move(listener); }
   void start();
   void stop();
 
@@ -88,6 +92,7 @@ class GraspWorker {
   control::LoopSnapshot solved_{};  // the snapshot of the last solve
   std::uint64_t solved_task_ = 0;
   std::uint64_t generation_ = 0;
+  std::function<void()> on_answer_;
   std::atomic<bool> running_{false};
   std::thread thread_;
 };
