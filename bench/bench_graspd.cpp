@@ -14,15 +14,14 @@
 // Run: build-bench/bench/bench_graspd --benchmark_repetitions=1 (docs/benchmarks.md).
 #include <benchmark/benchmark.h>
 
-#include <atomic>
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
-#include <string>
 #include <memory>
+#include <string>
 #include <thread>
 
 #include "config/plan_request.hpp"
-#include "cyclictest_floor.hpp"
 #include "config/planned_grasp.hpp"
 #include "control/control_loop.hpp"
 #include "mocks/fake_drivers.hpp"
@@ -30,6 +29,7 @@
 #include "rt/thread_setup.hpp"
 #include "sequencer/grasp_motion.hpp"
 #include "worker/grasp_worker.hpp"
+#include "cyclictest_floor.hpp"
 
 namespace {
 

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <csignal>
 #include <ctime>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -226,8 +225,7 @@ TEST_CASE("A stuck control loop stops the moving arm at once, faults the grasp n
   using Clock = std::chrono::steady_clock;
   graspd::testing::ScratchDirectory dir("notify");
   const graspd::testing::NotifyListener systemd(dir.file("notify.sock"));
-  setenv("NOTIFY_SOCKET", systemd.path().c_str(), 1);
-  setenv("WATCHDOG_USEC", "400000", 1);
+  const graspd::testing::SystemdEnvironment env(systemd.path(), "400000");
   graspd::testing::GraspdRig rig(nullptr, true);
   REQUIRE(rig.daemon->submitGoal(seedTask(true)));
   REQUIRE(rig.waitStatus([](const auto& st) { return st.state == GraspState::Reaching; }, 900.0));
@@ -273,8 +271,6 @@ TEST_CASE("A stuck control loop stops the moving arm at once, faults the grasp n
   CHECK(count(0.05, 0.95) == 0);  // the loop silent
   CHECK(count(1.0, 1.6) >= 2);    // the loop back
   signal(SIGUSR2, SIG_DFL);
-  unsetenv("NOTIFY_SOCKET");
-  unsetenv("WATCHDOG_USEC");
   REQUIRE(rig.daemon->command(CommandKind::Reset));
   CHECK(rig.waitStatus([](const auto& s2) { return s2.state == GraspState::Idle; }, 10.0));
 }

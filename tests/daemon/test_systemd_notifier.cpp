@@ -26,23 +26,10 @@
 
 using graspd::service::SystemdNotifier;
 using graspd::testing::NotifySocket;
+using graspd::testing::SystemdEnvironment;
 using graspd::testing::ScratchDirectory;
 
 namespace {
-
-// $NOTIFY_SOCKET and $WATCHDOG_USEC for one scope.
-struct SystemdEnvironment {
-  SystemdEnvironment(const std::string& socket, const char* watchdog_usec = nullptr) {
-    setenv("NOTIFY_SOCKET", socket.c_str(), 1);
-    if (watchdog_usec != nullptr) setenv("WATCHDOG_USEC", watchdog_usec, 1);
-  }
-  ~SystemdEnvironment() {
-    unsetenv("NOTIFY_SOCKET");
-    unsetenv("WATCHDOG_USEC");
-  }
-  SystemdEnvironment(const SystemdEnvironment&) = delete;
-  SystemdEnvironment& operator=(const SystemdEnvironment&) = delete;
-};
 
 std::vector<std::string> texts(const NotifySocket::Lines& lines) {
   std::vector<std::string> out;

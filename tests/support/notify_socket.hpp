@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -75,6 +76,22 @@ class NotifySocket {
  private:
   std::string path_;
   int fd_ = -1;
+};
+
+// $NOTIFY_SOCKET (and $WATCHDOG_USEC, when given) for one scope: what a SystemdNotifier made in
+// it reads, unset again at its end however the test leaves.
+class SystemdEnvironment {
+ public:
+  explicit SystemdEnvironment(const std::string& socket, const char* watchdog_usec = nullptr) {
+    setenv("NOTIFY_SOCKET", socket.c_str(), 1);
+    if (watchdog_usec != nullptr) setenv("WATCHDOG_USEC", watchdog_usec, 1);
+  }
+  ~SystemdEnvironment() {
+    unsetenv("NOTIFY_SOCKET");
+    unsetenv("WATCHDOG_USEC");
+  }
+  SystemdEnvironment(const SystemdEnvironment&) = delete;
+  SystemdEnvironment& operator=(const SystemdEnvironment&) = delete;
 };
 
 // Receives on a NotifySocket in a thread of its own from construction to destruction.

@@ -3,8 +3,8 @@
 // than at the next tick (issue 23: contact → forces in a millisecond). The tick stays: the loop's
 // snapshots, time-outs and the watchdog are still looked at every 5 ms.
 //
-// Who may notify: any non-real-time thread (worker, goal intake, the adapter's commands, a stop
-// request). The control loop never does: its side stays wait-free, and the supervisor reads its
+// Who may notify: any non-real-time thread (the worker, the goal intake, command()'s caller; a
+// stop request is seen at the next tick). The control loop never does: its side stays wait-free, and the supervisor reads its
 // snapshots each tick. A notification that comes while the supervisor is busy is kept for its
 // next wait, so none is lost; several coalesce into one wake-up.
 // waitFromSupervisor: the ONE supervisor thread. Both calls take a mutex for a few instructions.
