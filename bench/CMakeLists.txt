@@ -4,6 +4,14 @@
 #   cmake --build build-bench -j2 && build-bench/bench/bench_analysis --benchmark_repetitions=7
 find_package(benchmark REQUIRED)
 
+# Under the sanitizers a benchmark measures the sanitizer: the sanitized test build configures
+# the programs but builds them only when asked (cmake --build … --target bench_dds). Their files
+# are still parsed with these compile commands by the naming check (scripts/check_naming.sh),
+# which fails on what would not compile.
+if(GRASPD_SANITIZE OR GRASPD_SANITIZE_THREAD)
+  set_property(DIRECTORY PROPERTY EXCLUDE_FROM_ALL TRUE)
+endif()
+
 add_executable(bench_analysis bench_analysis.cpp seed_grasps.cpp)
 target_link_libraries(bench_analysis PRIVATE graspd::planner benchmark::benchmark)
 

@@ -8,6 +8,7 @@ set -euo pipefail
 packages=(
   build-essential      # g++ 12 and make: the compiler and build driver
   cmake                # the build system (3.25 on Debian 12)
+  ninja-build          # the build tool of scripts/test.sh's builds (it compiles a target's files before its libraries are linked; make waits)
   libeigen3-dev        # Eigen 3.4: every matrix and vector in planner_core
   libqhull-dev         # qhull (reentrant qhull_r): 6-D convex hulls of wrench sets (ε, volume, facets)
   libglpk-dev          # GLPK: the general LP backend and the test oracle of the dense simplex
@@ -17,7 +18,7 @@ packages=(
   libyaml-cpp-dev      # yaml-cpp: hand models, scenarios and plan requests written in YAML
   catch2               # Catch2 v2: unit and integration tests, registered with CTest
   libbenchmark-dev     # Google Benchmark: bench/ (performance targets are measured there)
-  clang-tidy           # the naming convention of .clang-tidy, checked by scripts/test.sh
+  clang-tidy-19        # the naming convention of .clang-tidy, checked by scripts/test.sh (19 takes 306 s where 14 took 379)
   zlib1g-dev           # zlib's crc32: the CRC-32 of the PA10 and Tekscan frames (drivers/wire)
   clang                # clang++ for the builds gcc cannot do: libFuzzer targets, ThreadSanitizer
   libclang-rt-14-dev   # clang's sanitizer and libFuzzer runtimes (tests/sanitizers/)

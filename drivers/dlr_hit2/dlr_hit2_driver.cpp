@@ -109,12 +109,12 @@ void DlrHit2Driver::publishCycle(const wire::can::HandStatusCycle& cycle) {
   decoded_.receive_time_ns = rt::monotonicNowNs();
   latest_.writeFromNonRt(decoded_);
   device_.sampleArrived(decoded_.receive_time_ns);
-  counters_.add(kCycles);
+  counters_.add(Cycles);
 }
 
 void DlrHit2Driver::handleFrame(const can_frame& frame, wire::can::HandStatusAssembler& assembler) {
   using wire::can::HandFrameEvent;
-  counters_.add(kFrames);
+  counters_.add(Frames);
   switch (assembler.accept(frame)) {
     case HandFrameEvent::CycleComplete:
       publishCycle(assembler.lastCycle());
@@ -146,7 +146,7 @@ bool DlrHit2Driver::sendFrame(int fd, const can_frame& frame) {
   // A full send queue (EAGAIN on a Unix socket, ENOBUFS on a CAN interface) is not a lost link:
   // the frame is counted and dropped, and the next command replaces it.
   if (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS) {
-    counters_.add(kFramesDropped);
+    counters_.add(FramesDropped);
     return true;
   }
   return false;
@@ -161,7 +161,7 @@ bool DlrHit2Driver::sendCommand(int fd, const MotorCommand& command) {
         !sendFrame(fd, frame))
       return false;
   }
-  counters_.add(kCommandsSent);
+  counters_.add(CommandsSent);
   return true;
 }
 
@@ -179,8 +179,8 @@ bool DlrHit2Driver::serve(int fd, const std::atomic<bool>& running, wire::can::H
     transport::CanRead got = transport::CanRead::Nothing;
     while ((got = transport::readCanFrame(fd, frame)) != transport::CanRead::Nothing) {
       if (got == transport::CanRead::Gone) return received;
-      if (got == transport::CanRead::ShortRecord) counters_.add(kShortRecords);
-      if (got == transport::CanRead::LongRecord) counters_.add(kLongRecords);
+      if (got == transport::CanRead::ShortRecord) counters_.add(ShortRecords);
+      if (got == transport::CanRead::LongRecord) counters_.add(LongRecords);
       if (got != transport::CanRead::Frame) continue;
       handleFrame(frame, assembler);
       received = true;
@@ -208,12 +208,12 @@ DriverDiagnostics DlrHit2Driver::diagnostics() const {
   DriverDiagnostics d = device_.diagnostics(link_.endpoint);
   for (std::size_t k = 0; k < wire::can::kCanDecodeErrorKinds; ++k)
     d.decode_errors.emplace_back(wire::can::toString(static_cast<wire::can::CanDecodeError>(k)), counters_.get(k));
-  d.decode_errors.emplace_back("short_record", counters_.get(kShortRecords));
-  d.decode_errors.emplace_back("long_record", counters_.get(kLongRecords));
-  d.counters.emplace_back("frames", counters_.get(kFrames));
-  d.counters.emplace_back("status_cycles", counters_.get(kCycles));
-  d.counters.emplace_back("commands_sent", counters_.get(kCommandsSent));
-  d.counters.emplace_back("frames_dropped", counters_.get(kFramesDropped));  // the send queue was full
+  d.decode_errors.emplace_back("short_record", counters_.get(ShortRecords));
+  d.decode_errors.emplace_back("long_record", counters_.get(LongRecords));
+  d.counters.emplace_back("frames", counters_.get(Frames));
+  d.counters.emplace_back("status_cycles", counters_.get(Cycles));
+  d.counters.emplace_back("commands_sent", counters_.get(CommandsSent));
+  d.counters.emplace_back("frames_dropped", counters_.get(FramesDropped));  // the send queue was full
   d.counters.emplace_back("connects", device_.connects());
   d.counters.emplace_back("disconnects", device_.disconnects());
   return d;

@@ -53,7 +53,7 @@ class DlrHit2Driver final : public HandDriver {
     std::array<double, kMaxHandJoints> theta{};
   };
   enum Counter : std::size_t {
-    kCommandsSent = wire::can::kCanDecodeErrorKinds, kCycles, kFrames, kShortRecords, kLongRecords, kFramesDropped, kCounters
+    CommandsSent = wire::can::kCanDecodeErrorKinds, Cycles, Frames, ShortRecords, LongRecords, FramesDropped, CounterCount
   };
   void ioLoop(const std::atomic<bool>& running);
   bool serve(int fd, const std::atomic<bool>& running, wire::can::HandStatusAssembler& assembler);  // true: frames came
@@ -70,7 +70,7 @@ class DlrHit2Driver final : public HandDriver {
   MotorCommand loop_command_;  // loop side
   HandSample decoded_;         // I/O side
   transport::DeviceLink device_;
-  transport::PublishedCounters<kCounters> counters_;
+  transport::PublishedCounters<CounterCount> counters_;
   transport::IoThread io_;
 };
 

@@ -121,7 +121,7 @@ bool Pa10Driver::sendQueued(int fd, std::uint32_t& sent_on_connection) {
     }
     if (!transport::sendAll(fd, bytes, link_.connect_timeout_ms)) return false;
     sent_on_connection = sequence;
-    counters_.add(kCommandsSent);
+    counters_.add(CommandsSent);
   }
   return true;
 }
@@ -138,7 +138,7 @@ void Pa10Driver::handleState(const wire::FrameView& frame, wire::DecodeCounters&
   decoded_.receive_time_ns = rt::monotonicNowNs();
   latest_.writeFromNonRt(decoded_);
   device_.sampleArrived(decoded_.receive_time_ns);
-  counters_.add(kStates);
+  counters_.add(States);
   if (state.mode == wire::arm::ArmMode::Fault && !device_.faultLatched())
     device_.latchFault("PA10 in mode " + std::string(toString(decoded_.mode)) + ", fault code " +
                        std::to_string(state.fault_code));  // until recover()
@@ -154,7 +154,7 @@ bool Pa10Driver::serve(int fd, const std::atomic<bool>& running, wire::FrameDeco
       [&](std::span<const std::uint8_t> bytes) {
         decoder.feed(bytes, [&](const wire::FrameView& frame) { handleState(frame, decoder.counters()); });
         for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k) counters_.set(k, decoder.counters().errors[k]);
-        counters_.set(kMissedFrames, decoder.counters().missed_frames);
+        counters_.set(MissedFrames, decoder.counters().missed_frames);
       },
       [&] { return sendQueued(fd, sent_on_connection); });
 }
@@ -171,9 +171,9 @@ DriverDiagnostics Pa10Driver::diagnostics() const {
   DriverDiagnostics d = device_.diagnostics(link_.endpoint);
   for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k)
     d.decode_errors.emplace_back(wire::toString(static_cast<wire::DecodeError>(k)), counters_.get(k));
-  d.decode_errors.emplace_back("missed_frames", counters_.get(kMissedFrames));  // lost in sequence gaps
-  d.counters.emplace_back("states", counters_.get(kStates));
-  d.counters.emplace_back("commands_sent", counters_.get(kCommandsSent));
+  d.decode_errors.emplace_back("missed_frames", counters_.get(MissedFrames));  // lost in sequence gaps
+  d.counters.emplace_back("states", counters_.get(States));
+  d.counters.emplace_back("commands_sent", counters_.get(CommandsSent));
   d.counters.emplace_back("connects", device_.connects());
   d.counters.emplace_back("disconnects", device_.disconnects());
   return d;

@@ -42,7 +42,7 @@ class Pa10Driver final : public ArmDriver {
   LifecycleResult onShutdown() override;
 
  private:
-  enum Counter : std::size_t { kStates = wire::kDecodeErrorKinds, kCommandsSent, kMissedFrames, kCounters };
+  enum Counter : std::size_t { States = wire::kDecodeErrorKinds, CommandsSent, MissedFrames, CounterCount };
   CycleStatus enqueue(const wire::arm::Command& command) noexcept;
   void ioLoop(const std::atomic<bool>& running);
   bool serve(int fd, const std::atomic<bool>& running, wire::FrameDecoder& decoder);  // true: data came
@@ -55,7 +55,7 @@ class Pa10Driver final : public ArmDriver {
   wire::arm::Command scratch_;  // the caller's command being built (caller thread only)
   ArmSample decoded_;  // I/O thread's working copy
   transport::DeviceLink device_;
-  transport::PublishedCounters<kCounters> counters_;
+  transport::PublishedCounters<CounterCount> counters_;
   transport::IoThread io_;
 };
 

@@ -78,7 +78,7 @@ void TekscanDriver::handleFrame(const wire::FrameView& frame, wire::DecodeCounte
   decoded_.fingertip_count = static_cast<int>(regions_.size());
   for (std::size_t f = 0; f < regions_.size(); ++f)
     if (!wire::tactile::extractRegion(frame_, regions_[f], decoded_.fingertips[f])) {
-      counters_.add(kRegionOutside);
+      counters_.add(RegionOutside);
       return;
     }
   decoded_.rows = frame_.rows;
@@ -89,7 +89,7 @@ void TekscanDriver::handleFrame(const wire::FrameView& frame, wire::DecodeCounte
   decoded_.receive_time_ns = rt::monotonicNowNs();
   latest_.writeFromNonRt(decoded_);
   device_.sampleArrived(decoded_.receive_time_ns);
-  counters_.add(kFrames);
+  counters_.add(Frames);
 }
 
 bool TekscanDriver::serve(int fd, const std::atomic<bool>& running, wire::FrameDecoder& decoder) {
@@ -100,7 +100,7 @@ bool TekscanDriver::serve(int fd, const std::atomic<bool>& running, wire::FrameD
       [&](std::span<const std::uint8_t> bytes) {
         decoder.feed(bytes, [&](const wire::FrameView& frame) { handleFrame(frame, decoder.counters()); });
         for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k) counters_.set(k, decoder.counters().errors[k]);
-        counters_.set(kMissedFrames, decoder.counters().missed_frames);
+        counters_.set(MissedFrames, decoder.counters().missed_frames);
       },
       [] { return true; });
 }
@@ -117,9 +117,9 @@ DriverDiagnostics TekscanDriver::diagnostics() const {
   DriverDiagnostics d = device_.diagnostics(link_.endpoint);
   for (std::size_t k = 0; k < wire::kDecodeErrorKinds; ++k)
     d.decode_errors.emplace_back(wire::toString(static_cast<wire::DecodeError>(k)), counters_.get(k));
-  d.decode_errors.emplace_back("missed_frames", counters_.get(kMissedFrames));  // lost in sequence gaps
-  d.decode_errors.emplace_back("region_outside_frame", counters_.get(kRegionOutside));
-  d.counters.emplace_back("frames", counters_.get(kFrames));
+  d.decode_errors.emplace_back("missed_frames", counters_.get(MissedFrames));  // lost in sequence gaps
+  d.decode_errors.emplace_back("region_outside_frame", counters_.get(RegionOutside));
+  d.counters.emplace_back("frames", counters_.get(Frames));
   d.counters.emplace_back("connects", device_.connects());
   d.counters.emplace_back("disconnects", device_.disconnects());
   return d;

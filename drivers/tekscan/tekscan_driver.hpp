@@ -37,7 +37,7 @@ class TekscanDriver final : public TactileDriver {
   LifecycleResult onShutdown() override;
 
  private:
-  enum Counter : std::size_t { kFrames = wire::kDecodeErrorKinds, kRegionOutside, kMissedFrames, kCounters };
+  enum Counter : std::size_t { Frames = wire::kDecodeErrorKinds, RegionOutside, MissedFrames, CounterCount };
   void ioLoop(const std::atomic<bool>& running);
   bool serve(int fd, const std::atomic<bool>& running, wire::FrameDecoder& decoder);  // true: data came
   void handleFrame(const wire::FrameView& frame, wire::DecodeCounters& counters);
@@ -48,7 +48,7 @@ class TekscanDriver final : public TactileDriver {
   TactileSample decoded_;  // I/O thread's working copy
   wire::tactile::SenselFrame frame_;
   transport::DeviceLink device_;
-  transport::PublishedCounters<kCounters> counters_;
+  transport::PublishedCounters<CounterCount> counters_;
   transport::IoThread io_;
 };
 

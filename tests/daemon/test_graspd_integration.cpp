@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "graspd_rig.hpp"
+#include "seed_goal.hpp"
 #include "support/allocation_guard.hpp"
 
 using graspd::sequencer::GraspState;
@@ -17,13 +18,12 @@ using Kind = graspd::service::ServiceEvent::Kind;
 
 namespace {
 
-graspd::service::GoalRequest seedTask() {
-  auto goal = graspd::service::goalFromFile(graspd::testing::configPath("scenarios/seed_cylinder_task.yaml"));
-  goal.id = "seed";
-  // The seed's 3 cm centre-of-mass box is more than the thumb's distal joint can hold once the
-  // cylinder is turned 30° (the force problem names that torque limit); 2 cm it holds in every state.
-  goal.center_of_mass_uncertainty = 0.02;
-  return goal;
+// The seed's task (seed_goal.hpp; δc 2 cm: the seed's 3 cm centre-of-mass box is more than the
+// thumb's distal joint can hold once the cylinder is turned 30°, the force problem names that
+// torque limit). Planned by graspd in the one test of the whole chain, with its stored plan where
+// the subject is faults or refusals.
+graspd::service::GoalRequest seedTask(graspd::testing::SeedPlan plan = graspd::testing::SeedPlan::Stored) {
+  return graspd::testing::seedGoal("seed", plan);
 }
 
 double secondsBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -65,7 +65,7 @@ TEST_CASE("graspd starts against the simulated world: every driver delivers and 
 
 TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it through the task's turns", "[integration]") {
   graspd::testing::GraspdRig rig;
-  auto goal = seedTask();
+  auto goal = seedTask(graspd::testing::SeedPlan::Planned);
   const double start_z = rig.world.snapshot().object_pose.translation().z();
   REQUIRE(rig.daemon->submitGoal(goal));
   REQUIRE(rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalAccepted; }, 5.0) >= 0);
@@ -203,7 +203,7 @@ TEST_CASE("Each device fault ends in FAULT within its bound with a flight record
 
 TEST_CASE("A bad goal is rejected with its reason while graspd keeps serving", "[integration]") {
   graspd::testing::GraspdRig rig;
-  auto goal = seedTask();
+  auto goal = seedTask(graspd::testing::SeedPlan::Planned);  // refused before it would plan
   goal.document.replace(goal.document.find("friction: 0.3"), 13, "friction: -1");
   REQUIRE(rig.daemon->submitGoal(goal));
   const int rejected = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::GoalRejected; }, 5.0);

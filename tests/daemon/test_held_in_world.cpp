@@ -20,9 +20,9 @@
 #include <sstream>
 
 #include "graspd_rig.hpp"
+#include "seed_goal.hpp"
 #include "service/grasp_state_file.hpp"
 #include "support/notify_socket.hpp"
-#include "support/reference_plan.hpp"
 
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -35,19 +35,12 @@ using Kind = graspd::service::ServiceEvent::Kind;
 
 namespace {
 
+// The seed's task with its stored plan (seed_goal.hpp): what these tests judge is what becomes of
+// the object, not the planner.
 graspd::service::GoalRequest seedTask(bool skip_task) {
-  auto goal = graspd::service::goalFromFile(graspd::testing::configPath("scenarios/seed_cylinder_task.yaml"));
-  goal.id = skip_task ? "held" : "task";
-  goal.center_of_mass_uncertainty = 0.02;  // what the thumb's distal joint holds turned (README)
+  auto goal = graspd::testing::seedGoal(skip_task ? "held" : "task", graspd::testing::SeedPlan::Stored);
   goal.skip_task = skip_task;
-  if (skip_task) goal.hold_time = 600.0;   // HOLDING until the test acts
-#if GRASPD_THREAD_SANITIZED
-  // Under ThreadSanitizer the plan would take a minute (TSan checks the planner's every memset,
-  // memcpy and free too), and clang's planner reaches another posture than g++'s: the goal
-  // carries the stored plan the other builds make (PLANNING then lasts a step).
-  goal.plan = graspd::testing::readReferencePlan(
-      "seed_cylinder_task", graspd::config::readPlanRequest(graspd::testing::configPath("scenarios/seed_cylinder_task.yaml")));
-#endif
+  if (skip_task) goal.hold_time = 600.0;  // HOLDING until the test acts
   return goal;
 }
 
@@ -390,11 +383,13 @@ class ForceLog : public graspd::service::GraspListener {
 };
 
 TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and the next goal's forces are its own", "[integration]") {
-  auto goal = seedTask(true);
-  goal.id = "first";
+  // Planned by graspd, so that a reload meets PLANNING too (under ThreadSanitizer the plan comes
+  // with the goal: seed_goal.hpp).
+  auto goal = graspd::testing::seedGoal("first", graspd::testing::SeedPlan::Planned);
+  goal.skip_task = true;
   goal.hold_time = 0.5;
 #if GRASPD_THREAD_SANITIZED
-  const std::vector<const char*> states{"REACHING", "HOLDING", "RELEASE"};  // the plan came with the goal
+  const std::vector<const char*> states{"REACHING", "HOLDING", "RELEASE"};
 #else
   const std::vector<const char*> states{"PLANNING", "REACHING", "HOLDING", "RELEASE"};
 #endif
@@ -417,12 +412,10 @@ TEST_CASE("SIGHUP's reload in every state of a goal is refused outside IDLE, and
   REQUIRE(finished >= 0);
   CHECK(rig.events.snapshot()[static_cast<std::size_t>(finished)].event.outcome == Outcome::Succeeded);
   std::set<std::string> refused_in;
-  int applied = 0;
   for (const auto& e : rig.events.snapshot()) {
     if (e.event.kind != Kind::Reload) continue;
     if (e.event.text.empty()) {
-      ++applied;
-      CHECK(e.event.state == GraspState::Idle);
+      CHECK(e.event.state == GraspState::Idle);  // applied: only in IDLE
     } else {
       // Refused outside IDLE, or in the step between a goal's acceptance and its start.
       CHECK((e.event.state != GraspState::Idle || e.event.text.find("a goal is starting") != std::string::npos));

@@ -14,10 +14,12 @@
 #include "daemon/scratch_directory.hpp"
 #include "daemon_client.hpp"
 #include "dds/goal_message.hpp"
+#include "dds/plan_message.hpp"
 #include "mocks/mock_world.hpp"
 #include "support/child_process.hpp"
 #include "support/config_paths.hpp"
 #include "support/mock_world_config.hpp"
+#include "support/reference_plan.hpp"
 
 namespace graspd::testing::dds_rig {
 
@@ -130,6 +132,18 @@ inline graspd::GraspGoal seedGoal(const std::string& id, bool skip_task) {
   g.options().skip_task(skip_task);
   g.uncertainty().center_of_mass_given(true);
   g.uncertainty().center_of_mass_uncertainty(0.02);  // the held grasp's δc (README)
+  return g;
+}
+
+// The goal carrying the seed task's stored reference plan, as a client sends a plan it made
+// before: for cases whose subject is not planning (tests/daemon/seed_goal.hpp says why).
+inline graspd::GraspGoal withStoredPlan(graspd::GraspGoal g) {
+  const graspd::config::PlanRequest request = graspd::config::readPlanRequest(kSeedTask);
+  graspd::worker::PlanAnswer answer;
+  answer.goal_name = g.goal_id();
+  answer.plan = *graspd::testing::readReferencePlan("seed_cylinder_task", request);
+  g.options().use_plan(true);
+  g.options().plan(graspd::dds::planMessage(g.goal_id(), answer, request.hand.model));
   return g;
 }
 

@@ -41,6 +41,8 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
   REQUIRE(rig.client->send(heldGoal("running")));
   rig.waitStatus([](const graspd::GraspStatus& s) { return s.goal_id() == "running" && s.state() == "REACHING"; },
               kGoalSeconds, "REACHING");
+  // Planned by graspd (not carrying its plan): the memory a plan takes, which under ASan's
+  // quarantine stays resident, is in the baseline the bound below is measured from.
   const std::size_t rss_before = rig.graspd->residentBytes();
   REQUIRE(rss_before > 0);
   graspd::GraspStatus s;
@@ -177,7 +179,7 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   DdsRig rig(216);
   rig.ready();
   const Eigen::Vector3d rest = rig.world.snapshot().object_pose.translation();
-  REQUIRE(rig.client->send(heldGoal("kept")));
+  REQUIRE(rig.client->send(withStoredPlan(heldGoal("kept"))));
   rig.waitStatus([](const graspd::GraspStatus& st) { return st.goal_id() == "kept" && st.state() == "HOLDING"; },
               kGoalSeconds, "HOLDING");
   rig.waitStatus([&](const graspd::GraspStatus&) { return rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.02; },
@@ -227,7 +229,7 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   CHECK(std::abs(down.z() - rest.z()) < 0.003);
   CHECK((down - rest).head<2>().norm() < 0.03);  // the cylinder lies on its side: it may roll a little
   // Again to HOLDING, then SIGTERM: put down, exit 0 within the stop bound.
-  REQUIRE(rig.client->send(heldGoal("stopped")));
+  REQUIRE(rig.client->send(withStoredPlan(heldGoal("stopped"))));
   rig.waitStatus([](const graspd::GraspStatus& st) { return st.goal_id() == "stopped" && st.state() == "HOLDING"; },
               kGoalSeconds, "HOLDING again");
   rig.waitStatus([&](const graspd::GraspStatus&) { return rig.world.snapshot().object_pose.translation().z() > rest.z() + 0.02; },

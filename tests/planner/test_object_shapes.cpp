@@ -13,7 +13,7 @@ using namespace graspd::planner;
 
 namespace {
 
-std::vector<std::unique_ptr<ObjectShape>> shapes() {
+std::vector<std::unique_ptr<ObjectShape>> surfaceShapes() {
   std::vector<std::unique_ptr<ObjectShape>> s;
   s.push_back(makeSphere(0.03));
   s.push_back(makeCylinder(0.0225, 0.13));
@@ -34,7 +34,7 @@ double sampledDistance(const ObjectShape& shape, const Vector3& p, int n) {
 }  // namespace
 
 TEST_CASE("surface maps land on the surface and normals are outward unit vectors") {
-  for (const auto& shape : shapes()) {
+  for (const auto& shape : surfaceShapes()) {
     INFO(shape->kind());
     for (int j = 0; j <= 20; ++j) {
       for (int i = 0; i < 20; ++i) {
@@ -53,7 +53,7 @@ TEST_CASE("surface maps land on the surface and normals are outward unit vectors
 TEST_CASE("signed distance and projection agree with dense sampling, inside and out") {
   std::mt19937 rng(6);
   std::uniform_real_distribution<double> u(-0.08, 0.08);
-  for (const auto& shape : shapes()) {
+  for (const auto& shape : surfaceShapes()) {
     INFO(shape->kind());
     for (int k = 0; k < 60; ++k) {
       const Vector3 p(u(rng), u(rng), u(rng));
@@ -85,7 +85,7 @@ TEST_CASE("curvature radii by hand") {
 TEST_CASE(
     "discretised surfaces: on the surface, inward normals, a connected symmetric graph of near "
     "neighbours") {
-  for (const auto& shape : shapes()) {
+  for (const auto& shape : surfaceShapes()) {
     INFO(shape->kind());
     const SurfaceGraph g = discretizeSurface(*shape, 40, 30);
     REQUIRE(g.points.cols() == 1200);
@@ -121,7 +121,7 @@ TEST_CASE("bad object dimensions are rejected naming the field") {
 }
 
 TEST_CASE("Each shape's half extents bound its surface and are reached, and cap the centre-of-mass box", "[object]") {
-  for (const auto& shape : shapes()) {
+  for (const auto& shape : surfaceShapes()) {
     CAPTURE(shape->kind());
     // Dense samples of the surface map: no coordinate beyond the half extents, and each reached
     // to within the sampling step.

@@ -11,7 +11,7 @@ using namespace graspd::planner;
 
 namespace {
 
-std::vector<std::unique_ptr<ObjectShape>> shapes() {
+std::vector<std::unique_ptr<ObjectShape>> clearanceShapes() {
   std::vector<std::unique_ptr<ObjectShape>> out;
   out.push_back(makeSphere(0.04));
   out.push_back(makeCylinder(0.0225, 0.13));
@@ -45,7 +45,7 @@ double sampledTriangles(const ObjectShape& s, const std::vector<Vector3>& c, int
 
 TEST_CASE("deepest point of a segment: never above a fine sampling, within its resolution") {
   std::mt19937 rng(17);
-  for (const auto& shape : shapes()) {
+  for (const auto& shape : clearanceShapes()) {
     for (int trial = 0; trial < 60; ++trial) {
       const Vector3 a = randomPoint(rng, 0.09), b = randomPoint(rng, 0.09);
       const DeepestPoint d = deepestPointOnSegment(*shape, a, b);
@@ -63,7 +63,7 @@ TEST_CASE("deepest point of a segment: never above a fine sampling, within its r
 
 TEST_CASE("deepest point of a plate: never above a fine sampling, within its resolution") {
   std::mt19937 rng(23);
-  for (const auto& shape : shapes()) {
+  for (const auto& shape : clearanceShapes()) {
     for (int trial = 0; trial < 30; ++trial) {
       // A random rectangle 3–8 cm wide: centre, two orthogonal in-plane axes.
       const Vector3 centre = randomPoint(rng, 0.07);
@@ -92,7 +92,7 @@ TEST_CASE("deepest point of a plate: never above a fine sampling, within its res
 TEST_CASE("the envelope derivative of a segment's depth matches central differences") {
   std::mt19937 rng(29);
   int compared = 0;
-  for (const auto& shape : shapes()) {
+  for (const auto& shape : clearanceShapes()) {
     for (int trial = 0; trial < 40; ++trial) {
       const Vector3 a = randomPoint(rng, 0.1), b = randomPoint(rng, 0.1);
       const DeepestPoint d = deepestPointOnSegment(*shape, a, b);

@@ -9,7 +9,11 @@ set -euo pipefail
 mode=$1 build=$2
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 if [ "$mode" = build ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  # Ninja, as scripts/test.sh's build; a tree configured earlier with make is set up anew.
+  if [ -f "$build/CMakeCache.txt" ] && ! grep -qx 'CMAKE_GENERATOR:INTERNAL=Ninja' "$build/CMakeCache.txt"; then
+    rm -rf "$build"
+  fi
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DGRASPD_SANITIZE_THREAD=ON -DGRASPD_BUILD_BENCH=OFF > "$build.configure.log" 2>&1 ||
     { cat "$build.configure.log"; exit 1; }
   cmake --build "$build" -j2 --target test_held_in_world graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan

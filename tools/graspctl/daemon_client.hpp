@@ -9,6 +9,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <string>
 
 #include "dds/dds_participant.hpp"
@@ -21,6 +22,11 @@ struct ClientOptions {
   bool json = false;          // JSON Lines on stdout instead of text
   double connect_timeout = 10.0;  // s to find graspd
 };
+
+// s of the steady clock since t: how long a client command has waited or heard nothing.
+inline double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 // Set by SIGINT / SIGTERM while a client command runs (installInterruptHandler).
 extern std::atomic<bool> interrupted;

@@ -13,8 +13,17 @@
 
 namespace graspd::graspctl {
 
-using namespace graspd::online;
 using namespace graspd::config;
+// The online names by declaration, not a using-directive: the unity build joins this file with
+// the planner's commands, and online::Vector3 beside planner::Vector3 would be ambiguous.
+using online::ForceConstraint;
+using online::ForceOptimizer;
+using online::ForceVerification;
+using online::InvalidInput;
+using online::RobustForceProblem;
+using online::RobustForceResult;
+using online::WrenchForces;
+using online::verifyForces;
 
 namespace {
 

@@ -25,8 +25,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kForcesEvery = 5.0;  // s between force lines that say nothing new
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
 std::string defaultId(const std::string& path) {
   return std::filesystem::path(path).stem().string() + "-" + std::to_string(std::time(nullptr));
 }
@@ -85,7 +83,7 @@ class GoalFollower {
       return;
     }
     const bool news = f.task_state() != forces_state_ || f.feasible() != forces_feasible_;
-    if (!news && since(forces_printed_) < kForcesEvery) return;
+    if (!news && secondsSince(forces_printed_) < kForcesEvery) return;
     forces_state_ = f.task_state();
     forces_feasible_ = f.feasible();
     forces_printed_ = Clock::now();
@@ -258,10 +256,10 @@ int follow(DaemonClient& daemon, GoalFollower& follower, const std::string& id, 
     }
     const std::string state = follower.state().empty() ? "not yet taken" : follower.state();
     if (interrupted.load()) return stop("interrupted; goal " + id + " goes on (graspctl abort stops it)", 130);
-    if (since(heard) > options.silence_timeout)
+    if (secondsSince(heard) > options.silence_timeout)
       return stop("graspd stopped answering (no status for " + std::to_string(static_cast<int>(options.silence_timeout)) +
                       " s; the goal was " + state + ")", 4);
-    if (options.timeout > 0.0 && since(started) > options.timeout)
+    if (options.timeout > 0.0 && secondsSince(started) > options.timeout)
       return stop("time-out after " + std::to_string(options.timeout) + " s; goal " + id + " is still " + state +
                       " (graspctl abort stops it)", 4);
   }

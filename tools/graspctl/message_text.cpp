@@ -1,14 +1,14 @@
 // graspd's DDS messages as graspctl prints them; see message_text.hpp.
 #include "message_text.hpp"
 
+
+#include "planner_online/degrees.hpp"
 #include <cmath>
 #include <cstdio>
 
 namespace graspd::graspctl {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 config::Json vector3(const graspd::Vector3& v) { return config::Json::array({v.x(), v.y(), v.z()}); }
 
@@ -155,7 +155,7 @@ std::string liveLine(const graspd::GraspStatus& s) {
   for (const graspd::FingerStatus& f : s.fingers())
     line += " | " + f.finger() + (f.contact() ? " *" : "  ") + format("%4.1f N", f.normal_force());
   line += " | q°";
-  for (double q : s.joint_angles()) line += format(" %.0f", q * kRadToDeg);
+  for (double q : s.joint_angles()) line += format(" %.0f", q * online::kDegreesPerRadian);
   line += " | loop p99 " + format("%.0f µs, max %.0f µs", s.loop().wake_latency_p99() * 1e6, s.loop().wake_latency_max() * 1e6);
   return line;
 }

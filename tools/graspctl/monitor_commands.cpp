@@ -14,8 +14,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
 // Finds graspd and its first status; prints why not and returns false.
 bool connect(DaemonClient& daemon, const ClientOptions& client, dds::Topic topic, graspd::GraspStatus& first,
              const char* command, std::ostream& err) {
@@ -49,7 +47,7 @@ int runWatch(const ClientOptions& client, const WatchOptions& options, std::ostr
   std::string state;
   long task_state = -1;
   auto heard = Clock::now();
-  while (!interrupted.load() && (options.duration <= 0.0 || since(started) < options.duration)) {
+  while (!interrupted.load() && (options.duration <= 0.0 || secondsSince(started) < options.duration)) {
     graspd::GraspPlan plan;
     while (daemon.takePlan(plan))
       out << (overwrite ? "\r\033[K" : "") << (client.json ? planJson(plan).dump() :
@@ -61,7 +59,7 @@ int runWatch(const ClientOptions& client, const WatchOptions& options, std::ostr
       task_state = s.task_state();
       if (!client.json) out << (overwrite ? "\r\033[K" : "") << stateLine(s) << "\n";
     }
-    if (since(last_live) >= options.interval) {
+    if (secondsSince(last_live) >= options.interval) {
       last_live = Clock::now();
       if (client.json) out << statusJson(s).dump() << "\n";
       else out << (overwrite ? "\r\033[K" : "") << liveLine(s) << (overwrite ? "" : "\n");
@@ -69,7 +67,7 @@ int runWatch(const ClientOptions& client, const WatchOptions& options, std::ostr
     }
     if (daemon.nextStatus(s, 0.05)) {
       heard = Clock::now();
-    } else if (since(heard) > 3.0) {
+    } else if (secondsSince(heard) > 3.0) {
       err << (overwrite ? "\n" : "") << "graspctl watch: graspd stopped answering (no status for 3 s)\n";
       return 4;
     }
@@ -111,7 +109,7 @@ int runCommand(const ClientOptions& client, const CommandOptions& options, std::
     return 4;
   }
   const auto sent = Clock::now();
-  while (since(sent) < options.timeout) {
+  while (secondsSince(sent) < options.timeout) {
     if (!daemon.nextStatus(s, 0.05)) continue;
     if (s.refusals() > refusals_before) {
       if (client.json) out << config::Json{{"type", "result"}, {"command", name}, {"refused", true}, {"reason", s.refusal()}}.dump() << "\n";

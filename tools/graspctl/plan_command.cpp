@@ -6,10 +6,10 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <numbers>
 #include <ostream>
 
 #include "plan_svg.hpp"
+#include "planner_online/degrees.hpp"
 #include "planner_online/invalid_input.hpp"
 
 namespace graspd::graspctl {
@@ -19,9 +19,7 @@ using namespace graspd::config;
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
-Json positionJson(const Vector3& p) {
+Json positionJson(const Eigen::Vector3d& p) {
   return vectorJson(p);
 }
 
@@ -48,7 +46,7 @@ Json jointAnglesJson(const config::PlanRequest& r, const Eigen::VectorXd& v) {
   for (int f = 0; f < hand.fingerCount(); ++f) {
     Json finger = Json::object();
     for (int k = 0; k < hand.fingers[f].actuated_count; ++k)
-      finger[r.hand.joints[k].name] = v[hand.jointOffset(f) + k] * kRadToDeg;
+      finger[r.hand.joints[k].name] = v[hand.jointOffset(f) + k] * online::kDegreesPerRadian;
     out[hand.finger_names[f]] = finger;
   }
   return out;
@@ -103,7 +101,7 @@ Json planJson(const config::PlanRequest& r, const PlannedGrasp& plan) {
   out["deviation_radius"] = r.settings.problem.deviation_radius;
   out["deviation_radius_source"] = std::string(config::toString(r.deviation_source));
   out["deviated_points"] = r.settings.problem.deviated_points;
-  out["joint_error_deg"] = r.joint_error * kRadToDeg;
+  out["joint_error_deg"] = r.joint_error * online::kDegreesPerRadian;
   if (r.task) {
     // d_Q⁻ ≤ −1 means the grasp force F_G already holds every disturbance of the task.
     out["task"] = Json{{"grasp_force", r.task->set.grasp_force},
@@ -164,14 +162,14 @@ void writePlanTable(const config::PlanRequest& r, const PlannedGrasp& plan, std:
     std::snprintf(line, sizeof line, "%-10s", hand.finger_names[f].c_str());
     out << line;
     for (int k = 0; k < hand.fingers[f].actuated_count; ++k) {
-      std::snprintf(line, sizeof line, " %12.1f", fin.posture[hand.jointOffset(f) + k] * kRadToDeg);
+      std::snprintf(line, sizeof line, " %12.1f", fin.posture[hand.jointOffset(f) + k] * online::kDegreesPerRadian);
       out << line;
     }
-    const Vector3 c = plan.contacts.col(f) * 1e3;
+    const Eigen::Vector3d c = plan.contacts.col(f) * 1e3;
     std::snprintf(line, sizeof line, "   (%.1f, %.1f, %.1f)\n", c.x(), c.y(), c.z());
     out << line;
   }
-  const Vector3 p = plan.wrist_in_world.translation() * 1e3;
+  const Eigen::Vector3d p = plan.wrist_in_world.translation() * 1e3;
   const Eigen::Quaterniond q(plan.wrist_in_world.linear());
   std::snprintf(line, sizeof line,
                 "wrist: position (%.1f, %.1f, %.1f) mm, orientation (w %.4f, x %.4f, y %.4f, z "

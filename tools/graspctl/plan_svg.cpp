@@ -51,25 +51,25 @@ class Canvas {
  public:
   Canvas(std::ostream& out, double half_extent) : out_(out), scale_(kView / (2 * half_extent)) {}
 
-  Eigen::Vector2d px(const View& v, const Vector3& p) const {
+  Eigen::Vector2d px(const View& v, const Eigen::Vector3d& p) const {
     return {v.x0 + kView / 2 + scale_ * p[v.a], kMargin + kTitle + kView / 2 - scale_ * p[v.b]};
   }
-  void polygon(const View& v, const std::vector<Vector3>& points, const char* style) {
+  void polygon(const View& v, const std::vector<Eigen::Vector3d>& points, const char* style) {
     std::vector<Eigen::Vector2d> flat;
-    for (const Vector3& p : points) flat.push_back(px(v, p));
+    for (const Eigen::Vector3d& p : points) flat.push_back(px(v, p));
     out_ << "<polygon points=\"";
     for (const auto& q : convexHull(flat)) out_ << q.x() << ',' << q.y() << ' ';
     out_ << "\" style=\"" << style << "\"/>\n";
   }
-  void polyline(const View& v, const std::vector<Vector3>& points, const char* style) {
+  void polyline(const View& v, const std::vector<Eigen::Vector3d>& points, const char* style) {
     out_ << "<polyline points=\"";
-    for (const Vector3& p : points) {
+    for (const Eigen::Vector3d& p : points) {
       const auto q = px(v, p);
       out_ << q.x() << ',' << q.y() << ' ';
     }
     out_ << "\" style=\"" << style << "\"/>\n";
   }
-  void dot(const View& v, const Vector3& p, double r, const char* style) {
+  void dot(const View& v, const Eigen::Vector3d& p, double r, const char* style) {
     const auto q = px(v, p);
     out_ << "<circle cx=\"" << q.x() << "\" cy=\"" << q.y() << "\" r=\"" << r << "\" style=\""
          << style << "\"/>\n";
@@ -96,21 +96,21 @@ constexpr const char* kContact = "fill:#d62728;stroke:#000;stroke-width:1";
 }  // namespace
 
 void writePlanSvg(const config::PlanRequest& request, const PlannedGrasp& plan, std::ostream& out) {
-  const ObjectShape& shape = *request.object.model;
+  const planner::ObjectShape& shape = *request.object.model;
   const Eigen::Isometry3d to_object = request.object.pose.inverse();
   HandPosture posture(request.hand.model);
   posture.update(plan.result.final().posture);
   const HandModel& hand = request.hand.model;
 
-  std::vector<std::vector<Vector3>> links, plates;
+  std::vector<std::vector<Eigen::Vector3d>> links, plates;
   double extent = shape.boundingRadius();
   for (int f = 0; f < hand.fingerCount(); ++f) {
     links.push_back(posture.chainPoints(f));
-    for (const Vector3& p : links.back()) extent = std::max(extent, p.cwiseAbs().maxCoeff());
+    for (const Eigen::Vector3d& p : links.back()) extent = std::max(extent, p.cwiseAbs().maxCoeff());
   }
   for (const PalmPlate& plate : hand.palm_plates) {
     plates.emplace_back();
-    for (const Vector3& c : plate.corners) {
+    for (const Eigen::Vector3d& c : plate.corners) {
       plates.back().push_back(posture.handPoint(c));
       extent = std::max(extent, plates.back().back().cwiseAbs().maxCoeff());
     }
@@ -121,7 +121,7 @@ void writePlanSvg(const config::PlanRequest& request, const PlannedGrasp& plan, 
   const SurfaceGraph graph = discretizeSurface(shape, 96, 64);
   std::vector<int> nodes;
   for (int f = 0; f < hand.fingerCount(); ++f) {
-    const Vector3 c = to_object * plan.contacts.col(f);
+    const Eigen::Vector3d c = to_object * plan.contacts.col(f);
     Eigen::Index best = 0;
     (graph.points.colwise() - c).colwise().squaredNorm().minCoeff(&best);
     nodes.push_back(static_cast<int>(best));
@@ -135,7 +135,7 @@ void writePlanSvg(const config::PlanRequest& request, const PlannedGrasp& plan, 
     // A posture that is not force closed at the graph's nodes has no regions to draw.
   }
 
-  std::vector<Vector3> outline;
+  std::vector<Eigen::Vector3d> outline;
   for (int k = 0; k < graph.points.cols(); ++k) outline.push_back(graph.points.col(k));
 
   const double width = 3 * kView + 4 * kMargin, height = kView + 2 * kMargin + kTitle + 60;

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <numbers>
 #include <optional>
 
 #include "config/document_file.hpp"
 #include "config/plan_request.hpp"
+#include "planner_online/degrees.hpp"
 #include "planner_online/invalid_input.hpp"
 
 namespace graspd::config {
@@ -24,8 +24,6 @@ ConfigError::ConfigError(std::string file, int line, std::string key, const std:
       key_(std::move(key)) {}
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Typed reads of one file with its lines: every failure names file, line and key path.
 class Reader {
@@ -175,14 +173,14 @@ LimitsConfig readLimits(const Reader& r, const Json& doc) {
                            {"motor_speed_deg_s", "closing_speed_deg_s", "opening_speed_deg_s",
                             "torque_margin", "fingertip_force", "approach_speed", "transfer_speed",
                             "approach_angular_speed_deg_s", "workspace", "object_mass", "object_radius", "friction"});
-  c.motor_speed = r.number(l, p, "motor_speed_deg_s", c.motor_speed, 1.0, 1000.0, kDeg);
-  c.closing_speed = r.number(l, p, "closing_speed_deg_s", c.closing_speed, 1.0, 500.0, kDeg);
-  c.opening_speed = r.number(l, p, "opening_speed_deg_s", c.opening_speed, 1.0, 500.0, kDeg);
+  c.motor_speed = r.number(l, p, "motor_speed_deg_s", c.motor_speed, 1.0, 1000.0, online::kRadiansPerDegree);
+  c.closing_speed = r.number(l, p, "closing_speed_deg_s", c.closing_speed, 1.0, 500.0, online::kRadiansPerDegree);
+  c.opening_speed = r.number(l, p, "opening_speed_deg_s", c.opening_speed, 1.0, 500.0, online::kRadiansPerDegree);
   c.torque_margin = r.number(l, p, "torque_margin", c.torque_margin, 0.1, 1.0);
   c.fingertip_force = r.number(l, p, "fingertip_force", c.fingertip_force, 0.1, 100.0);
   c.approach_speed = r.number(l, p, "approach_speed", c.approach_speed, 0.001, 1.0);
   c.transfer_speed = r.number(l, p, "transfer_speed", c.transfer_speed, 0.001, 2.0);
-  c.approach_angular_speed = r.number(l, p, "approach_angular_speed_deg_s", c.approach_angular_speed, 1.0, 180.0, kDeg);
+  c.approach_angular_speed = r.number(l, p, "approach_angular_speed_deg_s", c.approach_angular_speed, 1.0, 180.0, online::kRadiansPerDegree);
   c.object_mass = r.number(l, p, "object_mass", c.object_mass, 0.001, 50.0);
   c.object_radius = r.number(l, p, "object_radius", c.object_radius, 0.005, 2.0);
   if (l.contains("friction")) {
@@ -231,7 +229,7 @@ UncertaintyConfig readUncertainty(const Reader& r, const Json& doc) {
   const Json& u = r.object(doc["uncertainty"], p, {"contact_uncertainty", "center_of_mass_uncertainty", "joint_error_deg"});
   c.contact_uncertainty = r.number(u, p, "contact_uncertainty", c.contact_uncertainty, 0.0, 0.05);
   c.center_of_mass_uncertainty = r.number(u, p, "center_of_mass_uncertainty", c.center_of_mass_uncertainty, 0.0, 0.5);
-  c.joint_error = r.number(u, p, "joint_error_deg", c.joint_error / kDeg, 0.0, 20.0, kDeg);
+  c.joint_error = r.number(u, p, "joint_error_deg", c.joint_error / online::kRadiansPerDegree, 0.0, 20.0, online::kRadiansPerDegree);
   return c;
 }
 
@@ -273,14 +271,14 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
       const int k = static_cast<int>(o.size()) == joints ? j : j % per_finger;
       const std::string item = op + "[" + std::to_string(k) + "]";
       if (!o[k].is_number()) r.fail(item, "expected a number (degrees)");
-      c.open_posture[j] = o[k].get<double>() * kDeg;
+      c.open_posture[j] = o[k].get<double>() * online::kRadiansPerDegree;
       const int f = j / per_finger, a = j % per_finger;
       if (c.open_posture[j] < hand.model.lower[f][a] - 1e-9 || c.open_posture[j] > hand.model.upper[f][a] + 1e-9)
         r.fail(item, "outside the joint limits of " + hand.joints[a].name);
     }
   }
   c.approach_distance = r.number(s, p, "approach_distance", c.approach_distance, 0.0, 0.5);
-  c.preshape_opening = r.number(s, p, "preshape_opening_deg", c.preshape_opening / kDeg, 0.0, 90.0, kDeg);
+  c.preshape_opening = r.number(s, p, "preshape_opening_deg", c.preshape_opening / online::kRadiansPerDegree, 0.0, 90.0, online::kRadiansPerDegree);
   c.preshape_standoff = r.number(s, p, "preshape_standoff", c.preshape_standoff, 0.0, 0.1);
   c.approach_clearance = r.number(s, p, "approach_clearance", c.approach_clearance, 0.0, 0.1);
   c.put_down_clearance = r.number(s, p, "put_down_clearance", c.put_down_clearance, 0.0, 0.02);
@@ -288,7 +286,7 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   c.settle_time = r.number(s, p, "settle_time", c.settle_time, 0.0, 60.0);
   c.force_ramp_time = r.number(s, p, "force_ramp_time", c.force_ramp_time, 0.0, 10.0);
   c.hold_time = r.number(s, p, "hold_time", c.hold_time, 0.0, 3600.0);
-  c.overshoot = r.number(s, p, "overshoot_deg", c.overshoot / kDeg, 0.0, 45.0, kDeg);
+  c.overshoot = r.number(s, p, "overshoot_deg", c.overshoot / online::kRadiansPerDegree, 0.0, 45.0, online::kRadiansPerDegree);
   return c;
 }
 
@@ -339,12 +337,12 @@ PlausibilityConfig readPlausibility(const Reader& r, const Json& doc) {
   PlausibilityConfig c;
   // The PA10-7C's joint ranges, S1 S2 S3 E1 E2 W1 W2 (Mitsubishi's specification), degrees.
   constexpr double kPa10[7] = {177.0, 94.0, 174.0, 137.0, 255.0, 165.0, 255.0};
-  for (const double limit : kPa10) c.arm_joint_limits.emplace_back(-limit * kDeg, limit * kDeg);
+  for (const double limit : kPa10) c.arm_joint_limits.emplace_back(-limit * online::kRadiansPerDegree, limit * online::kRadiansPerDegree);
   if (!doc.contains("plausibility")) return c;
   const std::string p = "plausibility";
   const Json& q = r.object(doc["plausibility"], p, {"joint_tolerance_deg", "arm_joint_limits_deg", "workspace_margin",
                                                     "quaternion_tolerance", "tactile"});
-  c.joint_tolerance = r.number(q, p, "joint_tolerance_deg", c.joint_tolerance / kDeg, 0.0, 30.0, kDeg);
+  c.joint_tolerance = r.number(q, p, "joint_tolerance_deg", c.joint_tolerance / online::kRadiansPerDegree, 0.0, 30.0, online::kRadiansPerDegree);
   c.workspace_margin = r.number(q, p, "workspace_margin", c.workspace_margin, 0.0, 10.0);
   c.quaternion_tolerance = r.number(q, p, "quaternion_tolerance", c.quaternion_tolerance, 1e-9, 0.1);
   if (q.contains("arm_joint_limits_deg")) {
@@ -357,7 +355,7 @@ PlausibilityConfig readPlausibility(const Reader& r, const Json& doc) {
       if (!a[j].is_array() || a[j].size() != 2 || !a[j][0].is_number() || !a[j][1].is_number() ||
           !(a[j][0].get<double>() < a[j][1].get<double>()))
         r.fail(item, "expected [lower, upper] in degrees, lower < upper");
-      c.arm_joint_limits.emplace_back(a[j][0].get<double>() * kDeg, a[j][1].get<double>() * kDeg);
+      c.arm_joint_limits.emplace_back(a[j][0].get<double>() * online::kRadiansPerDegree, a[j][1].get<double>() * online::kRadiansPerDegree);
     }
   }
   if (q.contains("tactile")) {

@@ -7,6 +7,7 @@
 
 #include "config/document_file.hpp"
 #include "config/json_fields.hpp"
+#include "planner_online/degrees.hpp"
 #include "planner_online/invalid_input.hpp"
 
 namespace graspd::config {
@@ -139,9 +140,8 @@ HandSensorConfig readSensors(const Json& value) {
   if (value.contains("tracking")) {
     const Json& t = requireObject(value["tracking"], "sensors.tracking");
     rejectUnknownKeys(t, "sensors.tracking", {"motor_error_deg", "link_error_deg", "time_s"});
-    constexpr double kDeg = std::numbers::pi / 180.0;
-    if (t.contains("motor_error_deg")) c.motor_tracking_error = positive(t["motor_error_deg"], "sensors.tracking.motor_error_deg") * kDeg;
-    if (t.contains("link_error_deg")) c.link_tracking_error = positive(t["link_error_deg"], "sensors.tracking.link_error_deg") * kDeg;
+    if (t.contains("motor_error_deg")) c.motor_tracking_error = positive(t["motor_error_deg"], "sensors.tracking.motor_error_deg") * online::kRadiansPerDegree;
+    if (t.contains("link_error_deg")) c.link_tracking_error = positive(t["link_error_deg"], "sensors.tracking.link_error_deg") * online::kRadiansPerDegree;
     if (t.contains("time_s")) c.tracking_time = positive(t["time_s"], "sensors.tracking.time_s");
   }
   return c;

@@ -3,11 +3,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 
 #include "config/document_file.hpp"
 #include "planner/closing_posture.hpp"
 #include "planner/deviated_quality.hpp"
+#include "planner_online/degrees.hpp"
 #include "planner_online/external_wrench_set.hpp"
 #include "planner_online/invalid_input.hpp"
 
@@ -16,8 +16,6 @@ namespace graspd::config {
 using namespace graspd::planner;
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double positive(const Json& parent, const char* key, const std::string& path) {
   const std::string field = fieldPath(path, key);
@@ -118,7 +116,7 @@ std::vector<Vector3> parseGravityStates(const Json& t) {
   if (!(axis.norm() > 1e-12)) throw InvalidInput("task.rotation_axis", "must be non-zero");
   const Json& angles = requireArray(t["rotation_deg"], "task.rotation_deg");
   for (std::size_t k = 0; k < angles.size(); ++k) {
-    const double a = readNumber(angles[k], "task.rotation_deg[" + std::to_string(k) + "]") * kDeg;
+    const double a = readNumber(angles[k], "task.rotation_deg[" + std::to_string(k) + "]") * online::kRadiansPerDegree;
     // The object turns by a; gravity, fixed in the world, turns by −a in {O}.
     states.push_back(Eigen::AngleAxisd(-a, axis.normalized()) * g);
   }
@@ -162,7 +160,7 @@ std::string resolveHand(const Json& doc, const std::string& base_dir) {
 }
 
 void parseUncertainty(const Json& doc, PlanRequest& r) {
-  r.joint_error = 1.5 * kDeg;
+  r.joint_error = 1.5 * online::kRadiansPerDegree;
   r.settings.problem.deviated_points = 4;
   std::optional<double> radius;
   if (doc.contains("uncertainty")) {
@@ -170,7 +168,7 @@ void parseUncertainty(const Json& doc, PlanRequest& r) {
     rejectUnknownKeys(
         u, "uncertainty",
         {"joint_error_deg", "deviation_radius", "deviated_points", "friction_reduction"});
-    r.joint_error = numberOr(u, "joint_error_deg", "uncertainty", 1.5) * kDeg;
+    r.joint_error = numberOr(u, "joint_error_deg", "uncertainty", 1.5) * online::kRadiansPerDegree;
     if (!(r.joint_error >= 0.0)) throw InvalidInput("uncertainty.joint_error_deg", "must be ≥ 0");
     if (u.contains("deviation_radius")) {
       radius = readNumber(u["deviation_radius"], "uncertainty.deviation_radius");

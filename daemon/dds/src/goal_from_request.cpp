@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "dds/goal_message.hpp"
+#include "planner_online/degrees.hpp"
 #include "planner_online/invalid_input.hpp"
 
 namespace graspd::dds {
@@ -9,7 +10,6 @@ namespace graspd::dds {
 namespace {
 
 using online::InvalidInput;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 double number(const config::Json& parent, const std::string& key, const std::string& path) {
   if (!parent.contains(key) || !parent[key].is_number()) throw InvalidInput(path + key, "expected a number");
@@ -82,7 +82,7 @@ graspd::TaskSpec taskSpec(const config::Json& t) {
     spec.form(graspd::TASK_ROTATION);
     spec.gravity(vector3(t.at("gravity"), "task.gravity"));
     spec.rotation_axis(vector3(t.at("rotation_axis"), "task.rotation_axis"));
-    for (const config::Json& a : t.at("rotation_deg")) spec.rotation_angles().push_back(a.get<double>() * kDeg);
+    for (const config::Json& a : t.at("rotation_deg")) spec.rotation_angles().push_back(a.get<double>() * online::kRadiansPerDegree);
   }
   if (t.contains("center_of_mass_uncertainty"))
     spec.center_of_mass_uncertainty(number(t, "center_of_mass_uncertainty", "task."));
@@ -113,10 +113,10 @@ GoalFromRequest graspGoal(const config::Json& r, const std::string& goal_id) {
   g.object_spec(objectSpec(r.at("object")));
   g.friction(number(r, "friction", ""));
   graspd::UncertaintySpec& u = g.uncertainty();
-  u.joint_error(1.5 * kDeg);
+  u.joint_error(1.5 * online::kRadiansPerDegree);
   if (r.contains("uncertainty")) {
     const config::Json& ur = r["uncertainty"];
-    if (ur.contains("joint_error_deg")) u.joint_error(number(ur, "joint_error_deg", "uncertainty.") * kDeg);
+    if (ur.contains("joint_error_deg")) u.joint_error(number(ur, "joint_error_deg", "uncertainty.") * online::kRadiansPerDegree);
     if (ur.contains("deviation_radius")) {
       u.contact_deviation_given(true);
       u.contact_deviation(number(ur, "deviation_radius", "uncertainty."));

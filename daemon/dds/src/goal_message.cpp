@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dds/plan_message.hpp"
+#include "planner_online/degrees.hpp"
 #include "planner_online/invalid_input.hpp"
 
 namespace graspd::dds {
@@ -11,12 +12,11 @@ namespace graspd::dds {
 namespace {
 
 using online::InvalidInput;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // rad → the request's degrees. Rounded to 1e-9° (2e-11 rad, far below any joint's resolution) so
 // that a request sent as a goal comes back with its own numbers (30° → rad → 29.999999999999996°
 // otherwise), and graspd plans exactly what `graspctl plan` plans for the same file.
-double degrees(double rad) { return std::round(rad / kDeg * 1e9) / 1e9; }
+double degrees(double rad) { return std::round(rad / online::kRadiansPerDegree * 1e9) / 1e9; }
 
 double finite(double v, const std::string& field) {
   if (!std::isfinite(v)) throw InvalidInput(field, "expected a finite number");

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <span>
 
+#include "planner_online/degrees.hpp"
 #include "planner_online/finger_kinematics.hpp"
 
 namespace graspd::sequencer {
@@ -111,7 +112,6 @@ ClosingPreshape closingPreshape(const online::HandModel& hand, const planner::Ob
       }
     };
     char kind[48];
-    constexpr double kDeg = 3.14159265358979323846 / 180.0;
     for (int k = s.opening_steps; k >= 1; --k) {
       const double opening = s.opening * k / s.opening_steps;
       Eigen::VectorXd q = q_plan;
@@ -119,14 +119,14 @@ ClosingPreshape closingPreshape(const online::HandModel& hand, const planner::Ob
         const double o = open[offset + j];
         q[j] = o < q_plan[j] ? std::max(q_plan[j] - opening, o) : std::min(q_plan[j] + opening, o);
       }
-      std::snprintf(kind, sizeof kind, "opened %.1f°", opening / kDeg);
+      std::snprintf(kind, sizeof kind, "opened %.1f°", opening / online::kRadiansPerDegree);
       consider(q, kind);
       // One joint turned alone, either way, within its limits.
       for (int j = 0; j < n; ++j)
         for (const double sign : {-1.0, 1.0}) {
           q = q_plan;
           q[j] = std::clamp(q_plan[j] + sign * opening, scene.lower[j], scene.upper[j]);
-          std::snprintf(kind, sizeof kind, "joint %d turned %+.1f°", j + 1, (q[j] - q_plan[j]) / kDeg);
+          std::snprintf(kind, sizeof kind, "joint %d turned %+.1f°", j + 1, (q[j] - q_plan[j]) / online::kRadiansPerDegree);
           consider(q, kind);
         }
     }

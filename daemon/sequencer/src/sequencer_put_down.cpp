@@ -10,12 +10,6 @@
 
 namespace graspd::sequencer {
 
-namespace {
-
-double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
-
-}  // namespace
-
 void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what) {
   const control::LoopSnapshot& s = *in.loop;
   if (phase_ == 0) {

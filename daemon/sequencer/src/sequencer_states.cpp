@@ -12,8 +12,6 @@ namespace graspd::sequencer {
 
 namespace {
 
-double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
-
 std::string millimetres(double m) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f mm", m * 1e3);

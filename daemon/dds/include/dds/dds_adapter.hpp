@@ -26,16 +26,14 @@
 #include <thread>
 #include <vector>
 
+#include <spdlog/fwd.h>  // spdlog::logger (declared only)
+
 #include "config/daemon_config.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds/status_message.hpp"
 #include "logging/log_rate_limit.hpp"
 #include "graspd.h"
 #include "service/grasp_service.hpp"
-
-namespace spdlog {
-class logger;
-}
 
 namespace graspd::dds {
 

@@ -146,6 +146,8 @@ class GraspSequencer {
   const worker::ForceAnswer* forces() const { return forces_.get(); }
 
  private:
+  // The sequencer's clock counts ns (SequencerInputs::now_ns); its settings are in s.
+  static double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
   void enter(GraspState next, std::int64_t now_ns, SequencerActions& out);
   void finish(Outcome outcome, const std::string& cause, std::int64_t now_ns, SequencerActions& out);
   void fail(Outcome outcome, const std::string& cause, std::int64_t now_ns, SequencerActions& out);

@@ -32,6 +32,8 @@
 #include <string>
 #include <thread>
 
+#include <spdlog/fwd.h>  // spdlog::logger (declared only)
+
 #include "config/daemon_config.hpp"
 #include "logging/log_rate_limit.hpp"
 #include "control/control_loop.hpp"
@@ -46,10 +48,6 @@
 #include "service/record_writer.hpp"
 #include "service/supervisor_wakeup.hpp"
 #include "worker/grasp_worker.hpp"
-
-namespace spdlog {
-class logger;
-}
 
 namespace graspd::records {
 class RecordDirectory;
