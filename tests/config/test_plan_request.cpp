@@ -172,3 +172,33 @@ TEST_CASE("a force problem written as a document and read back is the same probl
   CHECK(q.contact_uncertainty == p.contact_uncertainty);
   CHECK(q.curvature_radius == p.curvature_radius);
 }
+
+TEST_CASE("a request naming the hand file graspd loaded takes that hand, without reading the file again") {
+  // A copy of the hands with the seed scenario beside them (its hand path is relative).
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "graspd_test_loaded_hand";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "scenarios");
+  fs::copy(configPath("hands"), dir / "hands", fs::copy_options::recursive);
+  const std::string hand_file = (dir / "hands" / "dlr_hit2.yaml").string();
+  const HandConfig loaded = loadHandConfig(hand_file);
+  std::stringstream seed;
+  seed << std::ifstream(configPath("scenarios/seed_cylinder.yaml")).rdbuf();
+  const std::string base_dir = (dir / "scenarios").string();
+  // The file then broken on disk: read again, it fails.
+  std::ofstream(hand_file) << "fingers: [";
+  CHECK_THROWS(parsePlanRequestText(seed.str(), "seed", base_dir));
+  // Named by another spelling of the same file, the loaded hand is taken as it is.
+  const std::string other_spelling = (dir / "scenarios" / ".." / "hands" / "dlr_hit2.yaml").string();
+  const PlanRequest r = parsePlanRequestText(seed.str(), "seed", base_dir, {other_spelling, &loaded});
+  CHECK(fs::equivalent(r.hand_path, hand_file));
+  CHECK(r.hand.model.finger_names == loaded.model.finger_names);
+  CHECK(r.hand.model.jointCount() == 15);
+  CHECK(r.hand.model.lower == loaded.model.lower);
+  CHECK(r.hand.model.upper == loaded.model.upper);
+  CHECK(r.hand.joints.size() == loaded.joints.size());
+  // A loaded hand of another file changes nothing: the request's own file is read (and fails).
+  const HandConfig three = loadHandConfig((dir / "hands" / "generic_three_finger.yaml").string());
+  CHECK_THROWS(parsePlanRequestText(seed.str(), "seed", base_dir, {(dir / "hands" / "generic_three_finger.yaml").string(), &three}));
+  fs::remove_all(dir);
+}

@@ -305,14 +305,16 @@ void checkReach(const Json& doc, PlanRequest& r) {
 
 }  // namespace
 
-PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir) {
+PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const LoadedHand& loaded) {
   requireObject(doc, "request");
   rejectUnknownKeys(doc, "",
                     {"description", "hand", "object", "friction", "cone_edges", "torque_scale",
                      "uncertainty", "task", "weights", "seed", "optimizer", "workspace"});
   PlanRequest r;
   r.hand_path = resolveHand(doc, base_dir);
-  r.hand = loadHandConfig(r.hand_path);
+  std::error_code ec;
+  const bool known = loaded.config != nullptr && std::filesystem::equivalent(r.hand_path, loaded.path, ec);
+  r.hand = known ? *loaded.config : loadHandConfig(r.hand_path);
   if (!doc.contains("object")) throw InvalidInput("object", "is required");
   r.object = parseObjectRequest(doc["object"]);
   auto& wrench = r.settings.problem.wrench;
@@ -351,10 +353,10 @@ PlanRequest readPlanRequest(const std::string& path) {
 }
 
 PlanRequest parsePlanRequestText(const std::string& text, const std::string& source,
-                                 const std::string& base_dir) {
+                                 const std::string& base_dir, const LoadedHand& loaded) {
   const auto first = text.find_first_not_of(" \t\r\n");
   const bool json = first != std::string::npos && text[first] == '{';
-  return parsePlanRequest(json ? parseJson(text, source) : parseYaml(text, source), base_dir);
+  return parsePlanRequest(json ? parseJson(text, source) : parseYaml(text, source), base_dir, loaded);
 }
 
 ObjectRequest parseObjectRequest(const Json& o) {

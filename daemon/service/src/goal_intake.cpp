@@ -98,7 +98,7 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
     throw InvalidInput("options.center_of_mass_uncertainty", "expected 0 … 0.5 m");
   if (request.mass) checkMass(*request.mass, config.limits);  // before the costly parse
   auto parsed = std::make_shared<config::PlanRequest>(
-      config::parsePlanRequestText(request.document, request.source, request.base_dir));
+      config::parsePlanRequestText(request.document, request.source, request.base_dir, {config.hand_path, &config.hand}));
   if (parsed->hand.model.jointCount() != config.hand.model.jointCount() ||
       parsed->hand.model.fingerCount() != config.hand.model.fingerCount())
     throw InvalidInput("hand", "the request's hand (" + parsed->hand_path + ") is not the hand graspd drives (" +

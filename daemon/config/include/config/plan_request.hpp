@@ -80,10 +80,18 @@ struct PlanRequest {
   double friction_reduction = 1.0;                               // k of the robustness study
 };
 
+// A hand file already read (graspd's own, loaded at start or SIGHUP): a request that names the
+// same file (std::filesystem::equivalent) takes this configuration instead of reading and
+// parsing the file again (2.3 ms of a goal's way to its plan, measured in bench_dds).
+struct LoadedHand {
+  std::string path;
+  const HandConfig* config = nullptr;
+};
+
 // `base_dir`: where relative paths (the hand file) are resolved. Throws planner::InvalidInput
 // naming the field: unknown keys, an unknown hand, bad dimensions, μ ≤ 0, an object out of the
 // arm's reach, a task without disturbances, …
-PlanRequest parsePlanRequest(const Json& document, const std::string& base_dir);
+PlanRequest parsePlanRequest(const Json& document, const std::string& base_dir, const LoadedHand& loaded = {});
 
 // The `object` entry alone (shape, dimensions, pose), with the same checks and messages.
 ObjectRequest parseObjectRequest(const Json& object);
@@ -95,6 +103,6 @@ PlanRequest readPlanRequest(const std::string& path);
 // A request given as text (JSON when it starts with '{', else YAML); `source` names it in
 // error messages, `base_dir` resolves its paths.
 PlanRequest parsePlanRequestText(const std::string& text, const std::string& source,
-                                 const std::string& base_dir);
+                                 const std::string& base_dir, const LoadedHand& loaded = {});
 
 }  // namespace graspd::config
