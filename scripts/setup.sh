@@ -18,7 +18,7 @@ packages=(
   libyaml-cpp-dev      # yaml-cpp: hand models, scenarios and plan requests written in YAML
   catch2               # Catch2 v2: unit and integration tests, registered with CTest
   libbenchmark-dev     # Google Benchmark: bench/ (performance targets are measured there)
-  clang-tidy-19        # the naming convention of .clang-tidy, checked by scripts/test.sh (19 takes 306 s where 14 took 379)
+  clang-tidy-19        # the naming convention of .clang-tidy, checked by scripts/test.sh (19's naming check: 0.4 s of a file where 14's took 5.1 s)
   zlib1g-dev           # zlib's crc32: the CRC-32 of the PA10 and Tekscan frames (drivers/wire)
   clang                # clang++ for the builds gcc cannot do: libFuzzer targets, ThreadSanitizer
   libclang-rt-14-dev   # clang's sanitizer and libFuzzer runtimes (tests/sanitizers/)

@@ -15,7 +15,8 @@ namespace graspd::graspctl {
 
 using namespace graspd::config;
 // The online names by declaration, not a using-directive: the unity build joins this file with
-// the planner's commands, and online::Vector3 beside planner::Vector3 would be ambiguous.
+// graspctl's other commands, where online::Vector3 beside the IDL's graspd::Vector3 (graspd.h)
+// would be ambiguous.
 using online::ForceConstraint;
 using online::ForceOptimizer;
 using online::ForceVerification;

@@ -82,7 +82,7 @@ struct PlanRequest {
 
 // A hand file already read (graspd's own, loaded at start or SIGHUP): a request that names the
 // same file (std::filesystem::equivalent) takes this configuration instead of reading and
-// parsing the file again (2.3 ms of a goal's way to its plan, measured in bench_dds).
+// parsing the file again (2.3 ms of a goal's way to its plan in a profile of bench_dds).
 struct LoadedHand {
   std::string path;
   const HandConfig* config = nullptr;

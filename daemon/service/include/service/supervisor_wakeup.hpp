@@ -4,9 +4,10 @@
 // snapshots, time-outs and the watchdog are still looked at every 5 ms.
 //
 // Who may notify: any non-real-time thread (the worker, the goal intake, command()'s caller; a
-// stop request is seen at the next tick). The control loop never does: its side stays wait-free, and the supervisor reads its
-// snapshots each tick. A notification that comes while the supervisor is busy is kept for its
-// next wait, so none is lost; several coalesce into one wake-up.
+// stop request is seen at the next tick). The control loop never does: its side stays
+// wait-free, and the supervisor reads its snapshots each tick. A notification that comes while
+// the supervisor is busy is kept for its next wait, so none is lost; several coalesce into one
+// wake-up.
 // waitFromSupervisor: the ONE supervisor thread. Both calls take a mutex for a few instructions.
 #pragma once
 
