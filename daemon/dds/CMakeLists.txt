@@ -32,6 +32,7 @@ add_library(graspd_dds STATIC
   src/dds_participant.cpp
   src/goal_from_request.cpp
   src/goal_message.cpp
+  src/goal_results.cpp
   src/message_bounds.cpp
   src/plan_message.cpp
   src/status_message.cpp

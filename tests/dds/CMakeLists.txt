@@ -13,8 +13,9 @@ if(GRASPD_SANITIZE)
 endif()
 
 # The conversions between the DDS types and graspd's own, the participant's QoS and loopback
-# delivery.
-graspd_test(test_dds_messages test_dds_messages.cpp test_dds_participant.cpp test_message_bounds.cpp ENV ${fastdds_asan})
+# delivery, the results waiting for their records.
+graspd_test(test_dds_messages test_dds_messages.cpp test_dds_participant.cpp test_goal_results.cpp test_message_bounds.cpp
+            ENV ${fastdds_asan})
 target_link_libraries(test_dds_messages PRIVATE graspd::dds)
 
 # graspd and graspctl as processes, through DDS, against an in-process simulated world (the rig

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "dds_rig.hpp"
@@ -89,23 +90,48 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
     if (rig.client->send(burst)) ++sent;
     else ++unsent;
   }
-  // The running goal's abort, right behind the burst.
+  // The running goal's abort, right behind the burst. It has acted at the first sign: a status
+  // of "running" in ABORT or IDLE, a status of another goal (one of the burst, taken the moment
+  // graspd is IDLE, so that the 100 Hz status may show neither), or the result of "running".
   const auto abort_sent = Clock::now();
   graspd::GraspCommand abort;
   abort.goal_id("running");
   abort.kind(graspd::COMMAND_ABORT);
   REQUIRE(rig.client->send(abort));
-  const graspd::GraspStatus aborting = rig.waitStatus(
-      [](const graspd::GraspStatus& st) { return st.state() == "ABORT" || st.state() == "IDLE"; }, 10.0, "ABORT");
+  double acted = -1.0;
+  std::optional<graspd::GraspResult> running_result;
+  std::vector<graspd::GraspResult> burst_results;
+  auto takeResults = [&] {
+    graspd::GraspResult r;
+    while (rig.client->takeResult(r)) {
+      if (r.goal_id() == "running") running_result = r;
+      else burst_results.push_back(r);
+    }
+  };
+  while (!running_result && since(abort_sent) < 10.0) {
+    takeResults();
+    graspd::GraspStatus st;
+    const bool heard = rig.client->nextStatus(st, 0.002);
+    const bool ended = running_result || (heard && (st.goal_id() != "running" || st.state() == "ABORT" || st.state() == "IDLE"));
+    if (ended && acted < 0.0) acted = since(abort_sent);
+  }
+  INFO("graspd's log:\n" << rig.graspd->output());
+  REQUIRE(running_result);
   // The 50 ms target is bench_supervisor's (Release: 5 ms); this sanitized build, its world and
   // 10 000 refusals on two cores are held to a bound that still tells "at once" from "behind the
   // burst" (the issue's freeze was minutes).
-  const double acted = since(abort_sent);
   CAPTURE(acted);
+  CHECK(acted >= 0.0);
   CHECK(acted < 0.2);
-  CHECK(aborting.goal_id() == "running");
+  // Its result says so, with the record graspd wrote as it ended.
+  CHECK(running_result->state() == "IDLE");
+  CHECK(running_result->outcome() == "aborted");
+  CHECK(running_result->cause() == "abort command");
+  CHECK(running_result->flight_record().empty());
+  CHECK(std::filesystem::exists(running_result->record()));
   // Every goal sent is refused (a goal runs, or its bounds), counted as lost by graspd, or — of
-  // the burst still on its way when an abort left graspd IDLE — accepted (and aborted here).
+  // the burst still on its way when the abort left graspd IDLE — accepted, aborted here as its
+  // status shows it, and answered by its result.
   const auto deadline = Clock::now() + std::chrono::seconds(120);
   std::uint64_t answered = 0;
   std::set<std::string> accepted;
@@ -113,18 +139,24 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
     graspd::GraspRefusal r;
     while (rig.client->takeRefusal(r)) {
     }
+    takeResults();
     if (!rig.client->nextStatus(s, 0.2)) continue;
-    if (s.goal_id().rfind("burst-", 0) == 0 && accepted.insert(s.goal_id()).second) {
+    if (s.goal_id().rfind("burst-", 0) == 0 && s.state() != "IDLE" && accepted.insert(s.goal_id()).second) {
       graspd::GraspCommand stop;
       stop.kind(graspd::COMMAND_ABORT);
       REQUIRE(rig.client->send(stop));
     }
-    answered = s.refusals() - refusals_before + s.goals_lost() + accepted.size();
+    answered = s.refusals() - refusals_before + s.goals_lost() + burst_results.size();
     if (answered >= static_cast<std::uint64_t>(sent)) break;
+  }
+  for (const graspd::GraspResult& r : burst_results) {
+    INFO(r.goal_id() << ": " << r.outcome() << " (" << r.cause() << ")");
+    CHECK(r.goal_id().rfind("burst-", 0) == 0);
+    CHECK(r.outcome() == "aborted");
   }
   std::string accepted_ids;
   for (const auto& id : accepted) accepted_ids += id + " ";
-  INFO("accepted after the abort: " << (accepted.empty() ? "none" : accepted_ids));
+  INFO("accepted after the abort: " << (accepted.empty() ? "none" : accepted_ids) << "; results " << burst_results.size());
   INFO("sent " << sent << ", unsent " << unsent << ", refused " << s.refusals() - refusals_before << ", lost "
                << s.goals_lost() << ", deferred " << s.goals_deferred());
   CHECK(answered >= static_cast<std::uint64_t>(sent));
@@ -241,6 +273,16 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   REQUIRE(code == std::optional<int>(0));
   CHECK(since(stop) < 25.0);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Its result went out before graspd exited: aborted by the stop, with its record.
+  graspd::GraspResult result;
+  std::optional<graspd::GraspResult> stopped;
+  while (rig.client->takeResult(result))
+    if (result.goal_id() == "stopped") stopped = result;
+  REQUIRE(stopped);
+  CHECK(stopped->state() == "IDLE");
+  CHECK(stopped->outcome() == "aborted");
+  CHECK_THAT(stopped->cause(), Contains("graspd is stopping (SIGTERM)"));
+  CHECK(std::filesystem::exists(stopped->record()));
   const Eigen::Vector3d after = rig.world.snapshot().object_pose.translation();
   CHECK(std::abs(after.z() - rest.z()) < 0.003);
   CHECK((after - rest).head<2>().norm() < 0.03);

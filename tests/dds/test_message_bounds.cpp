@@ -106,3 +106,20 @@ TEST_CASE("A request document's field is named as the goal's IDL field") {
   CHECK(graspd::dds::idlMessage("task.mass", "task.mass: expected (0, 2] kg") == "object_spec.mass: expected (0, 2] kg");
   CHECK(graspd::dds::idlMessage("", "a goal runs") == "a goal runs");
 }
+
+TEST_CASE("A reason graspd writes stays within the failure bound, escapes and the cut's length included") {
+  using graspd::dds::boundedFailure;
+  const std::string fits(MessageBounds::kFailureBytes, 'r');
+  CHECK(boundedFailure(fits) == fits);  // at the bound: as it is
+  const std::string plain(5000, 'r');
+  const std::string cut = boundedFailure(plain);
+  CHECK(cut.size() <= MessageBounds::kFailureBytes);
+  CHECK(cut.size() > MessageBounds::kFailureBytes / 2);  // most of the bound still says something
+  CHECK(cut.rfind(std::string(100, 'r'), 0) == 0);
+  CHECK(cut.find("5000") != std::string::npos);  // the length that was cut from
+  // Every byte a control character: each escapes to four bytes.
+  const std::string controls(5000, '\x01');
+  const std::string escaped = boundedFailure(controls);
+  CHECK(escaped.size() <= MessageBounds::kFailureBytes);
+  CHECK(escaped.rfind("\\x01\\x01", 0) == 0);
+}

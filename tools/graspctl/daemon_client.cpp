@@ -35,6 +35,7 @@ DaemonClient::DaemonClient(const ClientOptions& options)
   (void)participant_.reader(dds::Topic::Plan);
   (void)participant_.reader(dds::Topic::Forces);
   (void)participant_.reader(dds::Topic::Refusal);
+  (void)participant_.reader(dds::Topic::Result);
 }
 
 bool DaemonClient::waitForGraspd(dds::Topic topic, double seconds) {
@@ -98,6 +99,10 @@ bool DaemonClient::takePlan(graspd::GraspPlan& out) { return dds::takeNext(parti
 
 bool DaemonClient::takeRefusal(graspd::GraspRefusal& out) {
   return dds::takeNext(participant_.reader(dds::Topic::Refusal), out);
+}
+
+bool DaemonClient::takeResult(graspd::GraspResult& out) {
+  return dds::takeNext(participant_.reader(dds::Topic::Result), out);
 }
 
 bool DaemonClient::takeForces(graspd::GraspForces& out) {

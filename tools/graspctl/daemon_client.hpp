@@ -1,6 +1,6 @@
 // DaemonClient: graspctl's end of graspd's DDS interface (docs/dds.md) — a participant on the
 // chosen domain with writers of graspd/goal and graspd/command and readers of graspd/status,
-// graspd/plan, graspd/forces and graspd/refusal, the QoS of dds_participant.hpp. Used by
+// graspd/plan, graspd/forces, graspd/refusal and graspd/result, the QoS of dds_participant.hpp. Used by
 // `graspctl goal`, `watch`, `status`, `abort`, `release`, `reset`, `confirm-empty`.
 //
 // Goals and commands are volatile: a sample written before graspd's reader has matched is
@@ -51,6 +51,7 @@ class DaemonClient {
   // The next forces sample within `seconds`, taken as soon as it arrives (false: none came).
   bool nextForces(graspd::GraspForces& out, double seconds);
   bool takeRefusal(graspd::GraspRefusal& out);
+  bool takeResult(graspd::GraspResult& out);  // how a goal ended: one per accepted goal
 
  private:
   ClientOptions options_;

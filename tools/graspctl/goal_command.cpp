@@ -96,7 +96,20 @@ class GoalFollower {
     reason_ = reason;
     return result(err);
   }
-  // True once the goal has ended (or was refused); then result() says how.
+  // graspd/result named this goal: how it ended, and its records.
+  void ended(const graspd::GraspResult& r) {
+    if (r.state() != state_ && !client_.json) {  // the status with the end may not have come
+      std::string line = r.state() + " " + id_ + ": " + r.outcome();
+      if (!r.cause().empty()) line += " (" + r.cause() + ")";
+      out_ << line << "\n";
+    }
+    state_ = r.state();
+    outcome_ = r.outcome();
+    reason_ = r.cause();
+    record_ = r.record();
+    flight_record_ = r.flight_record();
+  }
+  // True once graspd refused the goal (then result() says so); statuses are shown and plotted.
   bool status(const graspd::GraspStatus& s, std::uint32_t refusals_before) {
     if (s.refusals() > refusals_before && s.refused_id() == id_) {
       refused_ = true;
@@ -114,14 +127,7 @@ class GoalFollower {
       out_ << (client_.json ? statusJson(s).dump() : stateLine(s)) << "\n" << std::flush;
     }
     contacts(s);
-    record_ = s.record();
     loop_ = s.loop();
-    if ((s.state() == "IDLE" && s.outcome() != "none") || s.state() == "FAULT") {
-      outcome_ = s.state() == "FAULT" ? "fault" : s.outcome();
-      reason_ = s.cause();
-      // The record is written as the goal ends: give it one more status to arrive.
-      return !record_.empty() || s.state() == "FAULT" || ++final_statuses_ > 50;
-    }
     return false;
   }
 
@@ -131,13 +137,14 @@ class GoalFollower {
     if (client_.json) {
       out_ << config::Json{{"type", "result"},   {"goal_id", id_},        {"succeeded", ok},
                            {"refused", refused_}, {"outcome", outcome_},  {"cause", reason_},
-                           {"record", record_}}.dump()
+                           {"record", record_},   {"flight_record", flight_record_}}.dump()
            << "\n";
     } else if (refused_) {
       err << "graspctl goal: graspd refused goal " << id_ << ": " << reason_ << "\n";
     } else {
       out_ << "goal " << id_ << " " << (ok ? "succeeded" : outcome_) << (reason_.empty() ? "" : ": " + reason_) << "\n";
       if (!record_.empty()) out_ << "record: " << record_ << "\n";
+      if (!flight_record_.empty()) out_ << "flight record: " << flight_record_ << "\n";
       if (options_.output) out_ << "output: " << *options_.output << " (plan.txt, plan.svg, run.svg, run.jsonl)\n";
       char line[160];
       std::snprintf(line, sizeof line, "loop: wake latency p99 %.0f µs, max %.0f µs; execution p99 %.0f µs; %llu overruns in %llu cycles\n",
@@ -194,13 +201,12 @@ class GoalFollower {
   const ClientOptions& client_;
   const GoalCommandOptions& options_;
   std::ostream& out_;
-  std::string state_, outcome_, reason_, record_;
+  std::string state_, outcome_, reason_, record_, flight_record_;
   long task_state_ = -1;
   std::vector<bool> contact_;
   std::ofstream run_;  // --output: every message of the goal
   RunPlot plot_;
   bool refused_ = false;
-  int final_statuses_ = 0;
   graspd::LoopStatistics loop_;
   long forces_state_ = -1;
   bool forces_feasible_ = false;
@@ -249,6 +255,12 @@ int follow(DaemonClient& daemon, GoalFollower& follower, const std::string& id, 
     graspd::GraspRefusal refusal;
     while (daemon.takeRefusal(refusal))
       if (refusal.message() == graspd::REFUSED_GOAL && refusal.goal_id() == id) return follower.refused(refusal.reason(), err);
+    graspd::GraspResult result;
+    while (daemon.takeResult(result))
+      if (result.goal_id() == id) {
+        follower.ended(result);
+        return follower.result(err);
+      }
     graspd::GraspStatus status;
     if (daemon.nextStatus(status, 0.05)) {
       heard = Clock::now();
@@ -282,7 +294,9 @@ int runGoal(const std::string& path, const ClientOptions& client, const GoalComm
   installInterruptHandler();
   DaemonClient daemon(client);
   graspd::GraspStatus status;
+  // graspd's reader of goals and its writer of results: a goal whose end could not be heard is not sent.
   if (!daemon.waitForGraspd(dds::Topic::Goal, client.connect_timeout) ||
+      !daemon.waitForGraspd(dds::Topic::Result, client.connect_timeout) ||
       !daemon.nextStatus(status, client.connect_timeout)) {
     err << "graspctl goal: " << (interrupted.load() ? "interrupted" : daemon.noAnswer(client.connect_timeout)) << "\n";
     return interrupted.load() ? 130 : 4;

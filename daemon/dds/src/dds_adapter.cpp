@@ -2,6 +2,7 @@
 #include "dds/dds_adapter.hpp"
 
 #include <chrono>
+#include <limits>
 #include <tuple>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -71,6 +72,7 @@ DdsAdapter::DdsAdapter(service::GraspService& service, const config::DaemonConfi
   (void)participant_.writer(Topic::Plan);
   (void)participant_.writer(Topic::Forces);
   (void)participant_.writer(Topic::Refusal);
+  (void)participant_.writer(Topic::Result);
 }
 
 DdsAdapter::~DdsAdapter() {
@@ -88,12 +90,20 @@ void DdsAdapter::start() {
 }
 
 void DdsAdapter::stop() {
-  if (running_.exchange(false) && thread_.joinable()) thread_.join();
+  if (!running_.exchange(false) || !thread_.joinable()) return;
+  thread_.join();
+  // What the supervisor queued as it stopped (a goal cut short by shutdown ends too), and every
+  // result still waiting: graspd will not write their records any more.
+  publishOutgoing();
+  while (results_.takeReady(std::numeric_limits<std::int64_t>::max(), result_sample_))
+    (void)participant_.writer(Topic::Result).write(&result_sample_);
 }
 
 void DdsAdapter::onEvent(const service::ServiceEvent& event) {
   using Kind = service::ServiceEvent::Kind;
-  if (event.kind != Kind::GoalRejected && event.kind != Kind::CommandRejected && event.kind != Kind::Record) return;
+  if (event.kind != Kind::GoalRejected && event.kind != Kind::CommandRejected && event.kind != Kind::Record &&
+      event.kind != Kind::Ended && event.kind != Kind::Fault)
+    return;
   {
     std::lock_guard<std::mutex> lock(outgoing_mutex_);
     outgoing_.events.push_back(event);
@@ -126,8 +136,7 @@ void DdsAdapter::onForces(const std::string& goal_id, int task_state, const work
 
 void DdsAdapter::refuse(const RefusalNote& note) {
   refusal_.id = note.id.size() <= MessageBounds::kIdBytes ? note.id : logging::printable(note.id);
-  refusal_.reason = note.reason.size() <= MessageBounds::kFailureBytes ? note.reason
-                                                                        : logging::printable(note.reason, MessageBounds::kFailureBytes);
+  refusal_.reason = boundedFailure(note.reason);
   ++refusal_.count;
   graspd::GraspRefusal m;
   m.goal_id(refusal_.id);
@@ -209,11 +218,17 @@ void DdsAdapter::publishOutgoing() {
     std::lock_guard<std::mutex> lock(outgoing_mutex_);
     std::swap(out, outgoing_);
   }
+  using Kind = service::ServiceEvent::Kind;
   for (const service::ServiceEvent& e : out.events) {
-    if (e.kind == service::ServiceEvent::Kind::Record) {
+    if (e.kind == Kind::Ended) {
+      results_.ended(e, rt::monotonicNowNs());
+    } else if (e.kind == Kind::Fault) {
+      results_.written(e);
+    } else if (e.kind == Kind::Record) {
       record_goal_ = e.goal_id;
       record_ = e.text;
-    } else if (e.kind == service::ServiceEvent::Kind::CommandRejected) {
+      results_.written(e);
+    } else if (e.kind == Kind::CommandRejected) {
       refuse({graspd::REFUSED_COMMAND, idlCommand(e.command), command_ids_[static_cast<std::size_t>(e.command)], e.field,
               outcomeText(e)});
     } else {
@@ -224,6 +239,8 @@ void DdsAdapter::publishOutgoing() {
   if (out.normal_forces_changed) normal_forces_ = out.normal_forces;
   for (graspd::GraspPlan& p : out.plans) (void)participant_.writer(Topic::Plan).write(&p);
   for (graspd::GraspForces& f : out.forces) (void)participant_.writer(Topic::Forces).write(&f);
+  while (results_.takeReady(rt::monotonicNowNs(), result_sample_))
+    (void)participant_.writer(Topic::Result).write(&result_sample_);
 }
 
 void DdsAdapter::publishStatus() {

@@ -27,7 +27,7 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-constexpr std::size_t kTopics = 6;
+constexpr std::size_t kTopics = 7;
 // Participants on one machine find each other by unicast to 127.0.0.1 on the ports of these
 // many participant ids (graspd, its clients and tests at once).
 constexpr std::uint32_t kLocalParticipants = 32;
@@ -42,6 +42,7 @@ fdds::TypeSupport typeSupport(Topic t) {
     case Topic::Plan: return fdds::TypeSupport(new graspd::GraspPlanPubSubType());
     case Topic::Forces: return fdds::TypeSupport(new graspd::GraspForcesPubSubType());
     case Topic::Refusal: return fdds::TypeSupport(new graspd::GraspRefusalPubSubType());
+    case Topic::Result: return fdds::TypeSupport(new graspd::GraspResultPubSubType());
   }
   return fdds::TypeSupport(new graspd::GraspStatusPubSubType());
 }
@@ -88,14 +89,16 @@ void applyQos(Qos& q, Topic t) {
 
 const char* topicName(Topic t) {
   static constexpr std::array<const char*, kTopics> kNames{"graspd/goal", "graspd/command", "graspd/status",
-                                                          "graspd/plan", "graspd/forces", "graspd/refusal"};
+                                                          "graspd/plan", "graspd/forces", "graspd/refusal",
+                                                          "graspd/result"};
   return kNames[index(t)];
 }
 
 const char* typeName(Topic t) {
   static constexpr std::array<const char*, kTopics> kNames{"graspd::GraspGoal", "graspd::GraspCommand",
                                                           "graspd::GraspStatus", "graspd::GraspPlan",
-                                                          "graspd::GraspForces", "graspd::GraspRefusal"};
+                                                          "graspd::GraspForces", "graspd::GraspRefusal",
+                                                          "graspd::GraspResult"};
   return kNames[index(t)];
 }
 
@@ -106,7 +109,8 @@ TopicQos topicQos(Topic t) {
     case Topic::Status: return {false, false, 1};
     case Topic::Plan: return {true, true, 1};
     case Topic::Forces: return {true, false, 4};
-    case Topic::Refusal: return {true, false, 64};
+    case Topic::Refusal:
+    case Topic::Result: return {true, false, 64};
   }
   return {};
 }

@@ -90,4 +90,14 @@ std::string idlMessage(const std::string& request_field, const std::string& mess
   return idlField(request_field) + message.substr(request_field.size());
 }
 
+std::string boundedFailure(const std::string& text) {
+  if (text.size() <= MessageBounds::kFailureBytes) return text;
+  // printable() keeps max_bytes of the text, then escapes (up to 4 bytes each) and adds its
+  // "… (N bytes)": halve what is kept until the whole fits.
+  std::size_t keep = MessageBounds::kFailureBytes - 32;
+  std::string cut = logging::printable(text, keep);
+  while (cut.size() > MessageBounds::kFailureBytes && keep > 1) cut = logging::printable(text, keep /= 2);
+  return cut;
+}
+
 }  // namespace graspd::dds

@@ -264,6 +264,9 @@ void GraspService::safeShutdown() {
   if (std::optional<config::Json> record = sequencer_->shutdownRecord(rt::monotonicNowNs())) {
     addLoopAndDevices(*record);
     (void)writer_->graspFromSupervisor(sequencer_->goalId(), std::move(*record));
+    // A goal in FAULT ended at its fault (and said so then).
+    if (sequencer_->state() != sequencer::GraspState::Fault)
+      publish({ServiceEvent::Kind::Ended, sequencer_->goalId(), sequencer_->state(), sequencer_->outcome(), sequencer_->cause()});
   }
   control::LoopCommand hold;
   hold.generation = ~std::uint64_t{0};

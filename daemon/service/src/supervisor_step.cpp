@@ -197,11 +197,12 @@ void GraspService::apply(const sequencer::SequencerActions& a) {
     if (!writer_->flightFromSupervisor(sequencer_->goalId(), sequencer_->cause(), deviceNotes()))
       logger_->error("the flight record of this fault is not written: {} records wait already", RecordWriter::kMaxQueued);
   }
-  if (a.record) {
+  if (a.record) {  // the sequencer makes a goal's record exactly when the goal ends
     config::Json record = *a.record;
     addLoopAndDevices(record);
     if (!writer_->graspFromSupervisor(sequencer_->goalId(), std::move(record)))
       logger_->error("the grasp record of {} is not written: {} records wait already", id, RecordWriter::kMaxQueued);
+    publish({ServiceEvent::Kind::Ended, sequencer_->goalId(), sequencer_->state(), sequencer_->outcome(), sequencer_->cause()});
   }
   if (sequencer_->state() == sequencer::GraspState::Idle && last_state_ != sequencer::GraspState::Idle) {
     const std::string text = std::string(sequencer::toString(sequencer_->outcome())) +

@@ -1,6 +1,7 @@
 // DdsAdapter: graspd's public DDS interface (docs/dds.md) on graspd's internal one. It reads
 // graspd/goal and graspd/command and hands them to the GraspService; it writes graspd/plan and
-// graspd/forces as the worker answers, graspd/refusal for every refusal, and graspd/status at
+// graspd/forces as the worker answers, graspd/refusal for every refusal, graspd/result for every
+// goal that ended (once its record is written: goal_results.hpp), and graspd/status at
 // dds.status_rate_hz from the loop's snapshot buffer and the service's status.
 //
 // Threads: one publisher thread of its own (start() … stop()) takes the readers, converts and
@@ -30,6 +31,7 @@
 
 #include "config/daemon_config.hpp"
 #include "dds/dds_participant.hpp"
+#include "dds/goal_results.hpp"
 #include "dds/status_message.hpp"
 #include "logging/log_rate_limit.hpp"
 #include "graspd.h"
@@ -95,6 +97,8 @@ class DdsAdapter : public service::GraspListener {
   Refusal refusal_;
   logging::LogRateLimit refusal_log_;  // a burst of refusals is a summary line, not a line each
   std::string record_goal_, record_;
+  GoalResults results_;
+  graspd::GraspResult result_sample_;
   graspd::GraspGoal goal_sample_;
   graspd::GraspCommand command_sample_;
   std::array<std::string, 4> command_ids_;  // per command kind: the goal_id it was sent with

@@ -49,4 +49,9 @@ std::string idlField(const std::string& request_field);
 // A refusal's message ("task.mass: expected …") with its leading field under the IDL's name.
 std::string idlMessage(const std::string& request_field, const std::string& message);
 
+// A reason or cause graspd writes (GraspRefusal.reason, GraspResult.cause) within
+// kFailureBytes: as it is when it fits, else cut, escaped and its length said
+// (logging::printable), escapes and the length included in the bound. Never throws.
+std::string boundedFailure(const std::string& text);
+
 }  // namespace graspd::dds

@@ -61,8 +61,11 @@ enum class CommandKind : std::uint8_t { Abort, Release, Reset, ConfirmEmpty };
 const char* toString(CommandKind kind) noexcept;  // "abort", "release", "reset", "confirm_empty"
 
 struct ServiceEvent {
+  // Ended: a goal ended, into IDLE or FAULT (state), its grasp record queued; text its cause.
+  // Finished: graspd is IDLE again after a goal (also after a fault's reset).
+  // Record / Fault: a grasp record / flight record written (text the path).
   // Reload: a SIGHUP's configuration applied (text empty) or refused (text says why).
-  enum class Kind { Transition, GoalAccepted, GoalRejected, CommandRejected, Finished, Fault, Record, Warning, Reload };
+  enum class Kind { Transition, GoalAccepted, GoalRejected, CommandRejected, Ended, Finished, Fault, Record, Warning, Reload };
   ServiceEvent() = default;
   ServiceEvent(Kind k, std::string goal, sequencer::GraspState s, sequencer::Outcome o, std::string what,
                std::string refused_field = {})
