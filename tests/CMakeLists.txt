@@ -36,9 +36,8 @@ graspd_test_options(random_plan_requests)
 # build: CTest starts the costly ones first, so that on two cores they run beside the many short
 # ones rather than after them. LOCK: a CTest RESOURCE_LOCK, so that no two test cases holding it
 # run at once. ENV: an environment variable of every case (and of the processes it starts).
-# SERIAL: each case runs with nothing else beside it (CTest's RUN_SERIAL).
 function(graspd_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SERIAL" "COST;LOCK;ENV" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST;LOCK;ENV" "")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE test_support)
   graspd_test_options(${name})
@@ -51,9 +50,6 @@ function(graspd_test name)
   endif()
   if(arg_ENV)
     list(APPEND properties ENVIRONMENT ${arg_ENV})
-  endif()
-  if(arg_SERIAL)
-    list(APPEND properties RUN_SERIAL TRUE)
   endif()
   # --warn NoTests: an entry whose name matches no test case fails instead of passing empty (a
   # ';' in a TEST_CASE name splits it into two such entries).
@@ -81,14 +77,14 @@ add_subdirectory(build)
 add_test(NAME "sanitizers: ThreadSanitizer stress of the lock-free buffers"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh tsan ${CMAKE_BINARY_DIR}/sanitizer-tsan)
 # graspd's threads under ThreadSanitizer (the whole project built with clang and TSan, the
-# held-object tests run): built beside the other tests, run alone (the simulated world is timed).
+# held-object tests run): built beside the other tests, run as one of the simulated worlds.
 add_test(NAME "sanitizers: ThreadSanitizer build of graspd's threads"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_service_tsan.sh build ${CMAKE_BINARY_DIR}/sanitizer-tsan-service)
 set_tests_properties("sanitizers: ThreadSanitizer build of graspd's threads" PROPERTIES FIXTURES_SETUP service_tsan COST 400)
 add_test(NAME "sanitizers: ThreadSanitizer on SIGHUP storms and a stop while a grasp holds"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_service_tsan.sh run ${CMAKE_BINARY_DIR}/sanitizer-tsan-service)
 set_tests_properties("sanitizers: ThreadSanitizer on SIGHUP storms and a stop while a grasp holds" PROPERTIES
-                     FIXTURES_REQUIRED service_tsan RUN_SERIAL TRUE)
+                     FIXTURES_REQUIRED service_tsan RESOURCE_LOCK simulated_world)
 add_test(NAME "sanitizers: libFuzzer on every decoder, 20 s each"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh fuzz ${CMAKE_BINARY_DIR}/sanitizer-fuzz 20)
 set_tests_properties("sanitizers: ThreadSanitizer stress of the lock-free buffers"

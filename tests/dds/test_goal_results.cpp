@@ -92,7 +92,7 @@ TEST_CASE("Records match goals in the order the goals ended when a client reuses
   CHECK(r.record() == "/records/2.json");
 }
 
-TEST_CASE("Beyond its capacity the oldest waiting result goes out as it is; a long cause is cut to the failure bound") {
+TEST_CASE("Beyond its capacity the oldest waiting result goes out as it is, and a long cause is cut to the failure bound") {
   GoalResultSettings settings;
   settings.capacity = 2;
   GoalResults results(settings);

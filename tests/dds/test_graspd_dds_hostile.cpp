@@ -101,7 +101,7 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
   double acted = -1.0;
   std::optional<graspd::GraspResult> running_result;
   std::vector<graspd::GraspResult> burst_results;
-  auto takeResults = [&] {
+  auto take_results = [&] {
     graspd::GraspResult r;
     while (rig.client->takeResult(r)) {
       if (r.goal_id() == "running") running_result = r;
@@ -109,7 +109,7 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
     }
   };
   while (!running_result && since(abort_sent) < 10.0) {
-    takeResults();
+    take_results();
     graspd::GraspStatus st;
     const bool heard = rig.client->nextStatus(st, 0.002);
     const bool ended = running_result || (heard && (st.goal_id() != "running" || st.state() == "ABORT" || st.state() == "IDLE"));
@@ -139,7 +139,7 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
     graspd::GraspRefusal r;
     while (rig.client->takeRefusal(r)) {
     }
-    takeResults();
+    take_results();
     if (!rig.client->nextStatus(s, 0.2)) continue;
     if (s.goal_id().rfind("burst-", 0) == 0 && s.state() != "IDLE" && accepted.insert(s.goal_id()).second) {
       graspd::GraspCommand stop;

@@ -9,12 +9,13 @@ set -euo pipefail
 mode=$1 build=$2
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 if [ "$mode" = build ]; then
-  # Ninja, as scripts/test.sh's build; a tree configured earlier with make is set up anew.
+  # Ninja and a unity build, as scripts/test.sh's build (181 s alone here file by file, 98 s as
+  # a unity build: docs/benchmarks.md); a tree configured earlier with make is set up anew.
   if [ -f "$build/CMakeCache.txt" ] && ! grep -qx 'CMAKE_GENERATOR:INTERNAL=Ninja' "$build/CMakeCache.txt"; then
     rm -rf "$build"
   fi
   cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DGRASPD_SANITIZE_THREAD=ON -DGRASPD_BUILD_BENCH=OFF > "$build.configure.log" 2>&1 ||
+    -DGRASPD_SANITIZE_THREAD=ON -DGRASPD_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON > "$build.configure.log" 2>&1 ||
     { cat "$build.configure.log"; exit 1; }
   cmake --build "$build" -j2 --target test_held_in_world graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan
   exit
