@@ -2,13 +2,16 @@
 // endpoints, driven by the graspctl binary and by a DaemonClient in the test, each test case on
 // its own domain id (210–229) and nothing outside loopback. The seed's goal is held through its
 // task and released with every applied force inside the friction cone of its measured contact; an
-// abort while closing ends in the open, idle hand; malformed and out-of-bounds goals are refused
+// abort while closing ends in the open, idle hand, its graspd/result read by graspctl goal and
+// graspctl watch alike; malformed and out-of-bounds goals are refused
 // by name while a valid goal after them succeeds, and a late client gets its plan; killing graspd
 // mid-grasp leaves a record directory a restarted graspd serves from.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <filesystem>
 #include <limits>
 
 #include "dds_rig.hpp"
@@ -69,6 +72,8 @@ TEST_CASE("The seed's goal through DDS is held through its task and released, ev
 TEST_CASE("An abort while the fingers close ends in the open hand, idle, the goal aborted") {
   DdsRig rig(211);
   rig.ready();
+  auto watch = rig.graspctl({"watch", "--json", "--interval", "1"}, "watch.log");
+  REQUIRE(rig.client->waitForGraspd(graspd::dds::Topic::Status, 60.0));
   auto goal = rig.graspctl({"goal", kSeedTask, "--id", "aborted", "--json", "--skip-task"}, "goal.log");
   // Mid-closing: 0.5 s into CLOSING, the farthest-travelling joint has come ~0.2 rad from the
   // pre-shape at limits.closing_speed_deg_s = 25 (unless a contact stopped it first).
@@ -95,6 +100,23 @@ TEST_CASE("An abort while the fingers close ends in the open hand, idle, the goa
   const auto lines = jsonLines(goal->output());
   REQUIRE(!lines.empty());
   CHECK(lines.back()["outcome"] == "aborted");
+  CHECK(lines.back()["cause"] == "abort command");
+  // The grasp record of graspd/result, on this host.
+  CHECK(std::filesystem::exists(lines.back()["record"].get<std::string>()));
+  CHECK(lines.back()["flight_record"] == "");
+  // graspctl watch, beside it, printed the same result once.
+  watch->signal(SIGINT);
+  REQUIRE(watch->wait(30.0) == std::optional<int>(0));
+  int results = 0;
+  for (const auto& l : jsonLines(watch->output())) {
+    if (l["type"] != "goal_result") continue;
+    ++results;
+    CHECK(l["goal_id"] == "aborted");
+    CHECK(l["state"] == "IDLE");
+    CHECK(l["outcome"] == "aborted");
+    CHECK(l["record"] == lines.back()["record"]);
+  }
+  CHECK(results == 1);
   const graspd::GraspStatus idle = rig.waitStatus([](const graspd::GraspStatus& s) { return s.state() == "IDLE"; }, 120.0, "IDLE");
   CHECK(idle.outcome() == "aborted");
   // The safe state: no finger touches, and the hand is back at the pre-shape it closed from

@@ -141,6 +141,19 @@ config::Json forcesJson(const graspd::GraspForces& f) {
           {"contact_stamp_ns", f.contact_stamp_ns()}};
 }
 
+config::Json resultJson(const graspd::GraspResult& r) {
+  return {{"type", "goal_result"}, {"goal_id", r.goal_id()}, {"state", r.state()},   {"outcome", r.outcome()},
+          {"cause", r.cause()},    {"record", r.record()},   {"flight_record", r.flight_record()}};
+}
+
+std::string resultLine(const graspd::GraspResult& r) {
+  std::string line = "goal " + r.goal_id() + " ended in " + r.state() + ": " + r.outcome();
+  if (!r.cause().empty()) line += " (" + r.cause() + ")";
+  if (!r.record().empty()) line += "; record " + r.record();
+  if (!r.flight_record().empty()) line += "; flight record " + r.flight_record();
+  return line;
+}
+
 std::string stateLine(const graspd::GraspStatus& s) {
   std::string line = s.state();
   if (!s.goal_id().empty()) line += " " + s.goal_id();

@@ -54,6 +54,8 @@ int runWatch(const ClientOptions& client, const WatchOptions& options, std::ostr
               "plan for " + plan.goal_id() + ": " + (plan.feasible() ? "feasible" : "NOT feasible: " + plan.failure())) << "\n";
     graspd::GraspForces forces;
     while (daemon.takeForces(forces)) out << (overwrite ? "\r\033[K" : "") << (client.json ? forcesJson(forces).dump() : forcesLine(forces)) << "\n";
+    graspd::GraspResult result;
+    while (daemon.takeResult(result)) out << (overwrite ? "\r\033[K" : "") << (client.json ? resultJson(result).dump() : resultLine(result)) << "\n";
     if (s.state() != state || s.task_state() != task_state) {
       state = s.state();
       task_state = s.task_state();

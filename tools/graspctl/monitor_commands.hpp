@@ -1,7 +1,7 @@
 // The graspctl commands that look at graspd or steer the goal that runs, over DDS:
-//   watch            one line per state change, the plans and force solutions as they come, and
-//                    a compact live line (contacts, normal forces, joint angles, loop timing)
-//                    every --interval; until Ctrl-C or --duration
+//   watch            one line per state change, the plans, force solutions and goal results as
+//                    they come, and a compact live line (contacts, normal forces, joint angles,
+//                    loop timing) every --interval; until Ctrl-C or --duration
 //   status           the newest status, once
 //   abort, release, reset
 //                    one GraspCommand; graspctl waits until graspd acts on it (its state

@@ -54,6 +54,7 @@ rt::RealtimeSettings loopRealtime(const config::DaemonConfig& c) {
 worker::WorkerSettings workerSettings(const config::DaemonConfig& c) {
   worker::WorkerSettings s;
   s.poll_period = c.worker.poll_ms * 1e-3;
+  s.loop_period = 1.0 / c.loop.rate_hz;
   s.resolve_distance = c.contact.resolve_distance;
   s.nice = c.worker.nice;
   return s;

@@ -2,13 +2,23 @@
 #include "worker/grasp_worker.hpp"
 
 #include <pthread.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <ctime>
+
+#include "rt/monotonic_clock.hpp"
 
 namespace graspd::worker {
+
+namespace {
+constexpr unsigned long kTimerSlackNs = 10'000;  // the worker's wake-ups may be this late, ns
+}  // namespace
 
 GraspWorker::GraspWorker(const online::HandModel& hand, std::vector<double> torque_limits,
                          WorkerSettings settings, rt::ToRtBuffer<control::ForceSetpoint>& to_loop,
@@ -23,6 +33,8 @@ void GraspWorker::start() {
     pthread_setname_np(pthread_self(), "graspd_worker");
     // SCHED_OTHER below the loop; a failure to renice only costs priority, so it is ignored.
     (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), settings_.nice);
+    // The default 50 µs of timer slack would be the same again as the snapshot margin.
+    (void)prctl(PR_SET_TIMERSLACK, kTimerSlackNs);
     run();
   });
 }
@@ -52,28 +64,44 @@ void GraspWorker::deliver(const WorkerResult& result) {
 }
 
 void GraspWorker::run() {
-  const auto period = std::chrono::duration<double>(settings_.poll_period);
   while (running_.load(std::memory_order_relaxed)) {
-    Job job;
-    while (jobs_.tryPop(job)) {
-      if (job.is_task) {
-        task_ = job.task;
-        solved_task_ = 0;
-        continue;
-      }
-      auto answer = std::make_shared<PlanAnswer>();
-      answer->goal_id = job.goal_id;
-      answer->goal_name = *job.goal_name;
-      try {
-        answer->plan = config::planRequest(*job.plan, job.cancel);
-      } catch (const std::exception& e) {
-        answer->error = e.what();
-      }
-      deliver(WorkerResult{answer, nullptr});
-    }
+    takeJobs();
     solveIfNeeded();
-    std::this_thread::sleep_for(period);
+    const bool holding = task_ && snapshot_.cycle != 0;
+    const timespec wake = rt::toTimespec(nextLookNs(settings_, holding, snapshot_.time_ns, rt::monotonicNowNs()));
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {
+    }
   }
+}
+
+void GraspWorker::takeJobs() {
+  Job job;
+  while (jobs_.tryPop(job)) {
+    if (job.is_task) {
+      task_ = job.task;
+      solved_task_ = 0;
+      continue;
+    }
+    auto answer = std::make_shared<PlanAnswer>();
+    answer->goal_id = job.goal_id;
+    answer->goal_name = *job.goal_name;
+    try {
+      answer->plan = config::planRequest(*job.plan, job.cancel);
+    } catch (const std::exception& e) {
+      answer->error = e.what();
+    }
+    deliver(WorkerResult{answer, nullptr});
+  }
+}
+
+std::int64_t nextLookNs(const WorkerSettings& settings, bool holding, std::int64_t last_snapshot_ns,
+                        std::int64_t now_ns) noexcept {
+  const auto ns = [](double s) { return static_cast<std::int64_t>(s * 1e9); };
+  const std::int64_t poll = now_ns + ns(settings.poll_period);
+  if (!holding) return poll;
+  const std::int64_t expected = last_snapshot_ns + ns(settings.loop_period) + ns(settings.snapshot_margin);
+  if (expected <= now_ns) return now_ns + ns(settings.snapshot_retry);
+  return std::min(expected, poll);
 }
 
 bool GraspWorker::needsSolve(const control::LoopSnapshot& s) const {

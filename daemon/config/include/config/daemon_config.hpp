@@ -58,7 +58,7 @@ struct LoopConfig {
 struct WorkerConfig {
   int nice = 5;             // SCHED_OTHER niceness of the worker (lower priority than the loop)
   int planner_threads = 1;  // threads of the offline planner's job pool
-  double poll_ms = 0.5;     // how often the worker looks at the newest contacts
+  double poll_ms = 0.5;     // how often the worker looks for jobs (and at contacts when not holding)
 };
 
 struct LimitsConfig {

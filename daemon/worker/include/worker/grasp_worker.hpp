@@ -3,7 +3,9 @@
 // current: whenever the loop's newest contacts have moved more than `resolve_distance`, the
 // arm's orientation has turned more than `resolve_angle`, or the supervisor gives a new task
 // state, it re-solves the force LP (warm-started) and hands the forces to the control loop
-// through a ToRtBuffer. It never touches hardware.
+// through a ToRtBuffer. While a grasp is held it looks at the loop's snapshots just after the
+// loop publishes each (WorkerSettings), so fresh contacts are solved without a poll's wait.
+// It never touches hardware.
 //
 // Thread contract: requestPlan / setForceTask / pollResult from ONE supervisor thread; all data
 // crosses through rt/ queues and buffers (no locks shared with the loop). Lifecycle calls
@@ -25,11 +27,27 @@
 namespace graspd::worker {
 
 struct WorkerSettings {
-  double poll_period = 0.5e-3;     // s between looks at the newest contacts
+  double poll_period = 0.5e-3;     // s between looks for jobs, and at the contacts when no grasp is held
+  // While a grasp is held the worker looks just after each of the loop's snapshots instead
+  // (phase-locked to the loop, with nothing asked of the loop's side): new contacts wait for the
+  // worker's wake-up, not for a poll period. loop_period: s, 1 / loop.rate_hz (nominal 1 ms).
+  // snapshot_margin: s after the expected snapshot, nominal 50 µs: the loop's execution (8 µs
+  // median) and part of its wake-up jitter. snapshot_retry: s between looks while an expected
+  // snapshot is late, nominal 0.1 ms.
+  double loop_period = 1e-3;
+  double snapshot_margin = 50e-6;
+  double snapshot_retry = 0.1e-3;
   double resolve_distance = 1e-3;  // m a contact may move before the forces are re-solved
   double resolve_angle = 0.035;    // rad the arm may turn before they are re-solved (2°)
   int nice = 5;                    // SCHED_OTHER niceness of the thread
 };
+
+// When the worker looks next (ns, CLOCK_MONOTONIC): holding (a force task set and a snapshot
+// seen), just after the loop's next snapshot — the last one's time_ns plus loop_period and
+// snapshot_margin — or snapshot_retry from now when that time has passed and no newer snapshot
+// came; never later than poll_period from now, nor when not holding.
+std::int64_t nextLookNs(const WorkerSettings& settings, bool holding, std::int64_t last_snapshot_ns,
+                        std::int64_t now_ns) noexcept;
 
 struct PlanAnswer {
   std::uint64_t goal_id = 0;  // the sequencer's number of the goal it was computed for
@@ -77,6 +95,7 @@ class GraspWorker {
     bool is_task = false;
   };
   void run();
+  void takeJobs();
   void solveIfNeeded();
   bool needsSolve(const control::LoopSnapshot& s) const;
   void deliver(const WorkerResult& result);
