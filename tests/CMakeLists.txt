@@ -80,12 +80,11 @@ add_test(NAME "sanitizers: ThreadSanitizer stress of the lock-free buffers"
 # held-object tests run): built beside the other tests, run as one of the simulated worlds.
 add_test(NAME "sanitizers: ThreadSanitizer build of graspd's threads"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_service_tsan.sh build ${CMAKE_BINARY_DIR}/sanitizer-tsan-service)
-# COST 700: beside the first world case, so that it is built before the worlds' chain needs it.
-set_tests_properties("sanitizers: ThreadSanitizer build of graspd's threads" PROPERTIES FIXTURES_SETUP service_tsan COST 700)
+set_tests_properties("sanitizers: ThreadSanitizer build of graspd's threads" PROPERTIES FIXTURES_SETUP service_tsan COST 400)
 add_test(NAME "sanitizers: ThreadSanitizer on SIGHUP storms and a stop while a grasp holds"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_service_tsan.sh run ${CMAKE_BINARY_DIR}/sanitizer-tsan-service)
 set_tests_properties("sanitizers: ThreadSanitizer on SIGHUP storms and a stop while a grasp holds" PROPERTIES
-                     FIXTURES_REQUIRED service_tsan RESOURCE_LOCK simulated_world COST 1000)
+                     FIXTURES_REQUIRED service_tsan RESOURCE_LOCK simulated_world)
 add_test(NAME "sanitizers: libFuzzer on every decoder, 20 s each"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/run_sanitizer_build.sh fuzz ${CMAKE_BINARY_DIR}/sanitizer-fuzz 20)
 set_tests_properties("sanitizers: ThreadSanitizer stress of the lock-free buffers"

@@ -18,9 +18,7 @@ target_link_libraries(test_records PRIVATE graspd::records)
 # world thread past the hand driver's stale time. Beside the other tests they run since the world
 # thread, graspd's loop and its drivers' I/O threads are SCHED_FIFO (60, 80, 70; config/sim/):
 # a planner test beside them takes only what those leave (docs/benchmarks.md, "CI time").
-# COST 1000, above every other test: one world after another is the CTest phase's longest
-# chain, so it starts at once and CTest fills the other core around it.
-graspd_test(test_graspd_integration test_graspd_integration.cpp ../support/allocation_guard.cpp COST 1000 LOCK simulated_world)
+graspd_test(test_graspd_integration test_graspd_integration.cpp ../support/allocation_guard.cpp COST 200 LOCK simulated_world)
 target_link_libraries(test_graspd_integration PRIVATE graspd::service mock_world_lib)
 add_dependencies(test_graspd_integration graspd)
 # Real plugins against device servers written from docs/protocols.md (tests/support/doc_device_servers.cpp).
@@ -32,7 +30,7 @@ target_link_libraries(test_grasp_geometry PRIVATE graspd::sequencer)
 graspd_test(test_held_object test_held_object.cpp)
 target_link_libraries(test_held_object PRIVATE graspd::sequencer)
 # A held object in the simulated world: torque relief, HELD after a reset, the put-down at a stop.
-graspd_test(test_held_in_world test_held_in_world.cpp COST 1000 LOCK simulated_world)
+graspd_test(test_held_in_world test_held_in_world.cpp COST 150 LOCK simulated_world)
 target_link_libraries(test_held_in_world PRIVATE graspd::service mock_world_lib)
 add_dependencies(test_held_in_world graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan)
 graspd_test(test_plan_cancel test_plan_cancel.cpp)

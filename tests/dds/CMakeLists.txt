@@ -19,9 +19,9 @@ graspd_test(test_dds_messages test_dds_messages.cpp test_dds_participant.cpp tes
 target_link_libraries(test_dds_messages PRIVATE graspd::dds)
 
 # graspd and graspctl as processes, through DDS, against an in-process simulated world (the rig
-# of dds_rig.hpp). One simulated world at a time, first, as tests/daemon/CMakeLists.txt says why.
+# of dds_rig.hpp). One simulated world at a time, as tests/daemon/CMakeLists.txt says why.
 function(graspd_end_to_end_test name)
-  graspd_test(${name} ${name}.cpp COST 1000 LOCK simulated_world ENV ${fastdds_asan})
+  graspd_test(${name} ${name}.cpp COST 300 LOCK simulated_world ENV ${fastdds_asan})
   target_link_libraries(${name} PRIVATE graspctl_commands mock_world_lib)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>"
