@@ -1,13 +1,14 @@
 // graspd through DDS against what the IDL allows and more (docs/dds.md, "Bounds"; docs/faults.md,
 // "Reactions by state"): while a goal runs, a goal of 100 000 task angles, a 1 MB id and a burst
 // of 10 000 goals are each answered on graspd/refusal or counted, the running goal's abort acts
-// at once (the 50 ms target is bench_supervisor's), graspd's memory stays bounded and the next
-// goal succeeds; an aborted plan is never published, the next goal's is the only one under its
+// at once (the 50 ms target is bench_supervisor's) and its graspd/result says so, burst goals
+// accepted after it are answered by theirs, graspd's memory stays bounded and the next goal
+// succeeds; an aborted plan is never published, the next goal's is the only one under its
 // id; SIGKILL while holding and a restart start in HELD (from the state file, or from the
 // fingertips' contacts without it), refusing goals until `graspctl release` puts the object
-// down; SIGTERM while holding puts it down and exits 0; under systemd's watchdog graspd says
-// READY and its state, pings at least every half interval while a goal plans, and says STOPPING
-// at SIGTERM.
+// down; SIGTERM while holding puts it down, publishes the goal's result and exits 0; under
+// systemd's watchdog graspd says READY and its state, pings at least every half interval while a
+// goal plans, and says STOPPING at SIGTERM.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
