@@ -17,9 +17,10 @@ target_link_libraries(test_records PRIVATE graspd::records)
 # One simulated world at a time (LOCK simulated_world): two side by side starved each other's
 # world thread past the hand driver's stale time. Beside the other tests they run since the world
 # thread, graspd's loop and its drivers' I/O threads are SCHED_FIFO (60, 80, 70; config/sim/):
-# a planner test beside them takes only what those leave (docs/benchmarks.md, "CI time"). Not
-# beside the ThreadSanitizer build: there the device-fault case heard hand_fault 3 through the
-# heartbeat first, not the fault frame its expected text names (the order that avoids it: COST).
+# a planner test beside them takes only what those leave (docs/benchmarks.md, "CI time"). Beside
+# the ThreadSanitizer build the device-fault case once heard hand_fault 3 through the heartbeat
+# first, not the fault frame its expected text names; the COST order below has so far started
+# the worlds after that build, which nothing enforces (docs/benchmarks.md, "Tried and reverted").
 graspd_test(test_graspd_integration test_graspd_integration.cpp ../support/allocation_guard.cpp COST 200 LOCK simulated_world)
 target_link_libraries(test_graspd_integration PRIVATE graspd::service mock_world_lib)
 add_dependencies(test_graspd_integration graspd)
