@@ -1,6 +1,7 @@
 // Robust force optimisation at the seed's size: 5 contacts, 8-edge cones, 4 task states × 27
-// centre-of-mass samples = 108 external wrenches, 3 joints per finger. Target (issue: online):
-// median < 200 µs, side by side with GLPK on the identical (reduced) LP.
+// centre-of-mass samples = 108 external wrenches, 3 joints per finger. Targets: the cold solve's
+// median < 30 µs and at least 7 × faster than GLPK on the identical reduced LP in the same run
+// (issue 23; < 200 µs before).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -47,9 +47,30 @@ RobustForceProblem randomProblem(std::mt19937& rng, int contacts, int wrenches) 
   return p;
 }
 
+// One constraint of the robust LP in contact-force space, written from the seed's 7.15–7.17
+// here: lower ≤ g·f_l ≤ upper for every wrench's forces f_l. Contact-major, the friction faces
+// first, then per joint the upper and the lower torque row (ForceConstraint's order).
+struct OracleRow {
+  Eigen::RowVectorXd g;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+};
+
+// The row of `rows` that constraint c names.
+const OracleRow& rowOf(const RobustForceProblem& p, const std::vector<OracleRow>& rows,
+                       const ForceConstraint& c) {
+  std::size_t r = 0;
+  for (int i = 0; i < c.contact; ++i) r += p.cone_edges + 2 * p.contacts[i].jacobian.cols();
+  if (c.kind == ForceConstraint::Kind::Friction) return rows.at(r + c.index);
+  r += p.cone_edges + 2 * c.index;
+  return rows.at(c.kind == ForceConstraint::Kind::TorqueUpper ? r : r + 1);
+}
+
 // The full robust LP with every (wrench, row) pair, in contact-force variables per wrench tied
 // by f_l = f0_l + f_int with G f_int = 0, solved by GLPK: the oracle of the reduced dense LP.
-double glpkRobustOptimum(const RobustForceProblem& p, double mu_reduced, bool& feasible) {
+// `constraint_rows` (when given) receives the constraint rows, the same for every wrench.
+double glpkRobustOptimum(const RobustForceProblem& p, double mu_reduced, bool& feasible,
+                         std::vector<OracleRow>* constraint_rows = nullptr) {
   const int nc = static_cast<int>(p.contacts.size());
   const int L = static_cast<int>(p.wrenches.cols());
   const Eigen::MatrixXd g = forceGraspMatrix(p);
@@ -81,6 +102,7 @@ double glpkRobustOptimum(const RobustForceProblem& p, double mu_reduced, bool& f
         lp.a.row(r) = row;
         lp.row_lower[r] = -row.dot(f0);
         lp.row_upper[r] = inf;
+        if (constraint_rows && l == 0) constraint_rows->push_back({row, 0.0, inf});
       }
       for (int k = 0; k < c.jacobian.cols(); ++k) {
         for (const double sign : {1.0, -1.0}) {
@@ -90,6 +112,8 @@ double glpkRobustOptimum(const RobustForceProblem& p, double mu_reduced, bool& f
           lp.a.row(r) = row;
           lp.row_lower[r] = -inf;
           lp.row_upper[r] = c.torque_limits[k] - row.dot(f0);
+          if (constraint_rows && l == 0)
+            constraint_rows->push_back({row, -inf, c.torque_limits[k]});
           ++r;
         }
       }
@@ -143,7 +167,7 @@ TEST_CASE("margins of a four-finger cross worked by hand") {
   ForceOptimizer optimizer;
   const RobustForceResult result = optimizer.solve(p);
   REQUIRE(result.feasible());
-  const WrenchForces& w = result.per_wrench[0];
+  const WrenchForces w = wrenchForces(p, result, 0);
   double sum_fn = 0.0;
   for (int i = 0; i < 4; ++i) sum_fn += p.contacts[i].normal.dot(w.forces.col(i));
   for (int i = 0; i < 4; ++i) {
@@ -163,6 +187,27 @@ TEST_CASE("margins of a four-finger cross worked by hand") {
   CHECK(verifyForces(p, result).passed());
 }
 
+// Each active constraint is tight at the wrench it names, and that wrench is its worst: the
+// constraint holds at every wrench's forces, and none comes closer to its bound.
+void checkActiveAtTheirWrenches(const RobustForceProblem& p, const RobustForceResult& result,
+                                const std::vector<OracleRow>& rows) {
+  REQUIRE_FALSE(result.active.empty());
+  for (const ForceConstraint& c : result.active) {
+    INFO(describe(c));
+    const OracleRow& row = rowOf(p, rows, c);
+    const Eigen::RowVectorXd lhs = row.g * result.contact_forces;  // per wrench
+    const double scale = 1.0 + lhs.cwiseAbs().maxCoeff();
+    const bool lower = std::isfinite(row.lower);
+    const double bound = lower ? row.lower : row.upper;
+    REQUIRE(c.wrench >= 0);
+    REQUIRE(c.wrench < lhs.size());
+    CHECK(lhs[c.wrench] == Approx(bound).margin(1e-7 * scale));
+    const double extreme = lower ? lhs.minCoeff() : lhs.maxCoeff();
+    CHECK(lhs[c.wrench] == Approx(extreme).margin(1e-9 * scale));
+    CHECK((lower ? lhs.minCoeff() - bound : bound - lhs.maxCoeff()) > -1e-7 * scale);
+  }
+}
+
 TEST_CASE("every feasible answer holds on the exact cone, balances every wrench and matches GLPK") {
   std::mt19937 rng(404);
   int feasible = 0, infeasible = 0;
@@ -171,7 +216,8 @@ TEST_CASE("every feasible answer holds on the exact cone, balances every wrench 
     const RobustForceProblem p = randomProblem(rng, 3 + trial % 3, 16);
     const RobustForceResult result = optimizer.solve(p);
     bool oracle_feasible = false;
-    const double oracle = glpkRobustOptimum(p, result.reduced_friction, oracle_feasible);
+    std::vector<OracleRow> rows;
+    const double oracle = glpkRobustOptimum(p, result.reduced_friction, oracle_feasible, &rows);
     INFO("trial " << trial << " " << result.reason);
     REQUIRE(result.feasible() == oracle_feasible);
     if (!result.feasible()) {
@@ -190,9 +236,48 @@ TEST_CASE("every feasible answer holds on the exact cone, balances every wrench 
       internal_normal_sum += p.contacts[i].normal.dot(result.internal_contact_forces.col(i));
     }
     REQUIRE(internal_normal_sum == Approx(oracle).epsilon(1e-7).margin(1e-9));
+    checkActiveAtTheirWrenches(p, result, rows);
   }
   REQUIRE(feasible > 200);
   REQUIRE(infeasible > 50);
+}
+
+// The reduced LP (formulateRobustForceLp, its formulation checked against the unreduced oracle
+// above) handed to GLPK: the dense simplex's optimum and its feasibility verdict agree on 3000
+// more problems, cold and warm-started, of 3 to 6 contacts and up to 64 wrenches.
+TEST_CASE("the dense simplex agrees with GLPK on the reduced LP of 3000 random force problems") {
+  std::mt19937 rng(2323);
+  int feasible = 0, infeasible = 0;
+  ForceOptimizer optimizer;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int trial = 0; trial < 3000; ++trial) {
+    const RobustForceProblem p = randomProblem(rng, 3 + trial % 4, 8 + 8 * (trial % 8));
+    const RobustForceResult result = optimizer.solve(p);
+    const RobustForceLp lp = formulateRobustForceLp(p);
+    INFO("trial " << trial << " " << result.reason);
+    if (lp.b.size() == 0) {  // nothing to solve: friction eaten, or a wrench unbalanced
+      REQUIRE_FALSE(result.feasible());
+      continue;
+    }
+    GeneralLp general =
+        GeneralLp::zeros(static_cast<int>(lp.a.rows()), static_cast<int>(lp.a.cols()));
+    general.a = lp.a;
+    general.row_lower = lp.b;
+    general.row_upper.setConstant(inf);
+    general.col_lower.setConstant(-inf);
+    general.cost = lp.c;
+    const GeneralLpSolution s = solveWithGlpk(general);
+    REQUIRE(result.feasible() == (s.status == GeneralLpSolution::Status::Optimal));
+    if (!result.feasible()) {
+      ++infeasible;
+      continue;
+    }
+    ++feasible;
+    REQUIRE(lp.c.dot(result.internal_force) == Approx(s.objective).epsilon(1e-7).margin(1e-9));
+    REQUIRE(verifyForces(p, result).passed(1e-9));
+  }
+  REQUIRE(feasible > 500);
+  REQUIRE(infeasible > 100);
 }
 
 namespace {
@@ -236,12 +321,18 @@ TEST_CASE("verification recomputes what it checks: a tampered answer fails") {
   // One wrench's forces given an extra squeeze of their own (balanced, inside the cones): each
   // set still balances its wrench, but they no longer share one internal force.
   RobustForceResult mixed = good;
-  mixed.per_wrench[1].forces.col(0) += 0.2 * p.contacts[0].normal;
-  mixed.per_wrench[1].forces.col(1) += 0.2 * p.contacts[1].normal;
+  mixed.contact_forces.block<3, 1>(0, 1) += 0.2 * p.contacts[0].normal;
+  mixed.contact_forces.block<3, 1>(3, 1) += 0.2 * p.contacts[1].normal;
   const ForceVerification v = verifyForces(p, mixed);
   CHECK(v.worst_equilibrium_residual < 1e-9);
   CHECK(v.worst_internal_force_spread == Approx(0.2 * std::sqrt(2.0)).epsilon(1e-9));
   CHECK_FALSE(v.passed());
+  // An answer that leaves out a wrench's forces leaves that wrench unbalanced.
+  RobustForceResult partial = good;
+  REQUIRE(partial.contact_forces.cols() > 1);
+  partial.contact_forces.conservativeResize(Eigen::NoChange, partial.contact_forces.cols() - 1);
+  CHECK(std::isinf(verifyForces(p, partial).worst_equilibrium_residual));
+  CHECK_FALSE(verifyForces(p, partial).passed());
 }
 
 TEST_CASE("infeasible problems say which constraints conflict") {

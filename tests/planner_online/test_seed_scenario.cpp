@@ -169,8 +169,9 @@ TEST_CASE(
   REQUIRE(r.feasible());
   REQUIRE(verifyForces(p, r).passed(1e-9));
   double largest = 0.0;
-  for (const WrenchForces& w : r.per_wrench)
-    for (const Eigen::VectorXd& t : w.torques) largest = std::max(largest, t.cwiseAbs().maxCoeff());
+  for (int l = 0; l < r.contact_forces.cols(); ++l)
+    for (const Eigen::VectorXd& t : wrenchForces(p, r, l).torques)
+      largest = std::max(largest, t.cwiseAbs().maxCoeff());
   // Fig. 7.6 tables 0–0.34 N·m; the config's limits are 1.0 / 1.0 / 0.5 N·m.
   REQUIRE(largest > 0.01);
   REQUIRE(largest < 0.5);

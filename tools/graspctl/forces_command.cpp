@@ -47,14 +47,17 @@ void writeTable(const RobustForceProblem& p, const RobustForceResult& r, double 
     out << r.reason << '\n';
     return;
   }
-  out << "largest |joint torque| over " << r.per_wrench.size()
+  std::vector<WrenchForces> per_wrench;
+  for (Eigen::Index l = 0; l < r.contact_forces.cols(); ++l)
+    per_wrench.push_back(wrenchForces(p, r, static_cast<int>(l)));
+  out << "largest |joint torque| over " << per_wrench.size()
       << " wrenches, N*m (and the margin |dtau| at that wrench):\n";
   for (std::size_t i = 0; i < p.contacts.size(); ++i) {
     std::snprintf(line, sizeof line, "  contact %zu:", i);
     out << line;
     for (Eigen::Index k = 0; k < p.contacts[i].jacobian.cols(); ++k) {
       double worst = 0.0, margin = 0.0;
-      for (const WrenchForces& w : r.per_wrench) {
+      for (const WrenchForces& w : per_wrench) {
         if (std::abs(w.torques[i][k]) > worst) {
           worst = std::abs(w.torques[i][k]);
           margin = w.torque_margins[i][k];
@@ -100,8 +103,8 @@ int runForces(std::istream& in, std::ostream& out, std::ostream& err, ForcesOutp
       o["sum_normal_force"] = r.sum_normal_force;
       o["internal_force"] = vectorJson(r.internal_force);
       Json per = Json::array();
-      for (std::size_t l = 0; l < r.per_wrench.size(); ++l) {
-        const WrenchForces& w = r.per_wrench[l];
+      for (Eigen::Index l = 0; l < r.contact_forces.cols(); ++l) {
+        const WrenchForces w = wrenchForces(problem, r, static_cast<int>(l));
         Json binding = Json::array();  // active constraints whose worst case is this wrench
         for (const auto& c : r.active) {
           if (c.wrench == static_cast<int>(l)) binding.push_back(constraintJson(c));

@@ -108,8 +108,9 @@ ForceAnswer HeldGraspForces::solve(const ForceTask& task, const control::LoopSna
   a.sum_normal_force = r.sum_normal_force;
   double largest = 0.0;
   for (std::size_t f = 0; f < p.contacts.size(); ++f) {
-    a.forces.push_back(r.per_wrench[0].forces.col(static_cast<Eigen::Index>(f)));
-    a.torques.push_back(r.per_wrench[0].torques[f]);
+    const Eigen::Index i = static_cast<Eigen::Index>(f);
+    a.forces.push_back(r.contact_forces.block<3, 1>(3 * i, 0));
+    a.torques.push_back(p.contacts[f].jacobian.transpose() * a.forces.back());
     largest = std::max(largest, a.forces.back().norm());
   }
   if (!check.passed(1e-6)) {

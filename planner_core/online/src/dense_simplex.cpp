@@ -22,6 +22,7 @@ DenseSimplex::DenseSimplex(int max_rows, int max_cols)
       xb_(max_rows),
       y_(max_rows),
       u_(max_rows),
+      prices_(max_cols),
       basis_(max_rows),
       position_(max_cols + max_rows),
       art_sign_(max_rows) {
@@ -157,13 +158,15 @@ DenseSimplex::Status DenseSimplex::iterate(Phase phase) {
     if (iterations_ >= limit) return Status::IterationLimit;
     computeDuals(phase);
 
-    // Pricing over non-basic structural columns (artificials never re-enter).
+    // Pricing over non-basic structural columns (artificials never re-enter), all n prices
+    // Aᵀy in one matrix-vector product.
     const bool bland = degenerate_run > m_;
     int enter = -1;
     double best = -tol_.dual;
+    prices_.head(n_).noalias() = a_.topLeftCorner(m_, n_).transpose() * y_.head(m_);
     for (int var = 0; var < n_; ++var) {
       if (position_[var] >= 0) continue;
-      const double d = cost(var, phase) - priceColumn(var);
+      const double d = cost(var, phase) - prices_[var];
       if (d < best) {
         best = d;
         enter = var;

@@ -106,6 +106,7 @@ class DenseSimplex {
   Eigen::VectorXd b_, c_;
   Eigen::MatrixXd binv_, work_;  // B⁻¹ and Gauss–Jordan scratch
   Eigen::VectorXd xb_, y_, u_;
+  Eigen::VectorXd prices_;  // A_jᵀ y of every structural column, for pricing
   Eigen::VectorXi basis_, position_;  // position_[var] = row of a basic var, −1 otherwise
   Eigen::VectorXd art_sign_;          // artificial of row r has column art_sign_[r]·e_r
   bool has_basis_ = false;

@@ -45,6 +45,13 @@ struct RobustForceLp {
 };
 RobustForceLp formulateRobustForceLp(const RobustForceProblem& problem);
 
+// The forces that balance wrench l of a feasible result, with their joint torques τ_ik = J_ikᵀ f_i
+// (N·m) and margins (7.15, 7.17). Computed on demand from result.contact_forces, so that solve()
+// writes one matrix for the whole set instead of L structures of vectors (that write-out took
+// half the solve). 0 ≤ l < result.contact_forces.cols().
+WrenchForces wrenchForces(const RobustForceProblem& problem, const RobustForceResult& result,
+                          int l);
+
 class ForceOptimizer {
  public:
   ForceOptimizer();

@@ -3,7 +3,8 @@
 // limits |τ_ik| + |δτ_ik,max| ≤ τ_max,ik, with μ′ recomputed from the problem and the margins
 // from the forces (nothing read from the result but its forces) through an independent
 // pseudo-inverse; and that every per-wrench force set comes from one internal force — the
-// property that defines the robust LP: f_l + G⁺w_l = E λ is the same for every l. Cheap enough
+// property that defines the robust LP: f_l + G⁺w_l = E λ is the same for every l. An answer
+// without forces for every wrench fails (infinite equilibrium residual). Cheap enough
 // for graspd to run on every answer before it is applied. Units: N, N·m.
 #pragma once
 
@@ -25,8 +26,9 @@ struct ForceVerification {
 
 ForceVerification verifyForces(const RobustForceProblem& problem, const RobustForceResult& result);
 
-// κ_i of eq. 7.15 per contact (‖δf_c,i,max‖ = κ_i Σ_k f_n,k), from a complete orthogonal
-// decomposition of G (the optimiser uses the SVD), so a wrong margin in either shows up.
+// κ_i of eq. 7.15 per contact (‖δf_c,i,max‖ = κ_i Σ_k f_n,k), from a singular value
+// decomposition of G and of each 3 × 3 block (the optimiser uses a complete orthogonal
+// decomposition of Gᵀ and the blocks' eigenvalues), so a wrong margin in either shows up.
 Eigen::VectorXd marginCoefficients(const RobustForceProblem& problem);
 
 }  // namespace graspd::online

@@ -71,7 +71,11 @@ struct RobustForceResult {
   Eigen::VectorXd internal_force;    // λ, coordinates in the basis E of N(G)
   Matrix3X internal_contact_forces;  // E λ per contact, N: the squeeze, balanced by itself
   double sum_normal_force = 0.0;     // largest Σ f_n over the wrench set, N
-  std::vector<WrenchForces> per_wrench;
+  // 3n_c × L: column l stacks the forces on the object (N, {N}) of contact 0, 1, … that balance
+  // wrench l, f_l = −G⁺ w_l + E λ. wrenchForces() (force_optimizer.hpp) expands one column with
+  // its joint torques and margins.
+  Eigen::MatrixXd contact_forces;
+  Eigen::VectorXd force_margin_coefficients;  // κ_i per contact (7.15): ‖δf_c,i,max‖ = κ_i Σ f_n
   std::vector<ForceConstraint> active;       // constraints tight at the optimum
   std::vector<ForceConstraint> conflicting;  // when infeasible: a set that cannot hold together
   std::string reason;                        // when not feasible: why, in words
