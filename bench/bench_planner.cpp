@@ -57,6 +57,7 @@ void BM_MonteCarlo10000(benchmark::State& state) {
   HandPosture posture(r.hand.model);
   RobustnessSettings settings;  // 10 000 samples, ±1.5°
   settings.friction_reduction = r.friction_reduction;
+  settings.threads = static_cast<int>(state.range(0));
   RobustnessResult mc;
   for (auto _ : state) {
     mc = graspRobustness(posture, *r.object.model, result.final().posture,
@@ -79,6 +80,12 @@ BENCHMARK(BM_PlanSeedCylinderTask)->Apply([](auto* b) { threadCounts(b, {1, 2});
 BENCHMARK(BM_PlanSeedCylinderTaskStage1Only)->Apply([](auto* b) { threadCounts(b, {2}); });
 BENCHMARK(BM_PlanSeedCylinder)->Apply([](auto* b) { threadCounts(b, {1, 2}); });
 BENCHMARK(BM_PlanSeedCylinderStage1Only)->Apply([](auto* b) { threadCounts(b, {2}); });
-BENCHMARK(BM_MonteCarlo10000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_MonteCarlo10000)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -361,6 +361,25 @@ TEST_CASE("Monte Carlo robustness: exact joints reproduce the plan, errors cost 
   const RobustnessResult again =
       graspRobustness(posture, *cylinder, plan.final().posture, s.problem.wrench, s.problem.q, r);
   CHECK(again.q_median == noisy.q_median);
+  // On two and three workers: the same draws and the same sums, bit for bit.
+  for (const int threads : {2, 3}) {
+    RobustnessSettings parallel = r;
+    parallel.threads = threads;
+    const RobustnessResult p = graspRobustness(posture, *cylinder, plan.final().posture,
+                                               s.problem.wrench, s.problem.q, parallel);
+    INFO(threads << " threads");
+    CHECK(p.force_closed == noisy.force_closed);
+    CHECK(p.missed_contacts == noisy.missed_contacts);
+    CHECK(p.q_min == noisy.q_min);
+    CHECK(p.q_p05 == noisy.q_p05);
+    CHECK(p.q_median == noisy.q_median);
+    CHECK(p.q_p95 == noisy.q_p95);
+    CHECK(p.q_max == noisy.q_max);
+    CHECK(p.q_mean == noisy.q_mean);
+    CHECK(p.mean_contact_shift == noisy.mean_contact_shift);
+    CHECK(p.max_contact_shift == noisy.max_contact_shift);
+  }
+  CHECK(posture.variables() == plan.final().posture);  // left at the plan
 
   // The naive closing posture is no grasp at all.
   const RobustnessResult closing =

@@ -47,6 +47,8 @@ int runRobustness(const std::string& request_path, std::ostream& out, std::ostre
                                : request.joint_error;
     settings.friction_reduction =
         options.friction_reduction ? *options.friction_reduction : request.friction_reduction;
+    settings.threads =
+        request.settings.threads;  // the plan's workers; the study does not depend on it
     const PlannedGrasp plan = planRequest(request);
     HandPosture posture(request.hand.model);
     const auto& wrench = request.settings.problem.wrench;

@@ -29,6 +29,9 @@ struct RobustnessSettings {
   double friction_reduction = 1.0;                            // k ≥ 1
   std::uint64_t rng_seed = 1;      // random-number seed: the same seed, the same result
   double landing_distance = 0.01;  // m
+  // Workers of the study's JobPool (0: one per core). The samples are drawn up front in one
+  // sequence and evaluated in fixed batches, so the result is the same for every count.
+  int threads = 1;
 };
 
 struct RobustnessResult {
@@ -42,8 +45,8 @@ struct RobustnessResult {
 };
 
 // `v`: the plan (HandPosture layout); `options`: the plan's friction, cone edges, centre and
-// torque scale (must be set). Deterministic given the seed. Throws InvalidInput for samples < 1,
-// joint_error < 0 or k < 1.
+// torque scale (must be set). Deterministic given the seed, whatever settings.threads. Throws
+// InvalidInput for samples < 1, joint_error < 0, k < 1 or threads < 0. `posture` is left at v.
 RobustnessResult graspRobustness(HandPosture& posture, const ObjectShape& shape,
                                  const Eigen::VectorXd& v, const WrenchSpaceOptions& options,
                                  const QSet& q, const RobustnessSettings& settings);
