@@ -11,6 +11,8 @@
 //   BM_LoopAgainstCyclictest  cyclictest (rt-tests) with the loop's priority and period, then
 //                          the loop holding, GRASPD_BENCH_FLOOR_S seconds each (30 by default):
 //                          both wake-up latency distributions and the ratio of their p99
+//   BM_ApproachForPlan     the approach and pre-shape search (planApproach) for the planned
+//                          grasp, as the supervisor runs it when a plan arrives
 // Run: build-bench/bench/bench_graspd --benchmark_repetitions=1 (docs/benchmarks.md).
 #include <benchmark/benchmark.h>
 
@@ -21,12 +23,14 @@
 #include <string>
 #include <thread>
 
+#include "config/daemon_config.hpp"
 #include "config/plan_request.hpp"
 #include "config/planned_grasp.hpp"
 #include "control/control_loop.hpp"
 #include "mocks/fake_drivers.hpp"
 #include "rt/periodic_loop.hpp"
 #include "rt/thread_setup.hpp"
+#include "sequencer/approach_planner.hpp"
 #include "sequencer/grasp_motion.hpp"
 #include "worker/grasp_worker.hpp"
 #include "cyclictest_floor.hpp"
@@ -221,6 +225,31 @@ void BM_LoopAgainstCyclictest(benchmark::State& state) {
   rig.worker->stop();
 }
 BENCHMARK(BM_LoopAgainstCyclictest)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// The seed task's plan with config/graspd.yaml's sequence settings, as the sequencer's startPlan
+// passes them.
+void BM_ApproachForPlan(benchmark::State& state) {
+  const HeldGrasp& g = heldGrasp();
+  const config::DaemonConfig daemon = config::loadDaemonConfig(std::string(GRASPD_SOURCE_DIR) + "/config/graspd.yaml");
+  const config::SequenceConfig& seq = daemon.sequence;
+  sequencer::ApproachSettings settings;
+  settings.distance = seq.approach_distance;
+  settings.preshape.opening = seq.preshape_opening;
+  settings.preshape.standoff = seq.preshape_standoff;
+  settings.preshape.overshoot = seq.overshoot;
+  settings.clearance = seq.approach_clearance;
+  const online::HandModel& hand = g.request.hand.model;
+  const Eigen::VectorXd planned = g.plan.result.final().posture.head(hand.jointCount());
+  sequencer::Approach a;
+  for (auto _ : state) {
+    a = sequencer::planApproach(hand, *g.request.object.model, g.request.object.pose, g.plan.wrist_in_world, planned,
+                                seq.open_posture, settings);
+    benchmark::DoNotOptimize(a.found);
+  }
+  state.counters["found"] = a.found;
+  state.SetLabel(a.description);
+}
+BENCHMARK(BM_ApproachForPlan)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -88,6 +88,36 @@ std::pair<Eigen::VectorXd, double> standoffPosture(FingerScene& scene, const Eig
   return {kept, reached};
 }
 
+// A pre-shape to try, with its gap (one forward-kinematics call, where checking its closing
+// line takes hundreds).
+struct Candidate {
+  Eigen::VectorXd q;
+  std::string kind;
+  double gap;
+};
+
+// The clean candidate with the largest gap, the earliest of equal ones (null if none is clean),
+// its closing described in `best`. The closing lines are walked in order of decreasing gap and
+// the walk stops at the first clean one: the same winner as walking every line, at a fraction
+// of the cost (the search took 10 ms of the supervisor's step at each plan's arrival).
+const Candidate* cleanestCandidate(FingerScene& scene, const std::vector<Candidate>& candidates,
+                                   const Eigen::VectorXd& planned, const PreshapeSettings& s,
+                                   FingerPreshape& best) {
+  std::vector<std::size_t> order(candidates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return candidates[a].gap > candidates[b].gap; });
+  for (const std::size_t i : order) {
+    if (!(candidates[i].gap > 0.0)) break;  // the rest start on or inside the surface
+    FingerPreshape candidate{0.0, 0.0, 0.0, candidates[i].kind};
+    if (cleanClosing(scene, candidates[i].q, planned, s, candidate)) {
+      best = candidate;
+      return &candidates[i];
+    }
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 ClosingPreshape closingPreshape(const online::HandModel& hand, const planner::ObjectShape& shape,
@@ -102,15 +132,7 @@ ClosingPreshape closingPreshape(const online::HandModel& hand, const planner::Ob
                       object_in_hand.inverse(), Eigen::Vector3d::Zero()};
     const Eigen::VectorXd q_plan = planned.segment(offset, n);
     scene.contact = scene.tip(q_plan);
-    FingerPreshape best{0.0, 0.0, 0.0, "planned"};
-    Eigen::VectorXd best_q = q_plan;
-    const auto consider = [&](const Eigen::VectorXd& q, const std::string& kind) {
-      FingerPreshape candidate{0.0, 0.0, 0.0, kind};
-      if (cleanClosing(scene, q, q_plan, s, candidate) && candidate.gap > best.gap) {
-        best = candidate;
-        best_q = q;
-      }
-    };
+    std::vector<Candidate> candidates;
     char kind[48];
     for (int k = s.opening_steps; k >= 1; --k) {
       const double opening = s.opening * k / s.opening_steps;
@@ -120,19 +142,22 @@ ClosingPreshape closingPreshape(const online::HandModel& hand, const planner::Ob
         q[j] = o < q_plan[j] ? std::max(q_plan[j] - opening, o) : std::min(q_plan[j] + opening, o);
       }
       std::snprintf(kind, sizeof kind, "opened %.1f°", opening / online::kRadiansPerDegree);
-      consider(q, kind);
+      candidates.push_back({q, kind, scene.gap(q)});
       // One joint turned alone, either way, within its limits.
       for (int j = 0; j < n; ++j)
         for (const double sign : {-1.0, 1.0}) {
           q = q_plan;
           q[j] = std::clamp(q_plan[j] + sign * opening, scene.lower[j], scene.upper[j]);
           std::snprintf(kind, sizeof kind, "joint %d turned %+.1f°", j + 1, (q[j] - q_plan[j]) / online::kRadiansPerDegree);
-          consider(q, kind);
+          candidates.push_back({q, kind, scene.gap(q)});
         }
     }
     const auto [q_standoff, reached] = standoffPosture(scene, q_plan, s);
     std::snprintf(kind, sizeof kind, "standoff %.1f mm", reached * 1e3);
-    if (reached > 0.0) consider(q_standoff, kind);
+    if (reached > 0.0) candidates.push_back({q_standoff, kind, scene.gap(q_standoff)});
+    FingerPreshape best{0.0, 0.0, 0.0, "planned"};
+    Eigen::VectorXd best_q = q_plan;
+    if (const Candidate* c = cleanestCandidate(scene, candidates, q_plan, s, best)) best_q = c->q;
     out.posture.segment(offset, n) = best_q;
     out.fingers.push_back(best);
   }
