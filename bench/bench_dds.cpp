@@ -8,8 +8,9 @@
 //   BM_GoalToPlan                  graspd in-process (GraspService + DdsAdapter against an
 //                                  in-process MockWorld): a goal written on graspd/goal until its
 //                                  GraspPlan is read, beside the planner's own time for it
-//                                  (stage times in the plan) — the difference is what DDS and the
-//                                  adapter add
+//                                  (stage times in the plan), and beside the same goal parsed by
+//                                  graspd's intake and planned in this thread (config::planRequest,
+//                                  wall time): the difference to that is what graspd and DDS add
 //   BM_ContactToForcesOverDds      the same graspd holding the seed's cylinder: each GraspForces
 //                                  read, from the loop's snapshot of the contacts it was solved
 //                                  for (contact_stamp_ns) to its arrival, beside the solve itself
@@ -28,6 +29,7 @@
 
 #include "config/daemon_config.hpp"
 #include "config/document_file.hpp"
+#include "config/planned_grasp.hpp"
 #include "daemon/graspd_rig.hpp"
 #include "daemon_client.hpp"
 #include "dds/dds_adapter.hpp"
@@ -35,6 +37,7 @@
 #include "mocks/mock_world.hpp"
 #include "mocks/world_config.hpp"
 #include "rt/monotonic_clock.hpp"
+#include "service/goal_intake.hpp"
 
 namespace {
 
@@ -159,9 +162,29 @@ graspd::GraspGoal seedGoal(const std::string& id) {
   return g;
 }
 
+// The goal as graspd's intake parses it, planned in this thread as the worker plans it: the
+// wall time of config::planRequest, and how much of it lies outside the two stages' times (the
+// closing posture, the search's set-up, the plan placed in {W}).
+struct InProcessPlan {
+  double intake = 0.0;  // s: the goal message to the plan request (dds::goalRequest, parseGoal)
+  double wall = 0.0, outside_stages = 0.0;  // s
+};
+InProcessPlan planInProcess(const graspd::GraspGoal& goal, const config::DaemonConfig& config) {
+  const std::int64_t start = rt::monotonicNowNs();
+  const auto parsed = service::parseGoal(graspd::dds::goalRequest(goal, config), config);
+  const std::int64_t t0 = rt::monotonicNowNs();
+  const config::PlannedGrasp plan = config::planRequest(*parsed.request);
+  InProcessPlan out;
+  out.intake = static_cast<double>(t0 - start) * 1e-9;
+  out.wall = static_cast<double>(rt::monotonicNowNs() - t0) * 1e-9;
+  out.outside_stages =
+      out.wall - plan.result.stage1.seconds - (plan.result.stage2 ? plan.result.stage2->seconds : 0.0);
+  return out;
+}
+
 void BM_GoalToPlan(benchmark::State& state) {
   DdsGraspd graspd;
-  std::vector<double> through_dds, planner;
+  std::vector<double> through_dds, planner, in_process, outside_stages, intake;
   int n = 0;
   for (auto _ : state) {
     const std::string id = "plan-" + std::to_string(++n);
@@ -172,6 +195,10 @@ void BM_GoalToPlan(benchmark::State& state) {
     through_dds.push_back(static_cast<double>(rt::monotonicNowNs() - sent) * 1e-9);
     planner.push_back(plan.stage1_time() + plan.stage2_time());
     state.PauseTiming();
+    const InProcessPlan alone = planInProcess(seedGoal(id), graspd.adapter_config);
+    in_process.push_back(alone.wall);
+    outside_stages.push_back(alone.outside_stages);
+    intake.push_back(alone.intake);
     graspd::GraspCommand abort;
     abort.kind(graspd::COMMAND_ABORT);
     (void)graspd.waitFor([](const graspd::GraspStatus& s) { return s.state() != "PLANNING"; }, 60.0);
@@ -182,6 +209,9 @@ void BM_GoalToPlan(benchmark::State& state) {
   state.counters["goal_to_plan_p50_s"] = percentile(through_dds, 0.5);
   state.counters["planner_p50_s"] = percentile(planner, 0.5);
   state.counters["added_p50_ms"] = 1e3 * (percentile(through_dds, 0.5) - percentile(planner, 0.5));
+  state.counters["in_process_p50_s"] = percentile(in_process, 0.5);
+  state.counters["in_process_outside_stages_p50_ms"] = 1e3 * percentile(outside_stages, 0.5);
+  state.counters["in_process_intake_p50_ms"] = 1e3 * percentile(intake, 0.5);
 }
 BENCHMARK(BM_GoalToPlan)->Iterations(5)->Unit(benchmark::kSecond)->UseRealTime();
 
