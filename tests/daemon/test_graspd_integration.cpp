@@ -132,7 +132,10 @@ TEST_CASE("Each device fault ends in FAULT within its bound with a flight record
     const char* clear;
     const char* cause;
     double bound;  // s: the driver's stale time or the next frame, plus two supervisor ticks and CI slack
-    const char* says;  // what the cause must carry of the driver's own text
+    const char* says;  // what the cause must carry of the driver's own text…
+    // …or this: the hand's fault reaches the driver as a fault frame and in its heartbeats'
+    // error field, and whichever comes first names it (both with the world's code).
+    const char* or_says = nullptr;
   };
   using graspd::testing::kArmStaleMs;
   using graspd::testing::kHandStaleMs;
@@ -140,7 +143,7 @@ TEST_CASE("Each device fault ends in FAULT within its bound with a flight record
       {"silence arm on", "silence arm off", "arm_link", kArmStaleMs * 1e-3 + 0.3, "stale, last good sample"},
       {"silence hand on", "silence hand off", "hand_link", kHandStaleMs * 1e-3 + 0.3, "without a sample"},
       {"arm_fault 7", "clear", "arm_link", 0.3, "PA10 in mode fault, fault code 7"},
-      {"hand_fault 3", "clear", "hand_link", 0.3, "hand fault frame: code 3"},
+      {"hand_fault 3", "clear", "hand_link", 0.3, "hand fault frame: code 3", "hand heartbeat reports fault, error 3"},
       {"bridge_status sensor_lost", "bridge_status ok", "tactile_link", 0.3, "Tekscan bridge reports sensor_lost"},
   };
   for (const Case& c : cases) {
@@ -165,7 +168,9 @@ TEST_CASE("Each device fault ends in FAULT within its bound with a flight record
     CHECK(secondsBetween(t0, rig.events.snapshot()[static_cast<std::size_t>(entered)].at) < c.bound);
     REQUIRE(rig.waitStatus([](const auto& s) { return s.state == GraspState::Fault; }, 1.0));
     CHECK(rig.daemon->status().cause.rfind(c.cause, 0) == 0);
-    CHECK_THAT(rig.daemon->status().cause, Catch::Contains(c.says));
+    const std::string cause = rig.daemon->status().cause;
+    INFO("cause: " << cause);
+    CHECK((cause.find(c.says) != std::string::npos || (c.or_says && cause.find(c.or_says) != std::string::npos)));
     const int fault = rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Fault; }, 5.0, from);
     REQUIRE(fault >= 0);
     CHECK(std::filesystem::exists(rig.events.snapshot()[static_cast<std::size_t>(fault)].event.text));  // the flight record
