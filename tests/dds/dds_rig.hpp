@@ -85,6 +85,17 @@ struct DdsRig {
         std::vector<std::string>{GRASPD_EXECUTABLE, "--config", config, "--domain", std::to_string(domain)},
         scratch.file("graspd-" + std::to_string(++starts) + ".log"));
   }
+  // A new client, as each graspctl is a new participant. After graspd has been killed and
+  // restarted, the old client still counts the dead graspd's endpoints as matched until their
+  // lease ends. Once, in a clean-clone run, a goal it then wrote never reached the restarted
+  // graspd, which logged nothing of it. The cause was not established; a new participant
+  // reached it in every run. Returns once the new client's writers have matched graspd.
+  void reconnectClient() {
+    client.reset();
+    client = std::make_unique<graspd::graspctl::DaemonClient>(client_options);
+    REQUIRE(client->waitForGraspd(graspd::dds::Topic::Goal, 60.0));
+    REQUIRE(client->waitForGraspd(graspd::dds::Topic::Command, 60.0));
+  }
   // graspctl with these arguments and the rig's domain, its output in the scratch folder.
   std::unique_ptr<ChildProcess> graspctl(std::vector<std::string> args, const std::string& log) {
     args.insert(args.begin(), GRASPCTL_EXECUTABLE);

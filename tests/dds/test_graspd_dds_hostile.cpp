@@ -249,6 +249,7 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   REQUIRE(rig.graspd->wait(10.0) == std::optional<int>(128 + SIGKILL));
   std::filesystem::copy_file(saved, state_file, std::filesystem::copy_options::overwrite_existing);
   rig.startGraspd();
+  rig.reconnectClient();  // the client that wrote "kept" has outlived three graspd processes
   rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "HELD" && st.goal_id() == "kept"; }, 120.0, "HELD again");
   auto refused = rig.graspctl({"goal", kSeedTask, "--id", "refused", "--skip-task"}, "refused.log");
   REQUIRE(refused->wait(120.0) == std::optional<int>(3));
