@@ -1,9 +1,9 @@
 // Planning that can be stopped (planner/cancel_token.hpp): a cancelled planGrasp returns
 // promptly, infeasible and saying it was cancelled, and graspd's worker answers a cancelled
-// plan job the same way, under the goal it was computed for. The bound the issue sets (100 ms
-// in graspd's Release build) is measured in bench/bench_supervisor.cpp; here the sanitized build
-// is held to a bound that still tells a stopped search from one that ran on (the seed's plan
-// takes seconds there).
+// plan job the same way, under the goal it was computed for, and takes a job at once whatever
+// its poll period. The bound the issue sets (100 ms in graspd's Release build) is measured in
+// bench/bench_supervisor.cpp; here the sanitized build is held to a bound that still tells a
+// stopped search from one that ran on (the seed's plan takes seconds there).
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -87,4 +87,33 @@ TEST_CASE("graspd's worker answers a cancelled plan job promptly, under the goal
   CHECK(result.plan->goal_name == "goal-a");
   CHECK(result.plan->plan.result.cancelled);
   worker.stop();
+}
+
+// A job wakes the worker at once (worker/job_wakeup.hpp): with a 5 s poll period the worker is
+// asleep in its wait when the job comes, and a plan already cancelled is answered in the time
+// of the planner's set-up, not at the next look; stop() wakes it as well.
+TEST_CASE("A plan job wakes the worker at once, whatever its poll period, and so does stop") {
+  const graspd::config::HandConfig hand = graspd::config::loadHandConfig(graspd::testing::configPath("hands/dlr_hit2.yaml"));
+  graspd::rt::ToRtBuffer<graspd::control::ForceSetpoint> to_loop;
+  graspd::rt::FromRtBuffer<graspd::control::LoopSnapshot> from_loop;
+  graspd::worker::WorkerSettings settings;
+  settings.poll_period = 5.0;
+  graspd::worker::GraspWorker worker(hand.model, std::vector<double>(static_cast<std::size_t>(hand.model.jointCount()), 1.0),
+                                     settings, to_loop, from_loop);
+  worker.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // in its first wait
+  const graspd::planner::CancelToken token = graspd::planner::CancelToken::make();
+  token.cancel();
+  const auto sent = Clock::now();
+  REQUIRE(worker.requestPlan(9, "goal-b", slowRequest(), token));
+  graspd::worker::WorkerResult result;
+  while (!worker.pollResult(result) && since(sent) < 10.0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(result.plan);
+  CHECK(result.plan->goal_id == 9);
+  CHECK(result.plan->plan.result.cancelled);
+  CHECK(since(sent) < 1.0);  // a look at the poll period would come 4.9 s later
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // in its wait again
+  const auto stopping = Clock::now();
+  worker.stop();
+  CHECK(since(stopping) < 1.0);
 }

@@ -7,10 +7,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 
 #include "rt/monotonic_clock.hpp"
 
@@ -41,17 +39,24 @@ void GraspWorker::start() {
 
 void GraspWorker::stop() {
   if (!running_.exchange(false)) return;
+  wakeup_.notifyFromSupervisor();
   if (thread_.joinable()) thread_.join();
 }
 
 bool GraspWorker::requestPlan(std::uint64_t goal_id, std::string goal_name,
                               std::shared_ptr<const config::PlanRequest> request, planner::CancelToken cancel) {
-  return jobs_.tryPush(Job{goal_id, std::make_shared<const std::string>(std::move(goal_name)), std::move(cancel),
-                          std::move(request), nullptr, false});
+  return queueJob(Job{goal_id, std::make_shared<const std::string>(std::move(goal_name)), std::move(cancel),
+                      std::move(request), nullptr, false});
 }
 
 bool GraspWorker::setForceTask(std::shared_ptr<const ForceTask> task) {
-  return jobs_.tryPush(Job{0, {}, {}, nullptr, std::move(task), true});
+  return queueJob(Job{0, {}, {}, nullptr, std::move(task), true});
+}
+
+bool GraspWorker::queueJob(Job job) {
+  if (!jobs_.tryPush(std::move(job))) return false;
+  wakeup_.notifyFromSupervisor();
+  return true;
 }
 
 bool GraspWorker::pollResult(WorkerResult& out) { return results_.tryPop(out); }
@@ -68,9 +73,8 @@ void GraspWorker::run() {
     takeJobs();
     solveIfNeeded();
     const bool holding = task_ && snapshot_.cycle != 0;
-    const timespec wake = rt::toTimespec(nextLookNs(settings_, holding, snapshot_.time_ns, rt::monotonicNowNs()));
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {
-    }
+    // Until the next look, or a job (which is taken at once).
+    (void)wakeup_.waitUntilFromWorker(nextLookNs(settings_, holding, snapshot_.time_ns, rt::monotonicNowNs()));
   }
 }
 

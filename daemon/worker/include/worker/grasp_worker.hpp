@@ -4,7 +4,8 @@
 // arm's orientation has turned more than `resolve_angle`, or the supervisor gives a new task
 // state, it re-solves the force LP (warm-started) and hands the forces to the control loop
 // through a ToRtBuffer. While a grasp is held it looks at the loop's snapshots just after the
-// loop publishes each (WorkerSettings), so fresh contacts are solved without a poll's wait.
+// loop publishes each (WorkerSettings), so fresh contacts are solved without a poll's wait, and
+// a job from the supervisor wakes it at once (JobWakeup).
 // It never touches hardware.
 //
 // Thread contract: requestPlan / setForceTask / pollResult from ONE supervisor thread; all data
@@ -23,11 +24,14 @@
 #include "rt/spsc_queue.hpp"
 #include "rt/triple_buffer.hpp"
 #include "worker/held_grasp_forces.hpp"
+#include "worker/job_wakeup.hpp"
 
 namespace graspd::worker {
 
 struct WorkerSettings {
-  double poll_period = 0.5e-3;     // s between looks for jobs, and at the contacts when no grasp is held
+  // s between looks at the contacts when no grasp is held (and the longest wait for a job, which
+  // wakes the worker at once: worker/job_wakeup.hpp)
+  double poll_period = 0.5e-3;
   // While a grasp is held the worker looks just after each of the loop's snapshots instead
   // (phase-locked to the loop, with nothing asked of the loop's side): new contacts wait for the
   // worker's wake-up, not for a poll period. loop_period: s, 1 / loop.rate_hz (nominal 1 ms).
@@ -99,6 +103,7 @@ class GraspWorker {
   void solveIfNeeded();
   bool needsSolve(const control::LoopSnapshot& s) const;
   void deliver(const WorkerResult& result);
+  bool queueJob(Job job);  // pushed and the worker woken; false when the queue is full
 
   HeldGraspForces forces_;
   WorkerSettings settings_;
@@ -112,6 +117,7 @@ class GraspWorker {
   std::uint64_t solved_task_ = 0;
   std::uint64_t generation_ = 0;
   std::function<void()> on_answer_;
+  JobWakeup wakeup_;
   std::atomic<bool> running_{false};
   std::thread thread_;
 };
