@@ -8,9 +8,10 @@
 //   BM_GoalToPlan                  graspd in-process (GraspService + DdsAdapter against an
 //                                  in-process MockWorld): a goal written on graspd/goal until its
 //                                  GraspPlan is read, beside the planner's own time for it
-//                                  (stage times in the plan), and beside the same goal parsed by
-//                                  graspd's intake and planned in this thread (config::planRequest,
-//                                  wall time): the difference to that is what graspd and DDS add
+//                                  (stage times in the plan): the difference is what graspd and
+//                                  DDS add. Of that, the same goal parsed by graspd's intake and
+//                                  planned in this thread gives the intake's time and the
+//                                  planner's time outside its stages
 //   BM_ContactToForcesOverDds      the same graspd holding the seed's cylinder: each GraspForces
 //                                  read, from the loop's snapshot of the contacts it was solved
 //                                  for (contact_stamp_ns) to its arrival, beside the solve itself
