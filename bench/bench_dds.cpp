@@ -78,8 +78,8 @@ void BM_StatusDelivery(benchmark::State& state) {
   const double seconds = envSeconds("GRASPD_BENCH_STATUS_S", 5.0);
   const int domain = 230 + static_cast<int>(state.range(0) % 2);
   for (auto _ : state) {
-    graspd::dds::DdsParticipant writer_side({domain, {}}, "bench-writer");
-    graspd::dds::DdsParticipant reader_side({domain, {}}, "bench-reader");
+    graspd::dds::DdsParticipant writer_side({domain, {}, {}}, "bench-writer");
+    graspd::dds::DdsParticipant reader_side({domain, {}, {}}, "bench-reader");
     auto& writer = writer_side.writer(graspd::dds::Topic::Status);
     auto& reader = reader_side.reader(graspd::dds::Topic::Status);
     while (writer_side.matchedReaders(graspd::dds::Topic::Status) == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -26,6 +26,7 @@ packages=(
   libsystemd-dev       # sd_notify: graspd tells systemd READY, STATUS and WATCHDOG (Type=notify)
   systemd              # systemd-analyze: the test that verifies systemd/graspd.service
   libfastrtps-dev      # Fast DDS 2.9 (and Fast CDR): graspd's DDS interface, daemon/dds/
+  openssl              # scripts/make_dds_pki.sh: the DDS Security development PKI (CAs, certificates, signed governance and permissions); the tests make their own
   libcli11-dev         # CLI11 (header-only): the command lines of graspd and graspctl, --help on each subcommand
   fastddsgen           # compiles daemon/dds/graspd.idl into C++ types at build time (needs a Java runtime, which it pulls in)
   stress-ng            # the CPU load of scripts/soak.sh --load (streams that keep up under load)

@@ -31,13 +31,14 @@ endfunction()
 graspd_test_options(test_support)
 graspd_test_options(random_plan_requests)
 
-# graspd_test(name file… [COST seconds] [LOCK resource] [ENV VAR=value]): one Catch2 executable,
+# graspd_test(name file… [COST seconds] [LOCK resource] [ENV VAR=value] [LEAK_SUPPRESSIONS file]): one Catch2 executable,
 # its test cases prefixed with its name. COST, roughly the longest case's seconds in the sanitized
 # build: CTest starts the costly ones first, so that on two cores they run beside the many short
 # ones rather than after them. LOCK: a CTest RESOURCE_LOCK, so that no two test cases holding it
 # run at once. ENV: an environment variable of every case (and of the processes it starts).
+# LEAK_SUPPRESSIONS: LeakSanitizer's suppressions file for them (LSAN_OPTIONS).
 function(graspd_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST;LOCK;ENV" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST;LOCK;ENV;LEAK_SUPPRESSIONS" "")
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE test_support)
   graspd_test_options(${name})
@@ -50,6 +51,9 @@ function(graspd_test name)
   endif()
   if(arg_ENV)
     list(APPEND properties ENVIRONMENT ${arg_ENV})
+  endif()
+  if(arg_LEAK_SUPPRESSIONS)
+    list(APPEND properties ENVIRONMENT_MODIFICATION "LSAN_OPTIONS=set:suppressions=${arg_LEAK_SUPPRESSIONS}")
   endif()
   # --warn NoTests: an entry whose name matches no test case fails instead of passing empty (a
   # ';' in a TEST_CASE name splits it into two such entries).

@@ -10,6 +10,7 @@ add_library(graspd_config
   src/plan_request.cpp
   src/planned_grasp.cpp
   src/daemon_config.cpp
+  src/dds_security_files.cpp
 )
 add_library(graspd::config ALIAS graspd_config)
 target_include_directories(graspd_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -30,6 +30,7 @@ target_link_libraries(graspd_dds_types PUBLIC fastrtps fastcdr)
 add_library(graspd_dds STATIC
   src/dds_adapter.cpp
   src/dds_participant.cpp
+  src/fastdds_log.cpp
   src/goal_from_request.cpp
   src/goal_message.cpp
   src/goal_results.cpp

@@ -10,6 +10,10 @@ target_link_libraries(test_dds_types PRIVATE graspd::dds_types graspd::dds)
 # participants (and the graspd and graspctl processes they start). The rest of ASan stays on.
 if(GRASPD_SANITIZE)
   set(fastdds_asan "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0")
+  # With DDS Security, Fast DDS's PKI-DH plugin leaves OpenSSL objects of each authentication
+  # handshake unfreed at exit (in libcrypto, under Fast DDS; graspd calls no OpenSSL itself):
+  # those leaks, and only those, are suppressed.
+  set(openssl_leaks LEAK_SUPPRESSIONS ${PROJECT_SOURCE_DIR}/tests/sanitizers/openssl_under_fastdds.supp)
 endif()
 
 # The conversions between the DDS types and graspd's own, the participant's QoS and loopback
@@ -21,7 +25,7 @@ target_link_libraries(test_dds_messages PRIVATE graspd::dds)
 # graspd and graspctl as processes, through DDS, against an in-process simulated world (the rig
 # of dds_rig.hpp). One simulated world at a time, as tests/daemon/CMakeLists.txt says why.
 function(graspd_end_to_end_test name)
-  graspd_test(${name} ${name}.cpp COST 300 LOCK simulated_world ENV ${fastdds_asan})
+  graspd_test(${name} ${name}.cpp COST 300 LOCK simulated_world ENV ${fastdds_asan} ${ARGN})
   target_link_libraries(${name} PRIVATE graspctl_commands mock_world_lib)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>"
@@ -33,3 +37,5 @@ graspd_end_to_end_test(test_graspd_dds)
 # Hostile clients and an object left in the hand: bounds, refusals, the abort behind a burst,
 # planning cancelled, SIGKILL and SIGTERM while holding.
 graspd_end_to_end_test(test_graspd_dds_hostile)
+# DDS Security on a throw-away PKI (scripts/make_dds_pki.sh): operator, observer, strangers.
+graspd_end_to_end_test(test_graspd_dds_security ${openssl_leaks})

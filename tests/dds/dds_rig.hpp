@@ -40,7 +40,10 @@ inline void replace(std::string& text, const std::string& from, const std::strin
 // graspd on config/sim/graspd.yaml, pointed at the world's endpoints, with generous stale times and
 // time-outs: in the sanitized build graspd and the world are separate instrumented processes,
 // and a stall of the world's process of a quarter second was seen (arm and tactile stale at once).
-inline std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockWorld& world) {
+// With `security` (a role's folder of scripts/make_dds_pki.sh), graspd runs with DDS Security
+// on that identity.
+inline std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockWorld& world,
+                               const std::string& security = "") {
   std::ifstream in(configPath("sim/graspd.yaml"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   replace(text, "hand: ../hands/dlr_hit2.yaml", "hand: " + configPath("hands/dlr_hit2.yaml"));
@@ -61,20 +64,25 @@ inline std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockW
   const std::size_t d = text.find("state_directory:");
   REQUIRE(d != std::string::npos);
   text.replace(d, text.find('\n', d) - d, "state_directory: " + dir.file("state"));
+  if (!security.empty())
+    replace(text, "dds: {domain: 0, interfaces: [], status_rate_hz: 100}",
+            "dds: {domain: 0, interfaces: [], status_rate_hz: 100, security: {directory: " + security + "}}");
   const std::string path = dir.file("graspd.yaml");
   std::ofstream(path) << text;
   return path;
 }
 
-// One graspd process, its world and a client, on one domain.
+// One graspd process, its world and a client, on one domain. With `pki` (a folder of
+// scripts/make_dds_pki.sh), graspd is its graspd and the client its operator.
 struct DdsRig {
-  explicit DdsRig(int domain_id) : domain(domain_id) {
+  explicit DdsRig(int domain_id, const std::string& pki = "") : domain(domain_id) {
     world.start();
-    config = writeConfig(scratch, world);
+    config = writeConfig(scratch, world, pki.empty() ? "" : pki + "/graspd");
     startGraspd();
+    if (!pki.empty()) client_options.security = pki + "/operator";
     client_options.domain = domain;
     client_options.connect_timeout = 60.0;
-    client = std::make_unique<graspd::graspctl::DaemonClient>(client_options);
+    client = std::make_unique<graspd::graspctl::DaemonClient>(client_options, graspd::graspctl::ClientUse::Goal);
   }
   ~DdsRig() {
     graspd.reset();
@@ -92,7 +100,7 @@ struct DdsRig {
   // reached it in every run. Returns once the new client's writers have matched graspd.
   void reconnectClient() {
     client.reset();
-    client = std::make_unique<graspd::graspctl::DaemonClient>(client_options);
+    client = std::make_unique<graspd::graspctl::DaemonClient>(client_options, graspd::graspctl::ClientUse::Goal);
     REQUIRE(client->waitForGraspd(graspd::dds::Topic::Goal, 60.0));
     REQUIRE(client->waitForGraspd(graspd::dds::Topic::Command, 60.0));
   }

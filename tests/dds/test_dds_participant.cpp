@@ -34,7 +34,7 @@ bool waitUntil(const std::function<bool()>& done, double seconds) {
 }  // namespace
 
 TEST_CASE("Each topic's writer and reader carry the QoS of graspd's interface table") {
-  DdsParticipant p({201, {}}, "qos");
+  DdsParticipant p({201, {}, {}}, "qos");
   struct Row {
     Topic topic;
     const char* name;
@@ -75,7 +75,7 @@ TEST_CASE("Each topic's writer and reader carry the QoS of graspd's interface ta
 }
 
 TEST_CASE("A late reader gets the last plan, and no old status") {
-  DdsParticipant server({202, {}}, "server");
+  DdsParticipant server({202, {}, {}}, "server");
   graspd::GraspPlan plan;
   plan.goal_id("first");
   REQUIRE(server.writer(Topic::Plan).write(&plan));
@@ -85,7 +85,7 @@ TEST_CASE("A late reader gets the last plan, and no old status") {
   status.goal_id("old");
   REQUIRE(server.writer(Topic::Status).write(&status));
 
-  DdsParticipant client({202, {}}, "client");
+  DdsParticipant client({202, {}, {}}, "client");
   auto& plans = client.reader(Topic::Plan);
   auto& statuses = client.reader(Topic::Status);
   REQUIRE(waitUntil([&] { return client.matchedWriters(Topic::Plan) == 1 && client.matchedWriters(Topic::Status) == 1; }, 10.0));
@@ -105,13 +105,13 @@ TEST_CASE("A late reader gets the last plan, and no old status") {
 }
 
 TEST_CASE("Participants on different domains do not see each other") {
-  DdsParticipant a({203, {}}, "a");
-  DdsParticipant b({204, {}}, "b");
+  DdsParticipant a({203, {}, {}}, "a");
+  DdsParticipant b({204, {}, {}}, "b");
   (void)a.writer(Topic::Goal);
   (void)b.reader(Topic::Goal);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   CHECK(a.matchedReaders(Topic::Goal) == 0);
-  DdsParticipant c({203, {}}, "c");
+  DdsParticipant c({203, {}, {}}, "c");
   (void)c.reader(Topic::Goal);
   CHECK(waitUntil([&] { return a.matchedReaders(Topic::Goal) == 1; }, 10.0));
 }
@@ -119,6 +119,6 @@ TEST_CASE("Participants on different domains do not see each other") {
 TEST_CASE("dds.interfaces names interfaces that exist and have an IPv4 address") {
   CHECK(graspd::dds::interfaceAddress("lo") == "127.0.0.1");
   CHECK_THROWS_WITH(graspd::dds::interfaceAddress("no-such-if0"), Catch::Contains("no network interface named \"no-such-if0\""));
-  CHECK_THROWS_WITH(DdsParticipant({205, {"no-such-if0"}}, "x"), Catch::Contains("dds.interfaces"));
-  CHECK_THROWS_WITH(DdsParticipant({233, {}}, "x"), Catch::Contains("dds.domain"));
+  CHECK_THROWS_WITH(DdsParticipant({205, {"no-such-if0"}, {}}, "x"), Catch::Contains("dds.interfaces"));
+  CHECK_THROWS_WITH(DdsParticipant({233, {}, {}}, "x"), Catch::Contains("dds.domain"));
 }

@@ -188,7 +188,7 @@ TEST_CASE("Malformed and out-of-bounds goals are refused by name while graspd se
                  kGoalSeconds, "REACHING");
   refused(seedGoal("second", true), "is running", "REACHING");
   // A client that joins now receives the plan made before it existed.
-  graspd::graspctl::DaemonClient late(rig.client_options);
+  graspd::graspctl::DaemonClient late(rig.client_options, graspd::graspctl::ClientUse::Goal);
   graspd::GraspPlan plan;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!late.takePlan(plan) && std::chrono::steady_clock::now() < deadline)

@@ -5,9 +5,12 @@
 
 #include <chrono>
 #include <csignal>
+#include <optional>
 #include <thread>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
+
+#include "dds/fastdds_log.hpp"
 
 namespace graspd::graspctl {
 
@@ -26,16 +29,54 @@ void installInterruptHandler() {
   std::signal(SIGTERM, onSignal);
 }
 
-DaemonClient::DaemonClient(const ClientOptions& options)
-    : options_(options),
-      participant_(dds::TransportSettings{options.domain, {}}, "graspctl-" + std::to_string(getpid())) {
-  (void)participant_.writer(dds::Topic::Goal);
-  (void)participant_.writer(dds::Topic::Command);
+namespace {
+
+dds::TransportSettings transportOf(const ClientOptions& options) {
+  dds::TransportSettings t{options.domain, {}, {}};
+  if (options.security.empty()) return t;
+  t.security = config::securityFilesIn(options.security);
+  if (const auto problem = config::securityFilesProblem(t.security, "--security"))
+    throw std::runtime_error("--security " + options.security + ": " + problem->message);
+  return t;
+}
+
+}  // namespace
+
+DaemonClient::DaemonClient(const ClientOptions& options, ClientUse use)
+    : options_(options), participant_(transportOf(options), "graspctl-" + std::to_string(getpid())) {
+  // The readers every use needs.
   (void)participant_.reader(dds::Topic::Status);
   (void)participant_.reader(dds::Topic::Plan);
   (void)participant_.reader(dds::Topic::Forces);
-  (void)participant_.reader(dds::Topic::Refusal);
-  (void)participant_.reader(dds::Topic::Result);
+  if (use == ClientUse::Watch) {
+    // An observer's permissions refuse results: it watches without them, and Fast DDS's
+    // message of the refusal is held back.
+    std::optional<dds::FastDdsLog::QuietSpell> quiet;
+    if (participant_.secured()) quiet.emplace();
+    try {
+      (void)participant_.reader(dds::Topic::Result);
+      results_ = true;
+    } catch (const std::runtime_error&) {
+      if (!participant_.secured()) throw;
+    }
+    return;
+  }
+  // Writers first: a refusal of them is the one to say. Fast DDS's own lines of it are held
+  // back; the message thrown says it once.
+  std::optional<dds::FastDdsLog::QuietSpell> quiet;
+  if (participant_.secured()) quiet.emplace();
+  try {
+    const bool goal = use == ClientUse::Goal;
+    (void)participant_.writer(goal ? dds::Topic::Goal : dds::Topic::Command);
+    (void)participant_.writer(goal ? dds::Topic::Command : dds::Topic::Goal);
+    (void)participant_.reader(dds::Topic::Refusal);
+    (void)participant_.reader(dds::Topic::Result);
+    results_ = true;
+  } catch (const std::runtime_error& e) {
+    if (!participant_.secured()) throw;
+    throw std::runtime_error(std::string(e.what()) + "; the certificate of --security " + options.security +
+                             " is not an operator's: goals and commands are not sent");
+  }
 }
 
 bool DaemonClient::waitForGraspd(dds::Topic topic, double seconds) {
@@ -53,9 +94,12 @@ bool DaemonClient::waitForGraspd(dds::Topic topic, double seconds) {
 std::string DaemonClient::noAnswer(double seconds) const {
   char s[32];
   std::snprintf(s, sizeof s, "%g", seconds);
+  const std::string secured = options_.security.empty()
+                                  ? "; if graspd runs with DDS Security, give --security with an operator's or observer's folder"
+                                  : "; with --security " + options_.security + ": is graspd's identity of the same CA?";
   return "no graspd answers on DDS domain " + std::to_string(options_.domain) + " within " + s +
          " s (is it running, with dds.domain " + std::to_string(options_.domain) +
-         "? `systemctl status graspd`, or --domain)";
+         "? `systemctl status graspd`, or --domain" + secured + ")";
 }
 
 bool DaemonClient::send(const graspd::GraspGoal& goal) {
@@ -102,7 +146,7 @@ bool DaemonClient::takeRefusal(graspd::GraspRefusal& out) {
 }
 
 bool DaemonClient::takeResult(graspd::GraspResult& out) {
-  return dds::takeNext(participant_.reader(dds::Topic::Result), out);
+  return results_ && dds::takeNext(participant_.reader(dds::Topic::Result), out);
 }
 
 bool DaemonClient::takeForces(graspd::GraspForces& out) {

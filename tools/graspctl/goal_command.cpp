@@ -292,7 +292,7 @@ int runGoal(const std::string& path, const ClientOptions& client, const GoalComm
     return 1;
   }
   installInterruptHandler();
-  DaemonClient daemon(client);
+  DaemonClient daemon(client, ClientUse::Goal);
   graspd::GraspStatus status;
   // graspd's reader of goals and its writer of results: a goal whose end could not be heard is not sent.
   if (!daemon.waitForGraspd(dds::Topic::Goal, client.connect_timeout) ||

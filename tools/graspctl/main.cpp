@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "analyze_command.hpp"
+#include "dds/fastdds_log.hpp"
 #include "forces_command.hpp"
 #include "goal_command.hpp"
 #include "monitor_commands.hpp"
@@ -56,6 +57,10 @@ void addClientOptions(CLI::App* app, Client& c) {
   app->add_option("--connect-timeout", c.options.connect_timeout, "s to wait for graspd to answer")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app->add_option("--security", c.options.security,
+                  "DDS Security: this role's folder of scripts/make_dds_pki.sh (an operator's or observer's); docs/dds.md")
+      ->envname("GRASPD_DDS_SECURITY")
+      ->check(CLI::ExistingDirectory);
 }
 
 std::function<int()> defineOffline(CLI::App& app, Offline& o) {
@@ -166,6 +171,12 @@ int main(int argc, char** argv) {
     std::cerr << "graspctl: " << e.what() << " (graspctl --help, or graspctl COMMAND --help)\n";
     return 2;
   }
+  // Fast DDS's own messages (a security plugin's refusal, say) as graspctl's, on stderr.
+  graspd::dds::FastDdsLog::routeTo([](graspd::dds::FastDdsLog::Kind kind, const std::string& category, const std::string& message) {
+    if (kind == graspd::dds::FastDdsLog::Kind::Info) return;
+    std::cerr << "graspctl: Fast DDS " << (kind == graspd::dds::FastDdsLog::Kind::Error ? "error" : "warning") << " ("
+              << category << "): " << message << "\n";
+  });
   try {
     if (const int status = run_offline(); status >= 0) return status;
     return run_client();

@@ -38,7 +38,7 @@ const char* commandName(graspd::CommandKind kind) {
 
 int runWatch(const ClientOptions& client, const WatchOptions& options, std::ostream& out, std::ostream& err) {
   installInterruptHandler();
-  DaemonClient daemon(client);
+  DaemonClient daemon(client, ClientUse::Watch);
   graspd::GraspStatus s;
   if (!connect(daemon, client, dds::Topic::Status, s, "watch", err)) return 4;
   const bool overwrite = !client.json && &out == &std::cout && isatty(STDOUT_FILENO) == 1;
@@ -79,7 +79,7 @@ int runWatch(const ClientOptions& client, const WatchOptions& options, std::ostr
 }
 
 int runStatus(const ClientOptions& client, std::ostream& out, std::ostream& err) {
-  DaemonClient daemon(client);
+  DaemonClient daemon(client, ClientUse::Watch);
   graspd::GraspStatus s;
   if (!connect(daemon, client, dds::Topic::Status, s, "status", err)) return 4;
   if (client.json) {
@@ -98,7 +98,7 @@ int runStatus(const ClientOptions& client, std::ostream& out, std::ostream& err)
 
 int runCommand(const ClientOptions& client, const CommandOptions& options, std::ostream& out, std::ostream& err) {
   const char* name = commandName(options.kind);
-  DaemonClient daemon(client);
+  DaemonClient daemon(client, ClientUse::Command);
   graspd::GraspStatus s;
   if (!connect(daemon, client, dds::Topic::Command, s, name, err)) return 4;
   const std::uint32_t refusals_before = s.refusals();

@@ -315,10 +315,27 @@ std::vector<ObjectEntry> readObjects(const Reader& r, const Json& doc) {
   return out;
 }
 
-DdsConfig readDds(const Reader& r, const Json& doc) {
+// dds.security: a role's folder (`directory`, make_dds_pki.sh's names) and/or the six files
+// one by one (each overrides the folder's), relative to the configuration's folder.
+DdsSecurityFiles readDdsSecurity(const Reader& r, const Json& d, const fs::path& base) {
+  const char* p = "dds.security";
+  const Json& s = r.object(d["security"], p, {"directory", "identity_ca", "permissions_ca", "certificate", "private_key", "governance", "permissions"});
+  DdsSecurityFiles f;
+  if (s.contains("directory")) f = securityFilesIn(resolve(base, r.text(s, p, "directory", std::nullopt)));
+  for (const auto& [key, path] : {std::pair<const char*, std::string*>{"identity_ca", &f.identity_ca},
+                                  {"permissions_ca", &f.permissions_ca}, {"certificate", &f.certificate},
+                                  {"private_key", &f.private_key}, {"governance", &f.governance},
+                                  {"permissions", &f.permissions}})
+    if (s.contains(key)) *path = resolve(base, r.text(s, p, key, std::nullopt));
+  if (f.certificate.empty()) r.fail(fieldPath(p, "certificate"), "required: graspd's certificate (or `directory`, a role's folder of make_dds_pki.sh)");
+  if (const auto problem = securityFilesProblem(f, p)) r.fail(problem->field, problem->message);
+  return f;
+}
+
+DdsConfig readDds(const Reader& r, const Json& doc, const fs::path& base) {
   DdsConfig c;
   if (!doc.contains("dds")) return c;
-  const Json& d = r.object(doc["dds"], "dds", {"domain", "interfaces", "status_rate_hz"});
+  const Json& d = r.object(doc["dds"], "dds", {"domain", "interfaces", "status_rate_hz", "security", "allow_insecure_network"});
   c.domain = r.integer(d, "dds", "domain", c.domain, 0, 232);
   c.status_rate_hz = r.number(d, "dds", "status_rate_hz", c.status_rate_hz, 0.1, 1000.0);
   if (d.contains("interfaces")) {
@@ -330,6 +347,12 @@ DdsConfig readDds(const Reader& r, const Json& doc) {
       c.interfaces.push_back(name.get<std::string>());
     }
   }
+  if (d.contains("security")) c.security = readDdsSecurity(r, d, base);
+  c.allow_insecure_network = r.boolean(d, "dds", "allow_insecure_network", false);
+  if (!c.interfaces.empty() && !c.security.enabled() && !c.allow_insecure_network)
+    r.fail("dds.security", "required when dds.interfaces names a network interface ('" + c.interfaces.front() +
+                               "'): without it anyone on that network may send goals and resets; give dds.security "
+                               "(docs/dds.md, \"Security\"), or say dds.allow_insecure_network: true");
   return c;
 }
 
@@ -447,7 +470,7 @@ DaemonConfig loadDaemonConfig(const std::string& path) {
   c.state_directory = resolve(base, r.text(doc, "", "state_directory", std::string("/var/lib/graspd")));
   c.flight_records_kept = r.integer(doc, "", "flight_records_kept", c.flight_records_kept, 1, 100000);
   c.objects = readObjects(r, doc);
-  c.dds = readDds(r, doc);
+  c.dds = readDds(r, doc, base);
   c.plausibility = readPlausibility(r, doc);
   const std::string world = r.text(doc, "", "world", std::string("hardware"));
   if (world != "hardware" && world != "simulation") r.fail("world", "expected \"hardware\" or \"simulation\"");

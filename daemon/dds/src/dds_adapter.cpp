@@ -61,7 +61,7 @@ DdsAdapter::DdsAdapter(service::GraspService& service, const config::DaemonConfi
     : service_(service),
       config_(config),
       logger_(std::move(logger)),
-      participant_(TransportSettings{config.dds.domain, config.dds.interfaces}, "graspd"),
+      participant_(TransportSettings{config.dds.domain, config.dds.interfaces, config.dds.security}, "graspd"),
       status_period_ns_(static_cast<std::int64_t>(1e9 / config.dds.status_rate_hz)),
       normal_forces_(static_cast<std::size_t>(config.hand.model.fingerCount()), 0.0) {
   // Every endpoint now, so that clients match before the first goal.
@@ -84,9 +84,13 @@ DdsAdapter::~DdsAdapter() {
 void DdsAdapter::start() {
   if (running_.exchange(true)) return;
   thread_ = std::thread([this] { run(); });
-  logger_->info("DDS: domain {}, {}; status at {} Hz", participant_.domain(),
+  logger_->info("DDS: domain {}, {}; status at {} Hz; {}", participant_.domain(),
                 config_.dds.interfaces.empty() ? "shared memory and loopback only" : "loopback and named interfaces",
-                config_.dds.status_rate_hz);
+                config_.dds.status_rate_hz,
+                participant_.secured() ? "DDS Security on (certificate " + config_.dds.security.certificate + ")"
+                                       : std::string("DDS Security off: any local process may send goals"));
+  if (!participant_.secured() && !config_.dds.interfaces.empty())
+    logger_->warn("DDS: dds.allow_insecure_network: anyone on {} may send goals and resets", config_.dds.interfaces.front());
 }
 
 void DdsAdapter::stop() {

@@ -53,6 +53,22 @@ eprosima::fastrtps::rtps::Locator_t loopback() {
   return l;
 }
 
+// The builtin plugins of OMG DDS Security 1.1 with the participant's files (Fast DDS's property
+// names; values are file: URIs).
+void addSecurity(fdds::DomainParticipantQos& q, const config::DdsSecurityFiles& f) {
+  auto& p = q.properties().properties();
+  const auto file = [](const std::string& path) { return "file://" + path; };  // file:// and the absolute path
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file(f.identity_ca));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(f.certificate));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(f.private_key));
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(f.permissions_ca));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file(f.governance));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(f.permissions));
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 fdds::DomainParticipantQos participantQos(const TransportSettings& s, const std::string& name) {
   fdds::DomainParticipantQos q;
   q.name(name);
@@ -67,6 +83,7 @@ fdds::DomainParticipantQos participantQos(const TransportSettings& s, const std:
   // Loopback alone: discovery by unicast only. With named interfaces the default multicast
   // discovery stays on, so that other machines on them find graspd.
   if (s.interfaces.empty()) q.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(loopback());
+  if (s.security.enabled()) addSecurity(q, s.security);
   return q;
 }
 
@@ -115,6 +132,11 @@ TopicQos topicQos(Topic t) {
   return {};
 }
 
+std::string notPermitted(const char* action, Topic t) {
+  return std::string("DDS Security: this participant may not ") + action + " " + topicName(t) +
+         " (its grant in the permissions document does not allow it: docs/dds.md, \"Security\", lists each role's)";
+}
+
 std::string interfaceAddress(const std::string& name) {
   ifaddrs* list = nullptr;
   if (getifaddrs(&list) != 0) throw std::runtime_error("dds.interfaces: cannot list the network interfaces");
@@ -136,11 +158,16 @@ std::string interfaceAddress(const std::string& name) {
 }
 
 DdsParticipant::DdsParticipant(const TransportSettings& settings, const std::string& name)
-    : domain_(settings.domain), topics_(kTopics, nullptr), writers_(kTopics, nullptr), readers_(kTopics, nullptr) {
+    : domain_(settings.domain), secured_(settings.security.enabled()), topics_(kTopics, nullptr), writers_(kTopics, nullptr), readers_(kTopics, nullptr) {
   if (settings.domain < 0 || settings.domain > 232)
     throw std::runtime_error("dds.domain: expected 0 … 232, got " + std::to_string(settings.domain));
   participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
       static_cast<fdds::DomainId_t>(settings.domain), participantQos(settings, name));
+  if (participant_ == nullptr && secured_)
+    throw std::runtime_error("DDS Security: no participant on domain " + std::to_string(settings.domain) + " with the certificate '" +
+                             settings.security.certificate +
+                             "' (Fast DDS's messages above say why: a certificate or document not signed by its CA, "
+                             "expired, or no grant for this certificate's subject on this domain)");
   if (participant_ == nullptr)
     throw std::runtime_error("DDS: no participant on domain " + std::to_string(settings.domain) +
                              " (Fast DDS refused it; see its messages above)");
@@ -164,6 +191,7 @@ fdds::Topic& DdsParticipant::topic(Topic t) {
   if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
     throw std::runtime_error(std::string("DDS: cannot register ") + typeName(t));
   slot = participant_->create_topic(topicName(t), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (slot == nullptr && secured_) throw std::runtime_error(notPermitted("read or write", t));
   if (slot == nullptr) throw std::runtime_error(std::string("DDS: cannot create the topic ") + topicName(t));
   return *slot;
 }
@@ -174,6 +202,7 @@ fdds::DataWriter& DdsParticipant::writer(Topic t) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
   applyQos(q, t);
   slot = publisher_->create_datawriter(&topic(t), q);
+  if (slot == nullptr && secured_) throw std::runtime_error(notPermitted("write", t));
   if (slot == nullptr) throw std::runtime_error(std::string("DDS: cannot create a writer of ") + topicName(t));
   return *slot;
 }
@@ -184,6 +213,7 @@ fdds::DataReader& DdsParticipant::reader(Topic t) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
   applyQos(q, t);
   slot = subscriber_->create_datareader(&topic(t), q);
+  if (slot == nullptr && secured_) throw std::runtime_error(notPermitted("read", t));
   if (slot == nullptr) throw std::runtime_error(std::string("DDS: cannot create a reader of ") + topicName(t));
   return *slot;
 }

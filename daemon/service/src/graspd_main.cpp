@@ -19,6 +19,7 @@
 
 #include "config/daemon_config.hpp"
 #include "dds/dds_adapter.hpp"
+#include "dds/fastdds_log.hpp"
 #include "service/device_set.hpp"
 #include "service/goal_intake.hpp"
 #include "service/grasp_service.hpp"
@@ -140,6 +141,11 @@ int runDaemon(const Options& o, service::SignalWatcher& signals) {
   if (!o.records.empty()) c.record_directory = o.records;
   if (!o.state.empty()) c.state_directory = o.state;
   if (o.domain) c.dds.domain = *o.domain;
+  // Fast DDS's own messages (a refused certificate, a peer's failed handshake) in graspd's log.
+  graspd::dds::FastDdsLog::routeTo([logger](graspd::dds::FastDdsLog::Kind kind, const std::string& category, const std::string& message) {
+    if (kind == graspd::dds::FastDdsLog::Kind::Error) logger->error("Fast DDS ({}): {}", category, message);
+    else if (kind == graspd::dds::FastDdsLog::Kind::Warning) logger->warn("Fast DDS ({}): {}", category, message);
+  });
   service::GraspService daemon(c, service::ServiceOptions{}, logger);
   std::unique_ptr<graspd::dds::DdsAdapter> adapter;
   if (!o.no_dds) adapter = std::make_unique<graspd::dds::DdsAdapter>(daemon, c, logger);

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "config/dds_security_files.hpp"
 #include "config/hand_config.hpp"
 #include "config/json_fields.hpp"
 
@@ -165,6 +166,11 @@ struct DdsConfig {
   int domain = 0;
   std::vector<std::string> interfaces;  // empty: shared memory and loopback only
   double status_rate_hz = 100.0;
+  // DDS Security (docs/dds.md, "Security"): off when empty. Required once `interfaces` names a
+  // network interface, unless allow_insecure_network says in so many words that anyone on that
+  // network may command the hand.
+  DdsSecurityFiles security;
+  bool allow_insecure_network = false;
 };
 
 struct DaemonConfig {

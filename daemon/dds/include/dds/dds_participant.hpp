@@ -18,6 +18,11 @@
 // Transport: local to the machine by default — shared memory, plus UDPv4 on the loopback
 // interface only, discovery by unicast to 127.0.0.1 (no multicast needed). Named interfaces
 // (dds.interfaces) add their IPv4 addresses and the standard multicast discovery.
+// Security (docs/dds.md, "Security"): with TransportSettings::security given, the participant
+// uses Fast DDS's builtin plugins — PKI-DH authentication, Access-Permissions, AES-GCM-GMAC —
+// with those files, on every transport; the governance and permissions decide who is admitted
+// and who may read and write each topic. A participant the permissions do not allow on the
+// domain is refused at construction, and a reader or writer they do not allow at its creation.
 // Only standard QoS; nothing vendor-only. Lifecycle only: construction may block and throws
 // std::runtime_error naming the domain or interface; readers and writers never throw.
 #pragma once
@@ -29,6 +34,8 @@
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "config/dds_security_files.hpp"
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
@@ -48,11 +55,16 @@ const char* typeName(Topic topic);   // "graspd::GraspGoal", …
 struct TransportSettings {
   int domain = 0;                       // 0 … 232
   std::vector<std::string> interfaces;  // empty: shared memory and loopback only
+  config::DdsSecurityFiles security;    // empty: no DDS Security
 };
 
 // An interface's IPv4 address ("eth0" → "192.168.1.5"); throws naming the interface when it
 // does not exist or has no IPv4 address.
 std::string interfaceAddress(const std::string& name);
+
+// "DDS Security: this participant may not write graspd/goal (…)": what a secured participant
+// says when its permissions refuse it a reader or writer.
+std::string notPermitted(const char* action, Topic topic);
 
 // The topic's QoS as the table above says (writers and readers alike).
 struct TopicQos {
@@ -82,11 +94,13 @@ class DdsParticipant {
   std::uint64_t samplesLost(Topic topic);
   std::uint64_t samplesRejected(Topic topic);
   int domain() const { return domain_; }
+  bool secured() const { return secured_; }
 
  private:
   eprosima::fastdds::dds::Topic& topic(Topic topic);
 
   int domain_ = 0;
+  bool secured_ = false;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
