@@ -15,6 +15,10 @@
 //   BM_ContactToForcesOverDds      the same graspd holding the seed's cylinder: each GraspForces
 //                                  read, from the loop's snapshot of the contacts it was solved
 //                                  for (contact_stamp_ns) to its arrival, beside the solve itself
+// Each with DDS Security off (/0) and on (/1), side by side in the same run: on, every
+// participant has an identity of a throw-away PKI made by scripts/make_dds_pki.sh (status from
+// graspd's to an observer's; goals from an operator's), under config/dds_security's governance
+// (discovery, liveliness, submessages and data of graspd/* encrypted).
 // Run: build-bench/bench/bench_dds (docs/benchmarks.md).
 #include <benchmark/benchmark.h>
 
@@ -43,6 +47,24 @@
 namespace {
 
 using namespace graspd;
+
+// The PKI of this run, made once (its folders graspd/, operator/, observer/).
+const std::string& benchPki() {
+  static const std::string dir = [] {
+    char name[] = "/tmp/graspd-bench-pki-XXXXXX";
+    if (mkdtemp(name) == nullptr) std::abort();
+    const std::string out = std::string(name) + "/pki";
+    const std::string make = "bash " GRASPD_SOURCE_DIR "/scripts/make_dds_pki.sh " + out + " > /dev/null";
+    if (std::system(make.c_str()) != 0) std::abort();
+    return out;
+  }();
+  return dir;
+}
+
+// A role's files when secured, none otherwise.
+config::DdsSecurityFiles securityOf(bool secured, const char* role) {
+  return secured ? config::securityFilesIn(benchPki() + "/" + role) : config::DdsSecurityFiles{};
+}
 
 double envSeconds(const char* name, double fallback) {
   const char* v = std::getenv(name);
@@ -75,11 +97,12 @@ graspd::GraspStatus seedSizedStatus() {
 
 void BM_StatusDelivery(benchmark::State& state) {
   const double rate = static_cast<double>(state.range(0));
+  const bool secured = state.range(1) != 0;
   const double seconds = envSeconds("GRASPD_BENCH_STATUS_S", 5.0);
   const int domain = 230 + static_cast<int>(state.range(0) % 2);
   for (auto _ : state) {
-    graspd::dds::DdsParticipant writer_side({domain, {}, {}}, "bench-writer");
-    graspd::dds::DdsParticipant reader_side({domain, {}, {}}, "bench-reader");
+    graspd::dds::DdsParticipant writer_side({domain, {}, securityOf(secured, "graspd")}, "bench-writer");
+    graspd::dds::DdsParticipant reader_side({domain, {}, securityOf(secured, "observer")}, "bench-reader");
     auto& writer = writer_side.writer(graspd::dds::Topic::Status);
     auto& reader = reader_side.reader(graspd::dds::Topic::Status);
     while (writer_side.matchedReaders(graspd::dds::Topic::Status) == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -115,33 +138,44 @@ void BM_StatusDelivery(benchmark::State& state) {
     state.counters["latency_p99_us"] = percentile(latency, 0.99);
   }
 }
-BENCHMARK(BM_StatusDelivery)->Arg(100)->Arg(1000)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_StatusDelivery)
+    ->ArgNames({"hz", "secured"})
+    ->Args({100, 0})
+    ->Args({100, 1})
+    ->Args({1000, 0})
+    ->Args({1000, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
-// graspd in this process with its DDS adapter on a domain of its own, and a client.
+// graspd in this process with its DDS adapter on a domain of its own, and a client (with DDS
+// Security: graspd's identity and an operator's).
 struct DdsGraspd {
   static constexpr int kDomain = 232;
+  explicit DdsGraspd(bool secured_) : secured(secured_) {
+    adapter->start();
+    (void)client.waitForGraspd(graspd::dds::Topic::Goal, 30.0);
+  }
+  bool secured;
   config::DaemonConfig adapter_config;  // the rig's, on the benchmark's domain
   std::unique_ptr<graspd::dds::DdsAdapter> adapter;
   graspd::testing::GraspdRig rig{[this](service::GraspService& s, const config::DaemonConfig& c) {
     adapter_config = c;
     adapter_config.dds.domain = kDomain;
+    adapter_config.dds.security = securityOf(secured, "graspd");
     adapter = std::make_unique<graspd::dds::DdsAdapter>(
         s, adapter_config, std::make_shared<spdlog::logger>("bench", std::make_shared<spdlog::sinks::null_sink_mt>()));
     return adapter.get();
   }};
-  graspctl::DaemonClient client{clientOptions()};
+  graspctl::DaemonClient client{clientOptions(secured), graspctl::ClientUse::Goal};
 
-  DdsGraspd() {
-    adapter->start();
-    (void)client.waitForGraspd(graspd::dds::Topic::Goal, 30.0);
-  }
   ~DdsGraspd() {
     adapter->stop();
     rig.stop();
   }
-  static graspctl::ClientOptions clientOptions() {
+  static graspctl::ClientOptions clientOptions(bool secured) {
     graspctl::ClientOptions o;
     o.domain = kDomain;
+    if (secured) o.security = benchPki() + "/operator";
     return o;
   }
   // Statuses until pred holds (false after `seconds`).
@@ -184,7 +218,7 @@ InProcessPlan planInProcess(const graspd::GraspGoal& goal, const config::DaemonC
 }
 
 void BM_GoalToPlan(benchmark::State& state) {
-  DdsGraspd graspd;
+  DdsGraspd graspd(state.range(0) != 0);
   std::vector<double> through_dds, planner, in_process, outside_stages, intake;
   int n = 0;
   for (auto _ : state) {
@@ -214,10 +248,10 @@ void BM_GoalToPlan(benchmark::State& state) {
   state.counters["in_process_outside_stages_p50_ms"] = 1e3 * percentile(outside_stages, 0.5);
   state.counters["in_process_intake_p50_ms"] = 1e3 * percentile(intake, 0.5);
 }
-BENCHMARK(BM_GoalToPlan)->Iterations(5)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_GoalToPlan)->ArgName("secured")->Arg(0)->Arg(1)->Iterations(5)->Unit(benchmark::kSecond)->UseRealTime();
 
 void BM_ContactToForcesOverDds(benchmark::State& state) {
-  DdsGraspd graspd;
+  DdsGraspd graspd(state.range(0) != 0);
   std::vector<double> arrival, solve;
   for (auto _ : state) {
     graspd::GraspGoal goal = seedGoal("forces");
@@ -248,7 +282,7 @@ void BM_ContactToForcesOverDds(benchmark::State& state) {
   state.counters["contact_to_dds_p99_ms"] = percentile(arrival, 0.99);
   state.counters["solve_p50_ms"] = percentile(solve, 0.5);
 }
-BENCHMARK(BM_ContactToForcesOverDds)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_ContactToForcesOverDds)->ArgName("secured")->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

@@ -69,7 +69,7 @@ struct LiveDrivers {
     config.endpoints.hand = "unix:/tmp/graspd-bench-hand-" + std::to_string(getpid()) + ".sock";
     world = std::make_unique<mocks::MockWorld>(config);
     world->start();
-    const std::vector<std::string> dirs = {loader::defaultPluginDirectory()};
+    const std::vector<std::string> dirs = loader::defaultPluginDirectories();
     hand = loader::DriverPlugin::load("dlr_hit2", dirs).create("hand");
     arm = loader::DriverPlugin::load("pa10", dirs).create("arm");
     tactile = loader::DriverPlugin::load("tekscan", dirs).create("tactile");

@@ -8,6 +8,7 @@ add_library(graspd_service STATIC
   src/goal_intake_thread.cpp
   src/grasp_service.cpp
   src/grasp_state_file.cpp
+  src/ip_address_allow.cpp
   src/record_writer.cpp
   src/service_health.cpp
   src/service_settings.cpp

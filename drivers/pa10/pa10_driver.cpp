@@ -136,12 +136,13 @@ void Pa10Driver::handleState(const wire::FrameView& frame, wire::DecodeCounters&
   decoded_.command_sequence = state.command_sequence;
   decoded_.sequence = state.sequence;
   decoded_.receive_time_ns = rt::monotonicNowNs();
-  latest_.writeFromNonRt(decoded_);
-  device_.sampleArrived(decoded_.receive_time_ns);
-  counters_.add(States);
+  // The fault's text before the sample that shows it: whoever sees the Fault reads its cause.
   if (state.mode == wire::arm::ArmMode::Fault && !device_.faultLatched())
     device_.latchFault("PA10 in mode " + std::string(toString(decoded_.mode)) + ", fault code " +
                        std::to_string(state.fault_code));  // until recover()
+  latest_.writeFromNonRt(decoded_);
+  device_.sampleArrived(decoded_.receive_time_ns);
+  counters_.add(States);
 }
 
 bool Pa10Driver::serve(int fd, const std::atomic<bool>& running, wire::FrameDecoder& decoder) {

@@ -29,5 +29,24 @@ echo "$out"
 # systemd-analyze: the unit's syntax, its directives and its commands (which must exist).
 verify=$(systemd-analyze verify "$prefix/lib/systemd/system/graspd.service" 2>&1) || { echo "systemd-analyze verify failed:"; echo "$verify"; fail=1; }
 if [ -n "$verify" ]; then echo "systemd-analyze says:"; echo "$verify"; echo "$verify" | grep -qv "^$" && fail=1; fi
-[ $fail -eq 0 ] && echo "install: all in place, check-config ok, systemd-analyze verify clean"
+# The sandbox's rating (issue 24: below 3.0), said either way.
+security=$(systemd-analyze security --offline=yes --no-pager "$prefix/lib/systemd/system/graspd.service" 2>&1 || true)
+exposure=$(echo "$security" | sed -n 's/.*Overall exposure level for graspd.service: \([0-9.]*\).*/\1/p')
+echo "systemd-analyze security: exposure ${exposure:-unknown}"
+if [ -z "$exposure" ] || ! awk -v e="$exposure" 'BEGIN { exit !(e < 3.0) }'; then
+  echo "the unit's exposure is not below 3.0:"; echo "$security" | grep -E "✗|Overall"; fail=1
+fi
+# Its IPAddressAllow= drop-in for the installed (hardware) configuration names the PA10's and the
+# Tekscan bridge's addresses, which IPAddressDeny=any would otherwise block.
+allow=$("$prefix/bin/graspd" --ip-address-allow "$prefix/etc/graspd/graspd.yaml" 2>&1) || { echo "--ip-address-allow failed: $allow"; fail=1; }
+for line in "[Service]" "IPAddressAllow=localhost" "IPAddressAllow=192.0.2.10" "IPAddressAllow=192.0.2.11"; do
+  echo "$allow" | grep -qxF "$line" || { echo "the drop-in lacks: $line"; echo "$allow"; fail=1; }
+done
+# systemd reads it as the unit's own: verify the unit with it as a drop-in.
+mkdir -p "$prefix/lib/systemd/system/graspd.service.d"
+echo "$allow" > "$prefix/lib/systemd/system/graspd.service.d/ip-address-allow.conf"
+with=$(SYSTEMD_UNIT_PATH="$prefix/lib/systemd/system:" systemd-analyze verify "$prefix/lib/systemd/system/graspd.service" 2>&1) \
+  || { echo "systemd-analyze verify with the drop-in failed:"; echo "$with"; fail=1; }
+[ -z "$with" ] || { echo "systemd-analyze says of the unit with the drop-in:"; echo "$with"; fail=1; }
+[ $fail -eq 0 ] && echo "install: all in place, check-config ok, systemd-analyze verify clean, exposure $exposure"
 exit $fail

@@ -2,7 +2,7 @@
 // without security is refused naming dds.security unless dds.allow_insecure_network says so; a
 // role's folder of scripts/make_dds_pki.sh loads, relative to the file; each file missing, of
 // the wrong kind or readable by every user is refused by its key; graspd --check-config says
-// the same.
+// the same; graspd --ip-address-allow writes the systemd sandbox's drop-in of a configuration.
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "config_variant.hpp"
 
@@ -22,8 +23,9 @@ const std::string kDds = "dds: {domain: 0, interfaces: [], status_rate_hz: 100}"
 // The default file with this dds line, at dir/graspd.yaml (each call overwrites the last).
 std::string withDds(const graspd::testing::ScratchDirectory& dir, const std::string& dds) { return variant(dir, kDds, dds); }
 
-std::string checkConfig(const std::string& path, int& status) {
-  const std::string command = std::string(GRASPD_EXECUTABLE) + " --check-config " + path + " 2>&1";
+// graspd with these arguments: its output (stdout and stderr) and exit status.
+std::string runGraspd(const std::string& args, int& status) {
+  const std::string command = std::string(GRASPD_EXECUTABLE) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::string output;
@@ -32,6 +34,8 @@ std::string checkConfig(const std::string& path, int& status) {
   status = WEXITSTATUS(pclose(pipe));
   return output;
 }
+
+std::string checkConfig(const std::string& path, int& status) { return runGraspd("--check-config " + path, status); }
 
 }  // namespace
 
@@ -108,4 +112,25 @@ TEST_CASE("dds.security takes a role's folder of make_dds_pki.sh and refuses eac
   CHECK_THAT(exposed.what(), Catch::Contains("may be read by every user"));
   REQUIRE(::chmod((graspd + "/key.pem").c_str(), 0640) == 0);  // graspd's group may: loads
   CHECK(loadDaemonConfig(dir.file("graspd.yaml")).dds.security.enabled());
+}
+
+TEST_CASE("graspd --ip-address-allow writes the sandbox's drop-in: the drivers' IPv4 endpoints, each DDS interface's network and the discovery group", "[config][daemon]") {
+  graspd::testing::ScratchDirectory dir("dds-config");
+  // The hardware file: the PA10 and the Tekscan bridge at 192.0.2.10 and .11, the hand on can0.
+  int status = 0;
+  const std::string hardware = runGraspd("--ip-address-allow " + configPath("graspd.yaml"), status);
+  CHECK(status == 0);
+  CHECK_THAT(hardware, Catch::Contains("[Service]\nIPAddressAllow=localhost\n# drivers.arm endpoint\nIPAddressAllow=192.0.2.10\n"
+                                       "# drivers.tactile endpoint\nIPAddressAllow=192.0.2.11\n"));
+  CHECK_THAT(hardware, !Catch::Contains("can0") && !Catch::Contains("239.255.0.1"));
+  // On the loopback interface (its address 127.0.0.1, netmask 255.0.0.0): 127.0.0.0/8 and the
+  // multicast group of DDS discovery.
+  const std::string lo = runGraspd(
+      "--ip-address-allow " + withDds(dir, "dds: {domain: 0, interfaces: [lo], allow_insecure_network: true}"), status);
+  CHECK(status == 0);
+  CHECK_THAT(lo, Catch::Contains("# dds.interfaces lo\nIPAddressAllow=127.0.0.0/8\n# DDS discovery multicast\nIPAddressAllow=239.255.0.1\n"));
+  // Every value line is one systemd reads as an address: no comment after a value.
+  std::istringstream lines(lo);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("IPAddressAllow=", 0) == 0) CHECK(line.find(' ') == std::string::npos);
 }

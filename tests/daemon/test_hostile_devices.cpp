@@ -272,7 +272,7 @@ TEST_CASE("Repeated TCP sequence numbers are counted as repeats, never as 4.29e9
 TEST_CASE("The PA10 driver numbers its commands from 1 on every new connection", "[hostile]") {
   // docs/protocols.md §1 and §3: the sequence is per sender and connection, and the arm echoes it.
   graspd::testing::DocArmServer arm;
-  auto driver = graspd::loader::DriverPlugin::load("pa10", {graspd::loader::defaultPluginDirectory()}).create("arm");
+  auto driver = graspd::loader::DriverPlugin::load("pa10", graspd::loader::defaultPluginDirectories()).create("arm");
   REQUIRE(driver->configure({{"endpoint", arm.endpoint()}, {"reconnect_initial_ms", "10"}}).ok);
   REQUIRE(driver->activate().ok);
   auto& pa10 = dynamic_cast<graspd::drivers::ArmDriver&>(*driver);

@@ -7,6 +7,9 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
@@ -23,6 +26,18 @@ std::string makePki(const ScratchDirectory& scratch, const std::string& folder) 
   INFO(command);
   REQUIRE(std::system(command.c_str()) == 0);
   return out;
+}
+
+// Whether any of Fast DDS's shared-memory segments (/dev/shm/fastrtps_*, mode 0644: every local
+// user may read them) holds the text.
+bool sharedMemoryHolds(const std::string& text) {
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+    if (entry.path().filename().string().rfind("fastrtps_", 0) != 0 || !entry.is_regular_file()) continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.find(text) != std::string::npos) return true;
+  }
+  return false;
 }
 
 // graspd's own account of what reached it: no refusal, no goal.
@@ -87,6 +102,21 @@ TEST_CASE("With DDS Security an observer only watches, and an operator's seed go
   CHECK(lines.back()["type"] == "result");
   CHECK(lines.back()["outcome"] == "succeeded");
   CHECK(lines.back()["goal_id"] == "operator-seed");
+  // Its id went to graspd and back in every status over shared memory: encrypted, it is in no
+  // segment (without security it is: the last case of this file).
+  CHECK_FALSE(sharedMemoryHolds("operator-seed"));
+}
+
+TEST_CASE("Without DDS Security what graspd says is readable in shared memory by every local user", "[.]") {
+  // The control of the check above, hidden from the default run (it only shows the check can fail).
+  DdsRig rig(222);
+  rig.ready();
+  graspd::GraspCommand abort;
+  abort.kind(graspd::COMMAND_ABORT);
+  abort.goal_id("plain-text-marker");
+  REQUIRE(rig.client->send(abort));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  CHECK(sharedMemoryHolds("plain-text-marker"));
 }
 
 TEST_CASE("With DDS Security a participant without certificates, or with another CA's, discovers nothing and its goals never arrive") {

@@ -6,8 +6,10 @@ add_library(test_plugin_old_abi MODULE bad_plugin_old_abi.cpp)
 graspd_test(test_drivers test_plugin_loading.cpp test_driver_integration.cpp test_device_link.cpp ../support/allocation_guard.cpp)
 target_link_libraries(test_drivers PRIVATE graspd::driver_loader graspd::transport mock_world_lib)
 target_compile_definitions(test_drivers PRIVATE
-  TEST_PLUGIN_NO_SYMBOLS="$<TARGET_FILE:test_plugin_no_symbols>" TEST_PLUGIN_OLD_ABI="$<TARGET_FILE:test_plugin_old_abi>")
-add_dependencies(test_drivers graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan
+  TEST_PLUGIN_NO_SYMBOLS="$<TARGET_FILE:test_plugin_no_symbols>" TEST_PLUGIN_OLD_ABI="$<TARGET_FILE:test_plugin_old_abi>"
+  GRASPD_EXECUTABLE="$<TARGET_FILE:graspd>" GRASPD_BUILD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
+target_include_directories(test_drivers PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(test_drivers graspd graspd_driver_dlr_hit2 graspd_driver_pa10 graspd_driver_tekscan
                  test_plugin_no_symbols test_plugin_old_abi)
 
 add_executable(test_drivers_vcan test_driver_vcan.cpp)

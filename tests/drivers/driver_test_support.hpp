@@ -18,7 +18,7 @@
 namespace graspd::testing {
 
 inline loader::DriverHandle loadDriver(const std::string& plugin, const std::string& kind) {
-  return loader::DriverPlugin::load(plugin, {loader::defaultPluginDirectory()}).create(kind);
+  return loader::DriverPlugin::load(plugin, loader::defaultPluginDirectories()).create(kind);
 }
 
 // Polls condition every millisecond until it holds or timeout_ms passes; returns the ms waited

@@ -31,13 +31,7 @@ loader::DriverHandle makeDriver(const config::DriverChoice& choice, const char* 
 
 std::vector<std::string> pluginSearchPath(const config::DaemonConfig& config) {
   std::vector<std::string> dirs = config.plugin_directories;
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::filesystem::path installed = exe.parent_path().parent_path() / "lib" / "graspd" / "plugins";
-    if (std::filesystem::is_directory(installed, ec)) dirs.push_back(installed.string());
-  }
-  dirs.push_back(loader::defaultPluginDirectory());
+  for (std::string& d : loader::defaultPluginDirectories()) dirs.push_back(std::move(d));
   return dirs;
 }
 

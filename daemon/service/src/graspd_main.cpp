@@ -23,6 +23,7 @@
 #include "service/device_set.hpp"
 #include "service/goal_intake.hpp"
 #include "service/grasp_service.hpp"
+#include "service/ip_address_allow.hpp"
 #include "service/signal_watcher.hpp"
 
 namespace {
@@ -30,7 +31,7 @@ namespace {
 using namespace graspd;
 
 struct Options {
-  std::string config, check, records, state, goal, log_level = "info";
+  std::string config, check, ip_allow, records, state, goal, log_level = "info";
   bool skip_task = false, exit_after_goal = false, no_dds = false;
   std::optional<double> center_of_mass_uncertainty;  // m
   std::optional<int> domain;
@@ -42,7 +43,12 @@ void defineOptions(CLI::App& app, Options& o) {
   auto* config = app.add_option("--config", o.config, "run with this configuration (YAML, docs/configuration.md)");
   auto* check = app.add_option("--check-config", o.check,
                                "validate the configuration and the drivers' parameters, touch no hardware");
+  auto* ip_allow = app.add_option("--ip-address-allow", o.ip_allow,
+                                  "print the systemd drop-in (IPAddressAllow=) of this configuration's driver endpoints "
+                                  "and DDS networks, for graspd.service's IPAddressDeny=any");
   config->excludes(check);
+  config->excludes(ip_allow);
+  check->excludes(ip_allow);
   app.add_option("--record-directory", o.records, "write grasp and flight records here (default: record_directory)");
   app.add_option("--state-directory", o.state,
                  "keep the grasp state (is an object in the hand?) here across restarts (default: state_directory)");
@@ -196,12 +202,16 @@ int main(int argc, char** argv) {
     std::cerr << "graspd: " << e.what() << " (graspd --help lists the options)\n";
     return 2;
   }
-  if (options.config.empty() && options.check.empty()) {
+  if (options.config.empty() && options.check.empty() && options.ip_allow.empty()) {
     std::cerr << "graspd: give --config FILE or --check-config FILE (graspd --help lists the options)\n";
     return 2;
   }
   try {
     if (!options.check.empty()) return checkConfig(options.check);
+    if (!options.ip_allow.empty()) {
+      std::cout << service::ipAddressAllowDropIn(config::loadDaemonConfig(options.ip_allow));
+      return 0;
+    }
     service::SignalWatcher signals;  // before any thread: every thread inherits the blocked set
     return runDaemon(options, signals);
   } catch (const std::exception& e) {

@@ -2,7 +2,10 @@
 #include "loader/plugin_loader.hpp"
 
 #include <dlfcn.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <filesystem>
 
 #include "drivers/plugin_abi.hpp"
 
@@ -26,13 +29,30 @@ using AbiVersionFn = int (*)();
 using CreateFn = drivers::Driver* (*)(const char*, int);
 using DestroyFn = void (*)(drivers::Driver*);
 
+void requireTrusted(const std::string& name, const std::string& path, const char* what) {
+  if (const std::string why = untrustedBecause(path); !why.empty())
+    throw PluginError("driver plugin '" + name + "': " + what + " '" + path + "' " + why +
+                      ": a library there would run as graspd (chown it to root, chmod o-w)");
+}
+
 std::string resolvePath(const std::string& name, const std::vector<std::string>& dirs) {
-  if (name.find('/') != std::string::npos) return name;
+  if (name.find('/') != std::string::npos) {
+    const std::filesystem::path p(name);
+    if (std::filesystem::exists(p)) {
+      requireTrusted(name, p.parent_path().empty() ? "." : p.parent_path().string(), "the directory");
+      requireTrusted(name, name, "the file");
+    }
+    return name;
+  }
   const std::string file = "libgraspd_driver_" + name + ".so";
   std::string tried;
   for (const auto& dir : dirs) {
     const std::string candidate = dir + "/" + file;
-    if (access(candidate.c_str(), R_OK) == 0) return candidate;
+    if (access(candidate.c_str(), R_OK) == 0) {
+      requireTrusted(name, dir, "the plugin directory");
+      requireTrusted(name, candidate, "the file");
+      return candidate;
+    }
     tried += (tried.empty() ? "" : ", ") + candidate;
   }
   throw PluginError("driver plugin '" + name + "': no " + file + " in the plugin directories (" +
@@ -71,6 +91,33 @@ DriverHandle DriverPlugin::create(const std::string& kind) const {
   return DriverHandle(driver, DriverDeleter{library_});
 }
 
-std::string defaultPluginDirectory() { return GRASPD_PLUGIN_DIR; }
+std::string untrustedBecause(const std::string& path) {
+  struct stat st{};
+  if (::stat(path.c_str(), &st) != 0) return "cannot be examined";
+  if ((st.st_mode & S_IWOTH) != 0) return "may be written by every user";
+  if (st.st_uid != 0 && st.st_uid != ::geteuid())
+    return "is owned by uid " + std::to_string(st.st_uid) + ", neither root nor graspd's user";
+  return "";
+}
+
+std::vector<std::string> defaultPluginDirectories() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> dirs;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return dirs;
+  const fs::path installed = exe.parent_path().parent_path() / "lib" / "graspd" / "plugins";
+  if (fs::is_directory(installed, ec)) dirs.push_back(installed.string());
+  fs::path up = exe.parent_path();
+  for (int level = 0; level < kBuildTreeDepth && !up.empty(); ++level, up = up.parent_path()) {
+    if (!fs::exists(up / "CMakeCache.txt", ec)) {
+      if (up == up.root_path()) break;
+      continue;
+    }
+    if (fs::is_directory(up / "plugins", ec)) dirs.push_back((up / "plugins").string());
+    break;
+  }
+  return dirs;
+}
 
 }  // namespace graspd::loader

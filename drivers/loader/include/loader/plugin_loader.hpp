@@ -6,6 +6,11 @@
 // Names: "dlr_hit2" is looked up as libgraspd_driver_dlr_hit2.so in each search directory in
 // turn; anything containing '/' is a path. A loaded library stays loaded while any driver it
 // made is alive (each driver's deleter holds the library).
+//
+// A plugin runs as graspd: a directory searched (or holding a plugin given by path) and the
+// plugin file must be owned by root or by graspd's own user and not writable by every user, or
+// the load is refused naming it. No directory is compiled into the binary: the defaults are
+// found from the running executable (defaultPluginDirectories).
 #pragma once
 
 #include <memory>
@@ -45,7 +50,14 @@ class DriverPlugin {
   std::shared_ptr<LoadedLibrary> library_;
 };
 
-// The directory of plugins built with this graspd (the build tree, or the install prefix).
-std::string defaultPluginDirectory();
+// The plugins of this executable, those that exist: the install prefix's
+// (<prefix>/lib/graspd/plugins, the executable in <prefix>/bin), then, for an executable in a
+// build tree, that tree's plugins/ (its root: the nearest folder holding CMakeCache.txt, at most
+// kBuildTreeDepth folders up from the executable's).
+std::vector<std::string> defaultPluginDirectories();
+inline constexpr int kBuildTreeDepth = 4;  // daemon/service/graspd, tests/<library>/<test>: 3
+
+// Empty when the directory or file may hold a plugin; otherwise why not (owner, mode).
+std::string untrustedBecause(const std::string& path);
 
 }  // namespace graspd::loader
