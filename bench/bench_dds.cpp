@@ -151,7 +151,7 @@ BENCHMARK(BM_StatusDelivery)
 // Security: graspd's identity and an operator's).
 struct DdsGraspd {
   static constexpr int kDomain = 232;
-  explicit DdsGraspd(bool secured_) : secured(secured_) {
+  explicit DdsGraspd(bool with_security) : secured(with_security) {
     adapter->start();
     (void)client.waitForGraspd(graspd::dds::Topic::Goal, 30.0);
   }
