@@ -165,3 +165,16 @@ TEST_CASE("graspctl robustness: the plan, stage 1 alone and the closing posture"
   CHECK(postures["closing"]["probability_force_closed"].get<double>() <
         s2["probability_force_closed"].get<double>());
 }
+
+TEST_CASE("graspctl robustness refuses a study past its bound of samples before planning") {
+  RobustnessOptions options;
+  options.samples = 50'000'000;  // 8 GB of draws
+  std::ostringstream out, err;
+  CHECK(runRobustness(configPath("scenarios/seed_cylinder.yaml"), out, err, options) == 2);
+  CHECK_THAT(err.str(), Catch::Equals("graspctl robustness: --samples: expected 1 … 1000000, got 50000000\n"));
+  CHECK(out.str().empty());
+  // The request is not even read: a missing file gives the same answer.
+  std::ostringstream err2;
+  CHECK(runRobustness("/nonexistent.yaml", out, err2, options) == 2);
+  CHECK_THAT(err2.str(), Catch::StartsWith("graspctl robustness: --samples:"));
+}

@@ -390,6 +390,16 @@ TEST_CASE("Monte Carlo robustness: exact joints reproduce the plan, errors cost 
   CHECK_THROWS_AS(
       graspRobustness(posture, *cylinder, plan.final().posture, s.problem.wrench, s.problem.q, r),
       InvalidInput);
+  // Past the bound: refused naming the field before anything is drawn (10^9 draws would be 160 GB).
+  r.samples = 1'000'000'000;
+  CHECK_THROWS_WITH(
+      graspRobustness(posture, *cylinder, plan.final().posture, s.problem.wrench, s.problem.q, r),
+      Catch::StartsWith("samples: must be 1 … 1000000") && Catch::Contains("got 1000000000"));
+  r.samples = 100;
+  r.threads = 100000;
+  CHECK_THROWS_WITH(
+      graspRobustness(posture, *cylinder, plan.final().posture, s.problem.wrench, s.problem.q, r),
+      Catch::StartsWith("threads: must be 0 (one per core) … 256"));
 }
 
 TEST_CASE("random objects plan with default settings, and every plan holds up independently") {

@@ -15,6 +15,7 @@
 #include "goal_command.hpp"
 #include "monitor_commands.hpp"
 #include "plan_command.hpp"
+#include "planner/grasp_robustness.hpp"
 #include "robustness_command.hpp"
 
 namespace {
@@ -81,7 +82,8 @@ std::function<int()> defineOffline(CLI::App& app, Offline& o) {
 
   auto* robust = app.add_subcommand("robustness", "Monte Carlo of a plan over joint errors and friction; "
                                                   "docs/robustness.md");
-  robust->add_option("--samples", o.robustness.samples, "Monte Carlo samples")->check(CLI::PositiveNumber);
+  robust->add_option("--samples", o.robustness.samples, "Monte Carlo samples (1 … 1000000)")
+      ->check(CLI::Range(1, graspd::planner::kMaxRobustnessSamples));
   robust->add_option("--seed", o.robustness.rng_seed, "random seed");
   robust->add_option("--joint-error-deg", o.robustness.joint_error_deg, "joint error, degrees (default: the request's)")
       ->check(CLI::NonNegativeNumber);

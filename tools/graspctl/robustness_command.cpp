@@ -37,6 +37,10 @@ Json resultJson(const RobustnessResult& r, double seconds) {
 
 int runRobustness(const std::string& request_path, std::ostream& out, std::ostream& err,
                   const RobustnessOptions& options) {
+  if (options.samples < 1 || options.samples > kMaxRobustnessSamples) {  // before the plan is made
+    err << "graspctl robustness: --samples: expected 1 … " << kMaxRobustnessSamples << ", got " << options.samples << "\n";
+    return 2;
+  }
   try {
     const config::PlanRequest request = readRequestArgument(request_path);
     RobustnessSettings settings;

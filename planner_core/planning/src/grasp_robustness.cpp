@@ -128,14 +128,17 @@ void summarise(const std::vector<SampleOutcome>& samples, const Eigen::MatrixXd&
 RobustnessResult graspRobustness(HandPosture& posture, const ObjectShape& shape,
                                  const Eigen::VectorXd& v, const WrenchSpaceOptions& options,
                                  const QSet& q, const RobustnessSettings& settings) {
-  if (settings.samples < 1) throw InvalidInput("samples", "must be ≥ 1");
+  if (settings.samples < 1 || settings.samples > kMaxRobustnessSamples)
+    throw InvalidInput("samples", "must be 1 … " + std::to_string(kMaxRobustnessSamples) + " (several seeds for more), got " +
+                                      std::to_string(settings.samples));
   if (!(settings.joint_error >= 0.0)) throw InvalidInput("joint_error_deg", "must be ≥ 0");
   if (!(settings.friction_reduction >= 1.0))
     throw InvalidInput("friction_reduction", "must be ≥ 1 (μ is drawn from [μ/k, μ])");
   if (!options.torque_scale) throw InvalidInput("torque_scale", "must be set");
   if (!(settings.landing_distance >= 0.0))
     throw InvalidInput("landing_distance", "must be ≥ 0 (m)");
-  if (settings.threads < 0) throw InvalidInput("threads", "must be ≥ 0 (0: one per core)");
+  if (settings.threads < 0 || settings.threads > kMaxRobustnessThreads)
+    throw InvalidInput("threads", "must be 0 (one per core) … " + std::to_string(kMaxRobustnessThreads));
   const int fingers = posture.hand().fingerCount(), joints = posture.jointCount();
   posture.update(v);
   Matrix3X planned(3, fingers);

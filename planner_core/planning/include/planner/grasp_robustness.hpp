@@ -23,8 +23,15 @@
 
 namespace graspd::planner {
 
+// The most samples one study takes: its draws are kept up front (15 joint errors and 5 μ, about
+// 160 B a sample: 160 MB at the bound), and 10^6 samples of the seed's plan take about 14 s on
+// two cores. A larger study is several seeds.
+inline constexpr int kMaxRobustnessSamples = 1'000'000;
+// The most workers of a study's JobPool (0: one per core).
+inline constexpr int kMaxRobustnessThreads = 256;
+
 struct RobustnessSettings {
-  int samples = 10000;
+  int samples = 10000;  // 1 … kMaxRobustnessSamples
   double joint_error = 1.5 * 3.14159265358979323846 / 180.0;  // rad, half-width
   double friction_reduction = 1.0;                            // k ≥ 1
   std::uint64_t rng_seed = 1;      // random-number seed: the same seed, the same result
@@ -46,7 +53,8 @@ struct RobustnessResult {
 
 // `v`: the plan (HandPosture layout); `options`: the plan's friction, cone edges, centre and
 // torque scale (must be set). Deterministic given the seed, whatever settings.threads. Throws
-// InvalidInput for samples < 1, joint_error < 0, k < 1 or threads < 0. `posture` is left at v.
+// InvalidInput, before anything is drawn, for samples outside 1 … kMaxRobustnessSamples,
+// joint_error < 0, k < 1 or threads outside 0 … kMaxRobustnessThreads. `posture` is left at v.
 RobustnessResult graspRobustness(HandPosture& posture, const ObjectShape& shape,
                                  const Eigen::VectorXd& v, const WrenchSpaceOptions& options,
                                  const QSet& q, const RobustnessSettings& settings);
