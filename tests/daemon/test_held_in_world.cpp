@@ -183,6 +183,11 @@ TEST_CASE("An overloaded finger while holding never drops the object: held on ve
 //   of 10 more judged against a 1 cm fall (0.44 m/s) 9 passed; twice the object slipped out of
 //   the pinch the grip had become just above the table (0.29, 0.55 m/s). The hold-in-place
 //   problem without the way back (tried as a second relief) was infeasible too.
+//   2026-12-22: 6 of 6 alone passed; of 14 run two at a time (as CI's lock forbids), 4 failed
+//   (0.32–0.65 m/s), every one at the lifted height (object z 0.252–0.254 m, wrist 0.33–0.35 m)
+//   0.4–0.9 s into ABORT, hand in Force mode with "no verified forces, the motors hold where
+//   they are" — while the test takes the overload off the link. The slip is in the air, in the
+//   motors' hold before the put-down, and the object is caught again (it ends on the table).
 // Run it by name.
 TEST_CASE("torque_limit in the task puts the object down where it was taken, never dropped", "[.][integration][known_defect]") {
   overloadNeverDrops(false);
