@@ -89,7 +89,7 @@ TEST_CASE("graspd's worker answers a cancelled plan job promptly, under the goal
   worker.stop();
 }
 
-// A job wakes the worker at once (worker/job_wakeup.hpp): with a 5 s poll period the worker is
+// A job wakes the worker at once (rt/wakeup_signal.hpp): with a 5 s poll period the worker is
 // asleep in its wait when the job comes, and a plan already cancelled is answered in the time
 // of the planner's set-up, not at the next look; stop() wakes it as well.
 TEST_CASE("A plan job wakes the worker at once, whatever its poll period, and so does stop") {

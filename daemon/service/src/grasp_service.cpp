@@ -232,12 +232,8 @@ void GraspService::run() {
   const auto tick = [&] {
     superviseOnce(rt::monotonicNowNs());
     next += kSupervisorPeriodNs;
-    std::int64_t wait = next - rt::monotonicNowNs();
-    if (wait <= 0) next = rt::monotonicNowNs();  // behind: skip, do not burst
-    while (wait > 0 && wakeup_.waitFromSupervisor(wait)) {
-      superviseOnce(rt::monotonicNowNs());
-      wait = next - rt::monotonicNowNs();
-    }
+    if (next <= rt::monotonicNowNs()) next = rt::monotonicNowNs();  // behind: skip, do not burst
+    while (rt::monotonicNowNs() < next && wakeup_.waitUntilFromOwner(next)) superviseOnce(rt::monotonicNowNs());
   };
   while (!stop_requested_.load()) tick();
   stopping_.store(true);

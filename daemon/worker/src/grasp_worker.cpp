@@ -39,7 +39,7 @@ void GraspWorker::start() {
 
 void GraspWorker::stop() {
   if (!running_.exchange(false)) return;
-  wakeup_.notifyFromSupervisor();
+  wakeup_.notifyFromNonRt();
   if (thread_.joinable()) thread_.join();
 }
 
@@ -55,7 +55,7 @@ bool GraspWorker::setForceTask(std::shared_ptr<const ForceTask> task) {
 
 bool GraspWorker::queueJob(Job job) {
   if (!jobs_.tryPush(std::move(job))) return false;
-  wakeup_.notifyFromSupervisor();
+  wakeup_.notifyFromNonRt();
   return true;
 }
 
@@ -74,7 +74,7 @@ void GraspWorker::run() {
     solveIfNeeded();
     const bool holding = task_ && snapshot_.cycle != 0;
     // Until the next look, or a job (which is taken at once).
-    (void)wakeup_.waitUntilFromWorker(nextLookNs(settings_, holding, snapshot_.time_ns, rt::monotonicNowNs()));
+    (void)wakeup_.waitUntilFromOwner(nextLookNs(settings_, holding, snapshot_.time_ns, rt::monotonicNowNs()));
   }
 }
 

@@ -109,11 +109,8 @@ std::vector<std::string> defaultPluginDirectories() {
   const fs::path installed = exe.parent_path().parent_path() / "lib" / "graspd" / "plugins";
   if (fs::is_directory(installed, ec)) dirs.push_back(installed.string());
   fs::path up = exe.parent_path();
-  for (int level = 0; level < kBuildTreeDepth && !up.empty(); ++level, up = up.parent_path()) {
-    if (!fs::exists(up / "CMakeCache.txt", ec)) {
-      if (up == up.root_path()) break;
-      continue;
-    }
+  for (int level = 0; level < kBuildTreeDepth && up != up.root_path(); ++level, up = up.parent_path()) {
+    if (!fs::exists(up / "CMakeCache.txt", ec)) continue;
     if (fs::is_directory(up / "plugins", ec)) dirs.push_back((up / "plugins").string());
     break;
   }

@@ -6,7 +6,7 @@
 //   driver I/O    inside the driver plugins (DeviceSet)
 //   supervisor    run(): the GraspSequencer stepped every 5 ms on the newest loop snapshot, and
 //                 at once when a worker answer, an intake answer or a command wakes it
-//                 (SupervisorWakeup; the loop never wakes it), its
+//                 (rt::WakeupSignal; the loop never wakes it), its
 //                 actions carried out (loop commands, arm commands, worker jobs), the RT log
 //                 drained, sd_notify READY/STATUS/WATCHDOG, stop and reload requests applied
 //                 between steps; nothing in a step blocks or grows with what a client sends
@@ -41,12 +41,12 @@
 #include "rt/rt_log_queue.hpp"
 #include "rt/spsc_queue.hpp"
 #include "rt/thread_setup.hpp"
+#include "rt/wakeup_signal.hpp"
 #include "sequencer/grasp_sequencer.hpp"
 #include "service/device_set.hpp"
 #include "service/goal_intake.hpp"
 #include "service/goal_intake_thread.hpp"
 #include "service/record_writer.hpp"
-#include "service/supervisor_wakeup.hpp"
 #include "worker/grasp_worker.hpp"
 
 namespace graspd::records {
@@ -213,7 +213,7 @@ class GraspService {
   rt::FromRtBuffer<control::LoopSnapshot> worker_snapshots_;
   rt::FromRtBuffer<control::LoopSnapshot> status_snapshots_;
   rt::RtLogQueue rt_log_;
-  SupervisorWakeup wakeup_;  // worker and intake answers, commands: a step at once
+  rt::WakeupSignal wakeup_;  // worker and intake answers, commands: a step at once
   std::unique_ptr<control::FlightRecorder> recorder_;
   std::unique_ptr<control::ControlLoop> loop_;
   std::unique_ptr<rt::PeriodicLoop> clock_;

@@ -5,7 +5,7 @@
 // state, it re-solves the force LP (warm-started) and hands the forces to the control loop
 // through a ToRtBuffer. While a grasp is held it looks at the loop's snapshots just after the
 // loop publishes each (WorkerSettings), so fresh contacts are solved without a poll's wait, and
-// a job from the supervisor wakes it at once (JobWakeup).
+// a job from the supervisor wakes it at once (rt::WakeupSignal).
 // It never touches hardware.
 //
 // Thread contract: requestPlan / setForceTask / pollResult from ONE supervisor thread; all data
@@ -23,14 +23,14 @@
 #include "control/loop_interface.hpp"
 #include "rt/spsc_queue.hpp"
 #include "rt/triple_buffer.hpp"
+#include "rt/wakeup_signal.hpp"
 #include "worker/held_grasp_forces.hpp"
-#include "worker/job_wakeup.hpp"
 
 namespace graspd::worker {
 
 struct WorkerSettings {
   // s between looks at the contacts when no grasp is held (and the longest wait for a job, which
-  // wakes the worker at once: worker/job_wakeup.hpp)
+  // wakes the worker at once: rt/wakeup_signal.hpp)
   double poll_period = 0.5e-3;
   // While a grasp is held the worker looks just after each of the loop's snapshots instead
   // (phase-locked to the loop, with nothing asked of the loop's side): new contacts wait for the
@@ -117,7 +117,7 @@ class GraspWorker {
   std::uint64_t solved_task_ = 0;
   std::uint64_t generation_ = 0;
   std::function<void()> on_answer_;
-  JobWakeup wakeup_;
+  rt::WakeupSignal wakeup_;  // a job from the supervisor: taken at once
   std::atomic<bool> running_{false};
   std::thread thread_;
 };
