@@ -1,9 +1,9 @@
 // A held object in the simulated world (docs/faults.md, "Reactions by state"): graspd with the
-// real drivers against an in-process MockWorld. An overloaded finger in HOLDING (and, hidden as
-// a known defect, in TASK) ends with the object on the table where it was taken, never dropped;
-// a fault while HOLDING, a reset and a goal: the goal is refused naming the held object until a
-// release puts it down; a stop (SIGTERM's path) while holding puts it down first; the status
-// shows a fault within 20 ms of the loop's latch; a stuck control loop stops the moving arm and
+// real drivers against an in-process MockWorld. An overloaded finger in HOLDING and in TASK
+// ends with the object on the table where it was taken, never dropped; a fault while HOLDING,
+// a reset and a goal: the goal is refused naming the held object until a release puts it down;
+// a stop (SIGTERM's path) while holding puts it down first; the status shows a fault within
+// 20 ms of the loop's latch; a stuck control loop stops the moving arm and
 // the watchdog's pings; SIGHUP's reload in every state of a goal is refused outside IDLE, and the
 // next goal's forces are its own. The world's own state (object pose and velocity, the wrist) is
 // the judge.
@@ -169,27 +169,14 @@ TEST_CASE("An overloaded finger while holding never drops the object: held on ve
   overloadNeverDrops(true);
 }
 
-// Hidden from the default run (and so from CI): an open defect of the relief in a turned state
-// (the task's first, 30° about the lying cylinder's axis), not of this test. The relief's first
-// answer, solved at the contacts the overload displaced, is not verified there, and the object
-// is set down as it is turned on the grip that is left. Measured in sanitized runs:
-//   turning back on verified forces instead dropped it from the hand: 3 of 6 (0.55–0.66 m/s);
-//   waiting for a later verified re-solve (0.06–0.2 s after the fault) and turning back on it:
-//   2 of 2 (0.41, 0.63 m/s);
-//   set down turned, opening to the pre-shape only: 4 of 7 failed, 3 ending 12–19 cm away (a
-//   finger touched the cylinder on the way out and, the world then without rolling resistance,
-//   it rolled on), 1 slipping the last 4 mm (0.29 m/s);
-//   now (opening fully before backing out, the world's rolling resistance): 8 of 9 passed, and
-//   of 10 more judged against a 1 cm fall (0.44 m/s) 9 passed; twice the object slipped out of
-//   the pinch the grip had become just above the table (0.29, 0.55 m/s). The hold-in-place
-//   problem without the way back (tried as a second relief) was infeasible too.
-//   2026-12-22: 6 of 6 alone passed; of 14 run two at a time (as CI's lock forbids), 4 failed
-//   (0.32–0.65 m/s), every one at the lifted height (object z 0.252–0.254 m, wrist 0.33–0.35 m)
-//   0.4–0.9 s into ABORT, hand in Force mode with "no verified forces, the motors hold where
-//   they are" — while the test takes the overload off the link. The slip is in the air, in the
-//   motors' hold before the put-down, and the object is caught again (it ends on the table).
-// Run it by name.
-TEST_CASE("torque_limit in the task puts the object down where it was taken, never dropped", "[.][integration][known_defect]") {
+// In a turned state (the task's first, 30° about the lying cylinder's axis) the relief's answer,
+// solved at the contacts the overload displaced, is not verified there: the object is set down as
+// it is turned, on the grasp's last verified forces. Until 2026-12-22 the motors held where they
+// were instead, the index's motor where the torque clamp had dragged it open, and the object
+// slipped in the air in 4 of 14 sanitized runs made two at a time (0.29–0.65 m/s, 0.4–0.9 s into
+// ABORT). With the last verified forces: 18 of 18 (8 of them two at a time), the fastest fall
+// 0.08–0.13 m/s, the lowering itself and the table taking the weight.
+TEST_CASE("torque_limit in the task puts the object down where it was taken, never dropped", "[integration]") {
   overloadNeverDrops(false);
 }
 

@@ -50,7 +50,8 @@ TEST_CASE("torque_limit with the object lifted puts it down with the hold's forc
   rig.snap.fault = LoopFault::TorqueLimit;
   rig.step();
   // ABORT, not FAULT: the fault is recorded, the outcome says fault, and the loop is told to
-  // clear it and force with the newest task's forces only.
+  // clear it and force: with the grasp's last verified setpoint (task last_task, answered and
+  // verified in this rig) until the relief's own answer is verified.
   REQUIRE(rig.seq.state() == GraspState::Abort);
   CHECK(rig.seq.outcome() == Outcome::Fault);
   CHECK(rig.seq.cause().rfind("torque_limit", 0) == 0);
@@ -62,7 +63,8 @@ TEST_CASE("torque_limit with the object lifted puts it down with the hold's forc
   CHECK_FALSE(relief.loop->watch_contacts);
   REQUIRE(relief.force_task);
   CHECK(relief.force_task->id == last_task + 1);
-  CHECK(relief.loop->min_force_task == relief.force_task->id);
+  CHECK(relief.loop->min_force_task <= last_task);
+  CHECK(relief.loop->min_force_task == rig.force_tasks.front()->id);  // no earlier grasp's setpoint
   // The hold's problem: no task state's gravity beside the weight as it is now — and, turned by
   // the task, the way back to the lifted pose: gravity there (in {H}, turned back by the task's
   // 30°) and at the arc's apex, each of standard magnitude.

@@ -42,7 +42,7 @@ std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   forces_.reset();
   task_.reset();
   held_ = reached_grasp_ = put_down_on_abort_ = releasing_held_ = false;
-  relief_generation_ = relief_force_task_ = 0;
+  relief_generation_ = 0;
   held_object_.reset();
   preshape_.resize(0);
   approach_.clear();
@@ -252,7 +252,7 @@ void GraspSequencer::commandLoop(control::HandMode mode, const Eigen::VectorXd& 
   for (int j = 0; j < target.size() && j < control::kMaxJoints; ++j) c.target[static_cast<std::size_t>(j)] = target[j];
   c.speed = speed;
   c.watch_contacts = watch_contacts;
-  c.min_force_task = std::max(first_force_task_, relief_force_task_);
+  c.min_force_task = first_force_task_;
   c.sequencer_state = static_cast<std::uint8_t>(state_);
   out.loop = c;
 }

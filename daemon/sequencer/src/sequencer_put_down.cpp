@@ -109,9 +109,12 @@ void GraspSequencer::relieveTorque(const std::string& cause, std::int64_t now_ns
   enter(GraspState::Abort, now_ns, out);
   // The hold's force problem for the object as it is, and, when a task left it turned, on its
   // way back to the lifted pose (no task state's gravity beyond that): the least forces that
-  // hold it there, solved afresh. Until they come the loop holds the motors where they are.
+  // hold it there, solved afresh. Until a verified answer comes the last verified setpoint stays
+  // in force: the force LP bounds its torques at the posture it was solved for, so the overload
+  // came from the link pushed off that posture (a load, the object moving), not from the forces.
+  // Holding the motors instead kept the index's motor where the clamp had dragged it open, and
+  // once the load went the finger no longer gripped: the turned object slipped in the air.
   startForceTask(out);
-  relief_force_task_ = task_->id;  // the setpoint that overloaded the finger is never applied again
   commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
   out.loop->clear_fault = true;
   relief_generation_ = out.loop->generation;
@@ -127,7 +130,7 @@ void GraspSequencer::reportRelief(const SequencerInputs& in, SequencerActions& o
     std::snprintf(text, sizeof text, "torque relief: the least forces that hold the object, %.1f N of normal force (the grasp's: %.1f N)",
                   in.forces->sum_normal_force, forces_ ? forces_->sum_normal_force : 0.0);
   else
-    std::snprintf(text, sizeof text, "torque relief: no verified forces, the motors hold where they are: %.120s", in.forces->reason.c_str());
+    std::snprintf(text, sizeof text, "torque relief: not verified, the grasp's last verified forces hold: %.120s", in.forces->reason.c_str());
   out.events.push_back(text);
 }
 

@@ -236,7 +236,6 @@ class GraspSequencer {
   std::uint64_t relief_generation_ = 0;  // the torque relief's loop command (its clear_fault)
   bool relief_reported_ = false;         // the relief's first force answer was reported…
   bool relief_verified_ = false;         // …and it was verified (applied)
-  std::uint64_t relief_force_task_ = 0;  // the relief's force task: no earlier setpoint applies after it
   std::optional<HeldObject> held_object_;  // HELD: what may be in the hand
   bool reached_grasp_ = false;        // the arm reached the grasp pose
   Eigen::Isometry3d pregrasp_, grasp_, lifted_, task_pose_, turn_pose_, above_;
