@@ -44,6 +44,8 @@ limits:
   approach_speed: 0.05      # m/s near the object
   transfer_speed: 0.15      # m/s in free space
   approach_angular_speed_deg_s: 30
+  # No table_height here (the world's table is at 0.2275): planned with the table, the seed's
+  # task on its lying cylinder has no robust posture (docs/online-control.md, "Two worlds").
   workspace: {center: [0, 0, 0.3], radius: 0.9}
   object_mass: 1.0          # kg, the heaviest object a goal may name
   object_radius: 0.15       # m, the largest bounding radius of an object a goal may name

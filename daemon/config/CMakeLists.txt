@@ -9,6 +9,7 @@ add_library(graspd_config
   src/json_fields.cpp
   src/plan_request.cpp
   src/planned_grasp.cpp
+  src/table_plane.cpp
   src/daemon_config.cpp
   src/dds_security_files.cpp
 )

@@ -9,6 +9,7 @@
 
 #include "config/hand_config.hpp"
 #include "planner_online/finger_kinematics.hpp"
+#include "sequencer/approach_planner.hpp"
 #include "sequencer/closing_preshape.hpp"
 #include "sequencer/grasp_motion.hpp"
 #include "sequencer/object_position_fit.hpp"
@@ -240,4 +241,45 @@ TEST_CASE("The depth of an object's lowest point below its centre, turned, is it
   const auto sphere = graspd::planner::makeSphere(0.04);
   CHECK(depthBelowCentre(*sphere, Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix()) ==
         Approx(0.04).margin(0.04 * (1 - std::cos(M_PI / 32))));
+}
+
+TEST_CASE("The approach keeps the pre-shaped hand off the table when one is known: the seed's plan reaches under it", "[sequencer]") {
+  SeedGrasp g;
+  Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+  object.translation() << 0.55, 0.0, 0.25;
+  object.linear() = Eigen::Quaterniond(0.7071067811865476, 0.7071067811865476, 0.0, 0.0).toRotationMatrix();
+  const Eigen::Isometry3d grasp = object * g.object_in_hand.inverse();
+  Eigen::VectorXd open(15);
+  for (int j = 0; j < 15; ++j) open[j] = j % 3 == 0 ? 0.0 : 5.0 * M_PI / 180.0;
+  graspd::sequencer::ApproachSettings s;  // as config/sim/graspd.yaml's sequence
+  s.preshape.opening = 30.0 * M_PI / 180.0;
+  s.preshape.standoff = 0.02;
+  s.clearance = 0.002;
+  const auto without = graspd::sequencer::planApproach(g.hand.model, *g.cylinder, object, grasp, g.planned, open, s);
+  INFO(without.description);
+  REQUIRE(without.found);
+  // The lowest point of the pre-shaped hand at the grasp pose, from the chains (links sampled).
+  const auto preshaped_lowest = [&] {
+    double lowest = 1e9;
+    for (int f = 0; f < 5; ++f) {
+      graspd::online::FingerKinematics chain(g.hand.model.fingers[static_cast<std::size_t>(f)]);
+      (void)chain.update(std::span<const double>(without.preshape.data() + 3 * f, 3));
+      for (const auto& c : g.hand.model.link_capsules[static_cast<std::size_t>(f)])
+        for (int k = 0; k <= 20; ++k)
+          lowest = std::min(lowest, (grasp * chain.point(c.row, c.from + (c.to - c.from) * (k / 20.0))).z() - c.radius);
+    }
+    return lowest;
+  }();
+  // The lying cylinder's table is at 0.2275 m: the plan made without it puts a link under it.
+  REQUIRE(preshaped_lowest < 0.2275);
+  s.table_height = 0.2275;
+  const auto on_table = graspd::sequencer::planApproach(g.hand.model, *g.cylinder, object, grasp, g.planned, open, s);
+  CHECK_FALSE(on_table.found);
+  CHECK_THAT(on_table.description, Catch::Contains("off the object and the table"));
+  // A table below everything the hand passes changes nothing.
+  s.table_height = preshaped_lowest - 0.05;
+  const auto low_table = graspd::sequencer::planApproach(g.hand.model, *g.cylinder, object, grasp, g.planned, open, s);
+  REQUIRE(low_table.found);
+  CHECK(low_table.description == without.description);
+  CHECK((low_table.pregrasp.translation() - without.pregrasp.translation()).norm() < 1e-12);
 }

@@ -154,6 +154,26 @@ TEST_CASE("graspd's intake bounds a goal by the configured limits and by what an
   CHECK_THAT(refusal([&] { intake(g); }), Contains("task.grasp_force"));
 }
 
+TEST_CASE("graspd's table (limits.workspace.table_height) shapes every goal's plan, and an object below it is refused", "[table]") {
+  graspd::config::DaemonConfig c = daemonConfig();
+  const graspd::GraspGoal seed = seedGoal();  // the lying cylinder, centre 0.25 m, radius 2.25 cm
+  auto intake = [&](const graspd::GraspGoal& g) { return graspd::service::parseGoal(graspd::dds::goalRequest(g, c), c); };
+  CHECK_FALSE(intake(seed).request->settings.problem.support);  // no table configured: none
+  c.limits.table_height = 0.2275;
+  c.limits.table_clearance = 0.004;
+  const auto goal = intake(seed);
+  REQUIRE(goal.request->settings.problem.support);
+  const auto& plane = *goal.request->settings.problem.support;
+  // The object's own frame: its lowest point (the cylinder's side, straight down in {W}) is on
+  // the table, n·x − offset = 0 there; the top of the cylinder is 4.5 cm above.
+  const Eigen::Isometry3d& pose = goal.request->object.pose;
+  const Eigen::Vector3d bottom = pose.inverse() * Eigen::Vector3d(0.55, 0.0, 0.2275);
+  CHECK(plane.normal.dot(bottom) - plane.offset == Approx(0.0).margin(1e-9));
+  CHECK(plane.clearance == 0.004);
+  c.limits.table_height = 0.24;  // 12.5 mm into the cylinder
+  CHECK_THAT(refusal([&] { intake(seed); }), Contains("limits.workspace.table_height") && Contains("12.5 mm below the table"));
+}
+
 TEST_CASE("A supplied plan is placed in the object frame by its world poses and checked against the fingertips") {
   const graspd::online::HandModel& hand = daemonConfig().hand.model;
   // A posture chosen directly in {O} (joints mid-range, a wrist off the object), with the

@@ -192,9 +192,11 @@ LimitsConfig readLimits(const Reader& r, const Json& doc) {
   }
   if (l.contains("workspace")) {
     const std::string wp = "limits.workspace";
-    const Json& w = r.object(l["workspace"], wp, {"center", "radius"});
+    const Json& w = r.object(l["workspace"], wp, {"center", "radius", "table_height", "table_clearance"});
     c.workspace_center = r.vector3(w, wp, "center", c.workspace_center);
     c.workspace_radius = r.number(w, wp, "radius", c.workspace_radius, 0.01, 10.0);
+    if (w.contains("table_height")) c.table_height = r.number(w, wp, "table_height", 0.0, -10.0, 10.0);
+    c.table_clearance = r.number(w, wp, "table_clearance", c.table_clearance, 0.0, 0.05);
   }
   return c;
 }

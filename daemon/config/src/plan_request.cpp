@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "config/document_file.hpp"
+#include "config/table_plane.hpp"
 #include "planner/closing_posture.hpp"
 #include "planner/deviated_quality.hpp"
 #include "planner_online/degrees.hpp"
@@ -287,9 +288,17 @@ void parseOptimizer(const Json& doc, PlanRequest& r) {
 void checkReach(const Json& doc, PlanRequest& r) {
   if (doc.contains("workspace")) {
     const Json& w = requireObject(doc["workspace"], "workspace");
-    rejectUnknownKeys(w, "workspace", {"center", "radius"});
+    rejectUnknownKeys(w, "workspace", {"center", "radius", "table_height", "table_clearance"});
     if (w.contains("center")) r.workspace_center = readVector3(w["center"], "workspace.center");
     if (w.contains("radius")) r.workspace_radius = positive(w, "radius", "workspace");
+    if (w.contains("table_clearance")) {
+      if (!w.contains("table_height")) throw InvalidInput("workspace.table_clearance", "needs workspace.table_height");
+      r.table_clearance = readNumber(w["table_clearance"], "workspace.table_clearance");
+    }
+    if (w.contains("table_height")) {
+      r.table_height = readNumber(w["table_height"], "workspace.table_height");
+      r.settings.problem.support = tablePlane(r.object, *r.table_height, r.table_clearance, "workspace.table_height");
+    }
   }
   const double reach = r.workspace_radius + handReach(r.hand.model);
   const double distance = (r.object.pose.translation() - r.workspace_center).norm();

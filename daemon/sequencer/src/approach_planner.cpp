@@ -36,8 +36,8 @@ std::vector<Sphere> handSpheres(const online::HandModel& hand, const Eigen::Vect
   return out;
 }
 
-// The smallest gap (m, negative: overlap) between the pre-shaped hand and the surface along the
-// line, and where along it (m from the grasp pose).
+// The smallest gap (m, negative: overlap) between the pre-shaped hand and the surface (or the
+// table) along the line, and where along it (m from the grasp pose).
 std::pair<double, double> gapAlong(const std::vector<Sphere>& spheres, const planner::ObjectShape& shape,
                                    const Eigen::Isometry3d& object_in_world, const Eigen::Isometry3d& grasp,
                                    const Eigen::Vector3d& direction, const ApproachSettings& s) {
@@ -49,7 +49,9 @@ std::pair<double, double> gapAlong(const std::vector<Sphere>& spheres, const pla
     const double along = s.distance * k / (samples - 1);
     wrist.translation() += direction * along;
     for (const Sphere& sphere : spheres) {
-      const double gap = shape.signedDistance(world_to_object * (wrist * sphere.centre)) - sphere.radius;
+      const Eigen::Vector3d at = wrist * sphere.centre;
+      double gap = shape.signedDistance(world_to_object * at) - sphere.radius;
+      if (s.table_height) gap = std::min(gap, at.z() - sphere.radius - *s.table_height);
       if (gap < worst.first) worst = {gap, along};
     }
   }
@@ -102,9 +104,9 @@ Approach planApproach(const online::HandModel& hand, const planner::ObjectShape&
     a.description = name;
     return a;
   }
-  char head[128];
-  std::snprintf(head, sizeof head, "no straight approach of %.0f mm keeps the pre-shaped hand %.1f mm off the object (closest: ",
-                s.distance * 1e3, s.clearance * 1e3);
+  char head[160];
+  std::snprintf(head, sizeof head, "no straight approach of %.0f mm keeps the pre-shaped hand %.1f mm off the object%s (closest: ",
+                s.distance * 1e3, s.clearance * 1e3, s.table_height ? " and the table" : "");
   a.description = head + gaps + ")";
   return a;
 }

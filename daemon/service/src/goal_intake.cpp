@@ -1,6 +1,8 @@
 // Goals into sequencer goals; see goal_intake.hpp.
 #include "service/goal_intake.hpp"
 
+#include "config/table_plane.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -105,6 +107,13 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
                                    config.hand_path + ")");
   // graspd, not the goal, decides how many cores the planner may take from the other threads.
   parsed->settings.threads = config.worker.planner_threads;
+  // The lab's table, unless the request names its own.
+  if (!parsed->table_height && config.limits.table_height) {
+    parsed->table_height = config.limits.table_height;
+    parsed->table_clearance = config.limits.table_clearance;
+    parsed->settings.problem.support =
+        config::tablePlane(parsed->object, *parsed->table_height, parsed->table_clearance, "limits.workspace.table_height");
+  }
   sequencer::GraspGoal goal;
   goal.id = request.id;
   goal.skip_task = request.skip_task;

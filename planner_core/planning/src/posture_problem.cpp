@@ -203,15 +203,26 @@ int PostureProblem::abductionCount() const {
   return order.empty() ? 0 : static_cast<int>(order.size()) - 1;
 }
 
-int PostureProblem::penetrationCount() const {
-  const HandModel& hand = posture_.hand();
+namespace {
+
+int solidCount(const HandModel& hand) {
   int n = static_cast<int>(hand.palm_plates.size());
   for (const auto& capsules : hand.link_capsules) n += static_cast<int>(capsules.size());
   return n;
 }
 
+}  // namespace
+
+int PostureProblem::penetrationCount() const {
+  const HandModel& hand = posture_.hand();
+  return settings_.support ? 2 * solidCount(hand) + hand.fingerCount() : solidCount(hand);
+}
+
 std::string PostureProblem::solidName(int row) const {
   const HandModel& hand = posture_.hand();
+  const int solids = solidCount(hand);
+  if (row >= 2 * solids) return hand.finger_names[static_cast<std::size_t>(row - 2 * solids)] + " fingertip below the table";
+  if (row >= solids) return solidName(row - solids) + " below the table";
   for (int f = 0; f < hand.fingerCount(); ++f) {
     const int n = static_cast<int>(hand.link_capsules[f].size());
     if (row < n)
@@ -281,6 +292,31 @@ void PostureProblem::penetrationResiduals(const Eigen::VectorXd& v, Eigen::Vecto
     add(d, plate.half_thickness,
         [&] { return posture_.handPointJacobian(posture_.toHand(d.point)); });
   }
+  if (settings_.support) supportResiduals(*settings_.support, r, jac, row);
+}
+
+void PostureProblem::supportResiduals(const SupportPlane& plane, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row) {
+  const HandModel& hand = posture_.hand();
+  // offset + clearance + radius − n·x at the solid's lowest point (its lowest end or corner:
+  // n·x is linear), with ∂/∂v = −nᵀ ∂x/∂v there.
+  const auto add = [&](double radius, const Vector3& lowest, auto&& point_jacobian) {
+    r[row] = plane.offset + plane.clearance + radius - plane.normal.dot(lowest);
+    if (jac) jac->row(row) = -plane.normal.transpose() * point_jacobian();
+    ++row;
+  };
+  for (int f = 0; f < hand.fingerCount(); ++f)
+    for (const LinkCapsule& c : hand.link_capsules[f]) {
+      const Vector3 a = posture_.linkPoint(f, c.row, c.from), b = posture_.linkPoint(f, c.row, c.to);
+      const bool from_lower = plane.normal.dot(a) <= plane.normal.dot(b);
+      add(c.radius, from_lower ? a : b, [&] { return posture_.linkPointJacobian(f, c.row, from_lower ? c.from : c.to); });
+    }
+  for (const PalmPlate& plate : hand.palm_plates) {
+    const Vector3* lowest = &plate.corners.front();
+    for (const Vector3& c : plate.corners)
+      if (plane.normal.dot(posture_.handPoint(c)) < plane.normal.dot(posture_.handPoint(*lowest))) lowest = &c;
+    add(plate.half_thickness, posture_.handPoint(*lowest), [&] { return posture_.handPointJacobian(*lowest); });
+  }
+  for (int f = 0; f < hand.fingerCount(); ++f) add(0.0, posture_.tip(f), [&] { return posture_.tipJacobian(f); });
 }
 
 ConstraintReport PostureProblem::report(const Eigen::VectorXd& v, const Eigen::VectorXd& lower,

@@ -73,6 +73,10 @@ struct LimitsConfig {
   double approach_angular_speed = 0.5;  // rad/s
   Eigen::Vector3d workspace_center{0.0, 0.0, 0.3};  // {W}, m
   double workspace_radius = 0.9;   // m: no wrist command outside this sphere
+  // z in {W} of the table objects rest on, m: a goal whose request names none is planned with
+  // the hand kept table_clearance above it (config/table_plane.hpp). None: no table is known.
+  std::optional<double> table_height;
+  double table_clearance = 0.003;  // m
   double object_mass = 1.0;        // kg: the heaviest object a goal may name (the hand's payload)
   double object_radius = 0.15;     // m: the largest bounding radius of an object a goal may name
                                    //   (the DLR/HIT II spans about 0.2 m)

@@ -77,6 +77,10 @@ struct PlanRequest {
   DeviationSource deviation_source = DeviationSource::JointError;
   planner::Vector3 workspace_center = planner::Vector3::Zero();  // world, m
   double workspace_radius = 1.0;                                 // m
+  // The table the object rests on (workspace.table_height, world z, m): the hand keeps
+  // table_clearance above it (settings.problem.support). None: no table is known.
+  std::optional<double> table_height;
+  double table_clearance = 0.003;  // m: a fingertip's pad thickness off the table surface
   double friction_reduction = 1.0;                               // k of the robustness study
 };
 

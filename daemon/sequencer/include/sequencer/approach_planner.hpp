@@ -3,7 +3,7 @@
 // pose along which the pre-shaped hand stays clear of the object. Candidates, in order: from
 // the wrist away from the object's centre, then ±x, ±y, ±z of the object's frame, then world
 // up; the first whose whole line (sampled every `sample_spacing`) keeps every fingertip sphere
-// and link capsule `clearance` off the surface wins.
+// and link capsule `clearance` off the surface, and off the table when one is known, wins.
 // The arm gets there from above: it turns and travels at a safe height (the object's top plus the
 // pre-shaped hand's reach), then comes straight down to the pre-grasp pose (that line checked too).
 //
@@ -11,6 +11,7 @@
 // Supervisor thread (allocates; never throws for an approach it cannot find: found is false).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct ApproachSettings {
   double sample_spacing = 0.005; // m between checks along the line
   double fingertip_radius = 0.0;  // m around the chain's tip point: 0, the tip is the front of the pad
                                   // (the pad itself lies behind it, inside the last link's capsule)
+  // z in {W} of the table the object rests on (the request's workspace.table_height): the
+  // pre-shaped hand keeps `clearance` above it along the whole way too. None: no table known.
+  std::optional<double> table_height;
 };
 
 struct Approach {

@@ -7,7 +7,8 @@
 //                  D′(v) ≥ m_D   or   task margin ≥ 0       (eq. 5.7 / 7.7)
 //   both:     RHC — joint limits (bounds), fingertips on the surface (equalities, eq. 5.3),
 //             abduction ordering (eq. 5.4), every link capsule and palm plate outside the
-//             object (eq. 5.5, solid_clearance.hpp).
+//             object (eq. 5.5, solid_clearance.hpp) and, when the object rests on a table,
+//             above it (SupportPlane).
 //
 // Gradients: d_Q exactly, from the optimal LP basis through the surface-contact wrenches and
 // the posture Jacobians (at kinks the basis's one-sided derivative, see q_distance.hpp); the
@@ -47,6 +48,15 @@ enum class ConstraintFamily {
 };
 std::string_view toString(ConstraintFamily family);
 
+// The plane the object rests on (a table), in {O}: the hand's solids and fingertips keep
+// n·x ≥ offset + clearance (+ each solid's radius). The planner knows the object from its
+// model; without this it would wrap fingers under a lying cylinder and through the table.
+struct SupportPlane {
+  Vector3 normal = Vector3::UnitZ();  // unit, {O}, pointing away from the table (world up)
+  double offset = 0.0;                // m: n·x of a point on the table
+  double clearance = 0.003;           // m the hand keeps above it
+};
+
 struct PostureProblemSettings {
   WrenchSpaceOptions wrench;  // hard finger; center = centre of mass in {O}; torque_scale set
   QSet q = QSet::regularSimplex();
@@ -62,6 +72,7 @@ struct PostureProblemSettings {
   double weight_d_prime = 0.0;         // w₂ (D′ mode only)
   double force_closure_margin = 1e-3;  // m_fc
   double d_prime_margin = 1e-4;        // m_D
+  std::optional<SupportPlane> support;  // none: no table (the object held in the air, a fixture)
 };
 
 // Values of every constraint family at a posture (violations ≥ 0, 0 when satisfied).
@@ -104,7 +115,9 @@ class PostureProblem {
 
   // Residual vectors (rows) with Jacobians (rows × |v|, may be null):
   // fingertip signed distances (= 0), ordering q_j − q_{j+1} (≤ 0), and per hand solid (link
-  // capsules finger by finger, then palm plates) radius − min sd over the solid (≤ 0).
+  // capsules finger by finger, then palm plates) radius − min sd over the solid (≤ 0); with a
+  // support plane, then per solid again and per fingertip offset + clearance + radius − the
+  // lowest n·x of the solid (≤ 0: a capsule's lowest point is an end, a plate's a corner).
   int surfaceCount() const { return fingerCount(); }
   int abductionCount() const;
   int penetrationCount() const;
@@ -122,6 +135,7 @@ class PostureProblem {
 
  private:
   Eigen::VectorXd marginTermsAt(const Matrix3X& tips, SimplicialHull& hull) const;
+  void supportResiduals(const SupportPlane& plane, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row);
   double compatibilityAt(const Eigen::VectorXd& v);
 
   HandPosture posture_;
