@@ -7,8 +7,19 @@
 # and the plot of the run. Exits non-zero when the goal did not succeed.
 # Installs its own dependencies first (scripts/setup.sh). The offline commands (plan, robustness,
 # analyze, forces): scripts/demo_offline.sh.
+#   --world penalty|mujoco   the world's physics: the project's penalty world (the default) or
+#                            MuJoCo (mock_world --engine; in MuJoCo the seed grasp does not hold
+#                            yet: docs/online-control.md, "Two worlds")
 set -euo pipefail
 cd "$(dirname "$0")/.."
+world_engine=penalty
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --world) world_engine="${2:-}"; shift 2 ;;
+    *) echo "usage: scripts/demo.sh [--world penalty|mujoco]" >&2; exit 2 ;;
+  esac
+done
+case "$world_engine" in penalty|mujoco) ;; *) echo "demo.sh: --world is penalty or mujoco, not '$world_engine'" >&2; exit 2 ;; esac
 
 bash scripts/setup.sh
 build=build/release
@@ -20,7 +31,7 @@ out="$build/demo"
 rm -rf "$out" && mkdir -p "$out"
 
 # The simulated world on the endpoints config/sim/graspd.yaml names; stopped however this ends.
-"$build/mocks/mock_world" --config config/sim/mock_world.yaml > "$out/mock_world.log" 2>&1 &
+"$build/mocks/mock_world" --config config/sim/mock_world.yaml --engine "$world_engine" > "$out/mock_world.log" 2>&1 &
 world=$!
 trap 'kill "$world" 2>/dev/null || true; wait "$world" 2>/dev/null || true' EXIT
 for _ in $(seq 100); do

@@ -16,6 +16,7 @@ packages=(
   libspdlog-dev        # logging in the daemon and tools (product dependency)
   libnlopt-dev         # NLopt SLSQP (C API): the offline posture optimiser, like the thesis's fmincon
   libyaml-cpp-dev      # yaml-cpp: hand models, scenarios and plan requests written in YAML
+  libmujoco-dev        # MuJoCo 2.2: mock_world's second physics engine (physics.engine: mujoco), one nobody here wrote
   catch2               # Catch2 v2: unit and integration tests, registered with CTest
   libbenchmark-dev     # Google Benchmark: bench/ (performance targets are measured there)
   clang-tidy-19        # the naming convention of .clang-tidy, checked by scripts/test.sh (19's naming check: 0.4 s of a file where 14's took 5.1 s)

@@ -24,13 +24,21 @@ endpoints:
   control: 127.0.0.1:47012
 rates_hz: {physics: 10000, hand_status: 1000, tactile: 200, arm_state: 200}
 physics:
-  normal_stiffness: 3000      # N/m
+  engine: penalty             # or mujoco (mock_world --engine overrides it; docs/online-control.md, "Two worlds")
+  normal_stiffness: 3000      # N/m  (the penalty contacts, rigid_object.hpp)
   normal_damping: 1.0         # N·s/m (c·J²/D ≪ 1: see rigid_object.hpp)
   tangential_stiffness: 2000  # N/m
   tangential_damping: 1.0     # N·s/m
   link_damping: 0.02          # N·m·s/rad
   motor_speed: 2.0            # rad/s
   contact_radius: 0.003       # m
+  mujoco:                     # MuJoCo's own (world_config.hpp, MujocoSettings, says why each)
+    rate_hz: 2000             # its step, a multiple of the world's 1 kHz tick
+    contact_time_constant: 0.004   # s, solref[0]
+    contact_damping_ratio: 1.0
+    link_armature: 1.0e-5     # kg·m²
+    impratio: 10
+    noslip_iterations: 10
 tactile:
   rows: 8
   cols: 20

@@ -122,15 +122,18 @@ struct GraspdRig {
   ScratchDirectory records{"graspd"};
   ScratchDirectory state{"graspd-state"};  // the state file, apart from the records
   ScratchDirectory reload{"graspd-reload"};  // the configuration file SIGHUP reads again
-  mocks::MockWorld world{privateWorldConfig()};
+  mocks::MockWorld world;
   EventLog events;
   config::DaemonConfig config;  // as the service runs it
   std::unique_ptr<service::GraspService> daemon;
   std::thread supervisor;
 
   // under_systemd: graspd tells systemd its state and pings the watchdog, through sd_notify to
-  // whatever $NOTIFY_SOCKET and $WATCHDOG_USEC name (a test's NotifySocket).
-  explicit GraspdRig(const ListenerFactory& attach = nullptr, bool under_systemd = false) {
+  // whatever $NOTIFY_SOCKET and $WATCHDOG_USEC name (a test's NotifySocket). engine: the world's
+  // physics (world_physics.hpp).
+  explicit GraspdRig(const ListenerFactory& attach = nullptr, bool under_systemd = false,
+                     mocks::PhysicsEngine engine = mocks::PhysicsEngine::Penalty)
+      : world(privateWorldConfig(engine)) {
     world.start();
     config::DaemonConfig& c = config;
     c = config::loadDaemonConfig(configPath("sim/graspd.yaml"));

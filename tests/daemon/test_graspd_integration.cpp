@@ -1,5 +1,6 @@
-// graspd against the simulated world over loopback, with the real driver plugins: start-up,
-// the seed's cylinder task as a goal, each injected device fault ending in FAULT within its
+// graspd against the simulated world over loopback, with the real driver plugins: start-up in
+// either physics engine, the seed's cylinder task as a goal (in the MuJoCo world hidden, a known
+// disagreement), each injected device fault ending in FAULT within its
 // bound with a flight record, a reset and a new goal after it, bad goals rejected while graspd
 // keeps serving (the shutdown with an object in the hand: test_held_in_world.cpp).
 #include <catch2/catch.hpp>
@@ -48,7 +49,10 @@ void checkHeldForce(int task_state, const graspd::config::Json& finger) {
 }  // namespace
 
 TEST_CASE("graspd starts against the simulated world: every driver delivers and the loop ticks", "[integration]") {
-  graspd::testing::GraspdRig rig;
+  // Either engine behind the same three endpoints: graspd cannot tell which it talks to.
+  const auto engine = GENERATE(graspd::mocks::PhysicsEngine::Penalty, graspd::mocks::PhysicsEngine::Mujoco);
+  CAPTURE(graspd::mocks::toString(engine));
+  graspd::testing::GraspdRig rig(nullptr, false, engine);
   const auto s = rig.daemon->status();
   CHECK(s.ready);
   CHECK(s.state == GraspState::Idle);
@@ -63,8 +67,12 @@ TEST_CASE("graspd starts against the simulated world: every driver delivers and 
   CHECK(rig.daemon->status().loop.fault == graspd::control::LoopFault::None);
 }
 
-TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it through the task's turns", "[integration]") {
-  graspd::testing::GraspdRig rig;
+namespace {
+
+// The seed's experiment (seed §7.3) in the world of `engine`, with the same assertions in each.
+void graspSeedTask(graspd::mocks::PhysicsEngine engine) {
+  graspd::testing::GraspdRig rig(nullptr, false, engine);
+  const auto started = std::chrono::steady_clock::now();
   auto goal = seedTask(graspd::testing::SeedPlan::Planned);
   const double start_z = rig.world.snapshot().object_pose.translation().z();
   REQUIRE(rig.daemon->submitGoal(goal));
@@ -73,6 +81,9 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
   // contact moved on the object's surface (a slip) from where it was when HOLDING began.
   double lowest_held = 1e9, worst_slip = 0.0;
   std::vector<Eigen::Vector3d> held_at;
+  // What the sheet cannot see (the MuJoCo world's links and palm; the penalty world has none):
+  // when the hand first met the table, or a link the object.
+  std::string hand_parts;
   const auto finished_event = [&] {
     return rig.events.waitFor([](const ServiceEvent& e) { return e.kind == Kind::Finished || e.kind == Kind::Fault; }, 0.0);
   };
@@ -81,6 +92,10 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
     const GraspState state = rig.daemon->status().state;
     const auto world = rig.world.snapshot();
     if (state == GraspState::Task) lowest_held = std::min(lowest_held, world.object_pose.translation().z());
+    if (hand_parts.find("table") == std::string::npos && world.hand_parts.with_table > 0)
+      hand_parts += std::string("the hand met the table in ") + std::string(graspd::sequencer::toString(state)) + "; ";
+    if (hand_parts.find("object") == std::string::npos && world.hand_parts.with_object > 0)
+      hand_parts += std::string("a link or the palm met the object in ") + std::string(graspd::sequencer::toString(state)) + "; ";
     if (state == GraspState::Holding || state == GraspState::Task) {
       if (held_at.empty())
         for (const auto& c : world.contacts) held_at.push_back(c.anchor_in_object);
@@ -91,6 +106,7 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
   }
   const std::string transitions = rig.transitionsSince(0);
   INFO("graspd said:\n" << transitions);
+  INFO("beside the fingertips: " << (hand_parts.empty() ? "nothing touched" : hand_parts));
   REQUIRE(finished_event() >= 0);
   // The plan was made and the arm brought the hand to it.
   for (const char* t : {"PLANNING → REACHING", "REACHING → CLOSING"}) CHECK(transitions.find(t) != std::string::npos);
@@ -120,6 +136,31 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
     REQUIRE(held["fingers"].size() == 5);
     for (const auto& f : held["fingers"]) checkHeldForce(held["task_state"].get<int>(), f);
   }
+  WARN(graspd::mocks::toString(engine) << " world: the goal took "
+       << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s of wall time");
+}
+
+}  // namespace
+
+TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it through the task's turns", "[integration]") {
+  graspSeedTask(graspd::mocks::PhysicsEngine::Penalty);
+}
+
+// Hidden from the default run (and CI): the worlds disagree, and the MuJoCo grasp fails because
+// of the plan (docs/online-control.md, "Two worlds"). Measured 2026-12-22 (sanitized build,
+// 18–22 s to the fault):
+//   - as modelled (the hand collides with the table): on the radial approach the little finger's
+//     proximal and medial links strike the table; its abduction is held 0.45 rad off its motor
+//     and the loop faults `tracking` in REACHING. The plan's grasp pose itself puts that link
+//     10–13 mm below the table: the penalty world's links pass through it.
+//   - with the hand–table contacts switched off (tried, not kept): CLOSING, CONTACT, FORCE and
+//     HOLDING are reached; the thumb's distal link capsule presses the cylinder with 0.2–0.9 N
+//     while the forces wind up (a contact the sheet cannot see), a re-solve is infeasible, and
+//     in the lift the index's contact goes and the thumb's is lost (`contact_lost (thumb)`).
+//   - planned with the table (workspace.table_height) the seed's task has no robust posture.
+// The test prints what beside the fingertips touched, and when. Run it by name.
+TEST_CASE("graspd grasps the seed's cylinder in the MuJoCo world and holds it through the task's turns", "[.][integration][mujoco][known_defect]") {
+  graspSeedTask(graspd::mocks::PhysicsEngine::Mujoco);
 }
 
 TEST_CASE("Each device fault ends in FAULT within its bound with a flight record and a reset and a new goal follow", "[integration]") {

@@ -273,7 +273,8 @@ TEST_CASE("The control socket answers state and refuses unknown commands", "[moc
     while (transport::waitReadable(link.fd.get(), 1000) == 1 && ::recv(link.fd.get(), &c, 1, 0) == 1 && c != '\n') reply += c;
     return reply;
   };
-  CHECK_THAT(ask("state"), Catch::StartsWith("{\"time\":") && Catch::Contains("\"object_position\":[0.55"));
+  CHECK_THAT(ask("state"), Catch::StartsWith("{\"engine\":\"penalty\",\"time\":") && Catch::Contains("\"object_position\":[0.55") &&
+                               Catch::Contains("\"hand_part_contacts\":{\"with_object\":0,\"with_table\":0}"));
   CHECK(ask("bogus") == "error: unknown command 'bogus'");
   CHECK(ask("freeze 99 on") == "error: freeze JOINT on|off (JOINT 0..14)");
   CHECK(ask("push 0 0 1 0 0 0 0.1") == "ok");

@@ -13,6 +13,7 @@
 #include "mocks/world_simulation.hpp"
 #include "planner/object_shape.hpp"
 #include "config/document_file.hpp"
+#include "finger_statics.hpp"
 #include "support/mock_world_config.hpp"
 
 using namespace graspd;
@@ -58,18 +59,11 @@ TEST_CASE("A finger pressed past contact settles where K(θ − q) balances grav
   const Vector3 centre_in_tip = mocks::HandSimulation(config.hand, config.hand_settings).contactCentre(finger);
   CHECK((centre_in_tip - Vector3(-config.hand_settings.contact_radius, 0.0, 0.0)).norm() < 1e-4);
   const auto sphere_centre = [&] { return chain.point(4, centre_in_tip); };
-  (void)chain.update(q_touch);
-  const Vector3 tip = sphere_centre();
-  std::vector<double> q_more = q_touch;
-  q_more[1] += 1e-3;
-  q_more[2] += 1e-3;
-  (void)chain.update(q_more);
-  const Vector3 motion = (sphere_centre() - tip).normalized();
   // A fixed sphere just touched by the fingertip's contact sphere at q_touch.
   const double radius = 0.03;
   const double contact_radius = config.hand_settings.contact_radius;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = tip + motion * (radius + contact_radius);
+  pose.translation() = testing::touchedSphereCentre(chain, centre_in_tip, q_touch, radius, contact_radius);
   config.object_model.model = planner::makeSphere(radius);
   config.object_model.pose = pose;
   mocks::WorldSimulation world(config);
@@ -93,20 +87,9 @@ TEST_CASE("A finger pressed past contact settles where K(θ − q) balances grav
   REQUIRE(penetration > 0.0);
   const Vector3 force_on_finger = config.object.law.normal_stiffness * penetration * centre_offset.normalized();
   // Jacobian by central differences, gravity torques as ∂V/∂q of the potential energy.
-  const Vector3 gravity = online::gravityInHand(Eigen::Quaterniond::Identity());
-  Eigen::Matrix3d jacobian;
-  Eigen::Vector3d gravity_torque;
-  for (int j = 0; j < 3; ++j) {
-    auto plus = qf, minus = qf;
-    plus[static_cast<std::size_t>(j)] += 1e-6;
-    minus[static_cast<std::size_t>(j)] -= 1e-6;
-    (void)chain.update(plus);
-    const Vector3 p_plus = sphere_centre();
-    const double v_plus = chain.potentialEnergy(gravity);
-    (void)chain.update(minus);
-    jacobian.col(j) = (p_plus - sphere_centre()) / 2e-6;
-    gravity_torque(j) = (v_plus - chain.potentialEnergy(gravity)) / 2e-6;
-  }
+  const auto statics = testing::fingerStatics(chain, centre_in_tip, qf, online::gravityInHand(Eigen::Quaterniond::Identity()));
+  const Eigen::Matrix3d& jacobian = statics.jacobian;
+  const Eigen::Vector3d& gravity_torque = statics.gravity_torque;
   const Eigen::Vector3d contact_torque = jacobian.transpose() * force_on_finger;
   for (int j = 0; j < 3; ++j) {
     const std::size_t i = static_cast<std::size_t>(3 * finger + j);

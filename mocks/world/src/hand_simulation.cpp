@@ -4,39 +4,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
+#include "mocks/fingertip_sphere.hpp"
 
 namespace graspd::mocks {
-
-namespace {
-
-// The pad's outward normal at the tip point, in the fingertip frame: the least principal axis
-// of the cloud nodes within 3 mm of the tip, pointing away from the centroid of the whole
-// (convex) pad. Without a cloud, or a tip off the pad: none (zero).
-Vector3 padNormal(const std::optional<online::FingertipCloud>& cloud, const Vector3& tip) {
-  if (!cloud) return Vector3::Zero();
-  Vector3 mean = Vector3::Zero();
-  std::vector<Vector3> near;
-  for (Eigen::Index k = 0; k < cloud->nodes.cols(); ++k)
-    if ((cloud->nodes.col(k) - tip).norm() < 0.003) near.emplace_back(cloud->nodes.col(k));
-  if (near.size() < 3) return Vector3::Zero();
-  for (const Vector3& p : near) mean += p / static_cast<double>(near.size());
-  const Vector3 pad_centroid = cloud->nodes.rowwise().mean();
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Vector3& p : near) scatter += (p - mean) * (p - mean).transpose();
-  Vector3 n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
-  return n.dot(tip - pad_centroid) < 0.0 ? Vector3(-n) : n;
-}
-
-}  // namespace
 
 HandSimulation::HandSimulation(const config::HandConfig& hand, HandSimulationSettings settings)
     : settings_(settings) {
   for (std::size_t f = 0; f < hand.model.fingers.size(); ++f) {
     fingers_.emplace_back(hand.model.fingers[f]);
     // The contact sphere touches the object where the pad does: its surface through the tip.
-    const Vector3& tip = hand.model.fingers[f].tip;
-    probe_centres_.push_back(tip - settings_.contact_radius * padNormal(hand.fingertip_cloud, tip));
+    probe_centres_.push_back(fingertipSphereCentre(hand, static_cast<int>(f), settings_.contact_radius));
     for (int j = 0; j < fingers_.back().actuatedCount(); ++j) {
       stiffness_.push_back(hand.joints[static_cast<std::size_t>(j)].stiffness);
       lower_.push_back(hand.model.lower[f](j));

@@ -26,11 +26,11 @@ std::uint64_t ticksPer(double rate_hz) { return std::max<std::uint64_t>(1, stati
 
 MockWorld::MockWorld(const WorldConfig& config)
     : config_(config),
-      sim_(config),
+      sim_(makeWorldPhysics(config)),
       hand_(config.endpoints.hand),
       arm_(config.endpoints.arm, wire::arm::kMagic, wire::arm::kMaxPayload),
       tactile_(config.endpoints.tactile, wire::tactile::kMagic, wire::tactile::kMaxPayload) {
-  id_map_.fingers = sim_.hand().fingerCount();
+  id_map_.fingers = sim_->fingerCount();
   arm_endpoint_ = arm_.endpoint();
   tactile_endpoint_ = tactile_.endpoint();
   const auto [host, port] = transport::parseHostPort(config.endpoints.control, true);
@@ -38,7 +38,7 @@ MockWorld::MockWorld(const WorldConfig& config)
   if (!control.fd.valid()) throw std::runtime_error(control.error);
   control_listener_ = std::move(control.fd);
   control_endpoint_ = host + ":" + std::to_string(transport::listeningPort(control_listener_));
-  motor_command_ = sim_.hand().motorPosition();
+  motor_command_ = sim_->motorPosition();
   for (const auto& fault : config.faults) {
     const std::string reply = execute(fault, 0);
     if (reply != "ok") throw std::runtime_error("faults: '" + fault + "': " + reply);
@@ -111,9 +111,9 @@ void MockWorld::tick(std::int64_t now_ns, std::uint64_t tick_index) {
     for (int j = 0; j < wire::can::kJointsPerFinger; ++j)
       motor_command_[static_cast<std::size_t>(3 * command.finger + j)] = command.theta[static_cast<std::size_t>(j)];
   });
-  sim_.hand().setMotorCommand(motor_command_);
-  const int substeps = std::max(1, static_cast<int>(std::lround(config_.rates.physics / 1000.0)));
-  for (int s = 0; s < substeps; ++s) sim_.step();
+  sim_->setMotorCommand(motor_command_);
+  const int substeps = std::max(1, static_cast<int>(std::lround(1e-3 / sim_->stepSize())));
+  for (int s = 0; s < substeps; ++s) sim_->step();
   serviceHand(tick_index);
   serviceArm(now_ns, tick_index);
   serviceTactile(now_ns, tick_index);
@@ -123,9 +123,9 @@ void MockWorld::tick(std::int64_t now_ns, std::uint64_t tick_index) {
 
 void MockWorld::serviceHand(std::uint64_t tick_index) {
   if (tick_index % ticksPer(config_.rates.hand_status) == 0) {
-    const auto& q = sim_.hand().jointPosition();
-    const auto& theta = sim_.hand().motorPosition();
-    const std::vector<double> tau = sim_.hand().jointTorque();
+    const auto& q = sim_->jointPosition();
+    const auto& theta = sim_->motorPosition();
+    const std::vector<double> tau = sim_->jointTorque();
     for (int f = 0; f < id_map_.fingers; ++f) {
       const auto at = static_cast<std::size_t>(3 * f);
       can_frame frame{};
@@ -147,12 +147,12 @@ void MockWorld::serviceArm(std::int64_t now_ns, std::uint64_t tick_index) {
     wire::arm::Command command;
     if (!wire::arm::decodeCommand(frame, command, arm_command_errors_)) return;  // counted, ignored
     ++arm_commands_;
-    sim_.arm().apply(command);
+    sim_->arm().apply(command);
   });
   // The PA10 side stops the arm when its client goes away (documented in protocols.md).
-  if (was_connected && !arm_.connected() && sim_.arm().mode() == wire::arm::ArmMode::Moving) sim_.arm().stopNow();
+  if (was_connected && !arm_.connected() && sim_->arm().mode() == wire::arm::ArmMode::Moving) sim_->arm().stopNow();
   if (tick_index % ticksPer(config_.rates.arm_state) == 0)
-    arm_.sendFrame(wire::arm::encodeArmState(0, sim_.arm().state(static_cast<std::uint64_t>(now_ns))), now_ns);
+    arm_.sendFrame(wire::arm::encodeArmState(0, sim_->arm().state(static_cast<std::uint64_t>(now_ns))), now_ns);
 }
 
 void MockWorld::serviceTactile(std::int64_t now_ns, std::uint64_t tick_index) {
@@ -162,8 +162,8 @@ void MockWorld::serviceTactile(std::int64_t now_ns, std::uint64_t tick_index) {
     send_bridge_status_ = false;
   }
   if (tick_index % ticksPer(config_.rates.tactile) != 0 || !tactile_.connected()) return;
-  const auto& sensels = sim_.renderTactile();
-  const auto& settings = sim_.tactileSettings();
+  const auto& sensels = sim_->renderTactile();
+  const auto& settings = sim_->tactileSettings();
   tactile_.sendFrame(wire::tactile::encodeSenselFrame(0, static_cast<std::uint64_t>(now_ns), settings.rows, settings.cols, sensels), now_ns);
 }
 
@@ -280,7 +280,7 @@ std::string MockWorld::executeDeviceFault(const std::string& verb, std::istream&
   in >> code;
   if (code < 0 || code > 255) return "error: " + verb + " CODE (0..255)";
   if (verb == "arm_fault") {
-    sim_.arm().setFault(static_cast<std::uint8_t>(code));
+    sim_->arm().setFault(static_cast<std::uint8_t>(code));
     return "ok";
   }
   hand_state_ = wire::can::HandState::Fault;
@@ -294,18 +294,18 @@ std::string MockWorld::executeWorldFault(const std::string& verb, std::istream& 
     int joint = -1;
     std::string state;
     in >> joint >> state;
-    if (joint < 0 || joint >= sim_.hand().jointCount() || (state != "on" && state != "off"))
-      return "error: freeze JOINT on|off (JOINT 0.." + std::to_string(sim_.hand().jointCount() - 1) + ")";
-    sim_.hand().setFrozen(joint, state == "on");
+    if (joint < 0 || joint >= sim_->jointCount() || (state != "on" && state != "off"))
+      return "error: freeze JOINT on|off (JOINT 0.." + std::to_string(sim_->jointCount() - 1) + ")";
+    sim_->setFrozen(joint, state == "on");
     return "ok";
   }
   if (verb == "load") {
     int joint = -1;
     double torque = NAN;
     in >> joint >> torque;
-    if (joint < 0 || joint >= sim_.hand().jointCount() || !(std::abs(torque) <= 5.0))
-      return "error: load JOINT TORQUE (JOINT 0.." + std::to_string(sim_.hand().jointCount() - 1) + ", |TORQUE| ≤ 5 N·m)";
-    sim_.hand().setLoad(joint, torque);
+    if (joint < 0 || joint >= sim_->jointCount() || !(std::abs(torque) <= 5.0))
+      return "error: load JOINT TORQUE (JOINT 0.." + std::to_string(sim_->jointCount() - 1) + ", |TORQUE| ≤ 5 N·m)";
+    sim_->setLoad(joint, torque);
     return "ok";
   }
   if (verb == "push") {
@@ -313,11 +313,11 @@ std::string MockWorld::executeWorldFault(const std::string& verb, std::istream& 
     if (!(in >> p.force.x() >> p.force.y() >> p.force.z() >> p.torque.x() >> p.torque.y() >> p.torque.z() >> p.remaining) ||
         !p.force.allFinite() || !p.torque.allFinite() || !(p.remaining > 0))
       return "error: push FX FY FZ TX TY TZ SECONDS (finite, SECONDS > 0)";
-    sim_.push(p);
+    sim_->push(p);
     return "ok";
   }
   if (verb == "place") {
-    sim_.object().place(config_.object_model.pose);
+    sim_->placeObject(config_.object_model.pose);
     return "ok";
   }
   hand_.silent = false;  // clear
@@ -325,26 +325,27 @@ std::string MockWorld::executeWorldFault(const std::string& verb, std::istream& 
   tactile_.faults() = StreamFaults{};
   hand_state_ = wire::can::HandState::Operational;
   hand_error_ = 0;
-  sim_.arm().clearFault();
+  sim_->arm().clearFault();
   bridge_status_.state = wire::tactile::BridgeState::Ok;
-  for (int j = 0; j < sim_.hand().jointCount(); ++j) {
-    sim_.hand().setFrozen(j, false);
-    sim_.hand().setLoad(j, 0.0);
+  for (int j = 0; j < sim_->jointCount(); ++j) {
+    sim_->setFrozen(j, false);
+    sim_->setLoad(j, 0.0);
   }
   return "ok";
 }
 
 void MockWorld::publishSnapshot() {
   WorldSnapshot s;
-  s.time = sim_.time();
-  s.object_pose = sim_.object().pose();
-  s.object_velocity = sim_.object().velocity();
-  s.wrist = sim_.arm().pose();
-  s.joint_position = sim_.hand().jointPosition();
-  s.motor_position = sim_.hand().motorPosition();
-  s.joint_torque = sim_.hand().jointTorque();
+  s.time = sim_->time();
+  s.object_pose = sim_->objectPose();
+  s.object_velocity = sim_->objectVelocity();
+  s.wrist = sim_->arm().pose();
+  s.joint_position = sim_->jointPosition();
+  s.motor_position = sim_->motorPosition();
+  s.joint_torque = sim_->jointTorque();
   s.motor_command = motor_command_;
-  s.contacts = sim_.contacts();
+  s.contacts = sim_->contacts();
+  s.hand_parts = sim_->handPartContacts();
   s.hand_commands = hand_commands_;
   s.arm_commands = arm_commands_;
   s.arm_bad_commands = arm_command_errors_.totalErrors() + arm_.counters().totalErrors();
@@ -365,22 +366,24 @@ WorldSnapshot MockWorld::snapshot() const {
 
 std::string MockWorld::stateJson() const {
   std::ostringstream out;
-  const Vector3 p = sim_.object().pose().translation();
-  const Eigen::Isometry3d& wrist = sim_.arm().pose();
+  const Vector3 p = sim_->objectPose().translation();
+  const Eigen::Isometry3d& wrist = sim_->arm().pose();
   const Eigen::Quaterniond w(wrist.linear());
-  out << "{\"time\":" << sim_.time() << ",\"object_position\":[" << p.x() << "," << p.y() << "," << p.z()
+  out << "{\"engine\":\"" << toString(config_.engine) << "\",\"time\":" << sim_->time() << ",\"object_position\":[" << p.x() << "," << p.y() << "," << p.z()
       << "],\"wrist_position\":[" << wrist.translation().x() << "," << wrist.translation().y() << ","
       << wrist.translation().z() << "],\"wrist_orientation\":[" << w.w() << "," << w.x() << "," << w.y() << ","
-      << w.z() << "],\"arm_mode\":\"" << wire::arm::toString(sim_.arm().mode()) << "\",\"arm_commands\":" << arm_commands_
+      << w.z() << "],\"arm_mode\":\"" << wire::arm::toString(sim_->arm().mode()) << "\",\"arm_commands\":" << arm_commands_
       << ",\"contacts\":[";
-  const auto& contacts = sim_.contacts();
+  const auto& contacts = sim_->contacts();
   for (std::size_t f = 0; f < contacts.size(); ++f)
     out << (f ? "," : "") << "{\"touching\":" << (contacts[f].touching ? "true" : "false")
         << ",\"normal_force\":" << contacts[f].normal_force << ",\"sliding\":" << (contacts[f].sliding ? "true" : "false")
         << ",\"point_in_object\":[" << contacts[f].anchor_in_object.x() << "," << contacts[f].anchor_in_object.y() << ","
         << contacts[f].anchor_in_object.z() << "]}";
-  out << "],\"joint_position\":[";
-  const auto& q = sim_.hand().jointPosition();
+  const HandPartContacts parts = sim_->handPartContacts();
+  out << "],\"hand_part_contacts\":{\"with_object\":" << parts.with_object << ",\"with_table\":" << parts.with_table << "}";
+  out << ",\"joint_position\":[";
+  const auto& q = sim_->jointPosition();
   for (std::size_t i = 0; i < q.size(); ++i) out << (i ? "," : "") << q[i];
   out << "]}";
   return out.str();

@@ -1,6 +1,7 @@
 // WorldConfig from YAML (see the header).
 #include "mocks/world_config.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -39,11 +40,35 @@ double positive(const Json& parent, const char* key, double fallback, const std:
   return v;
 }
 
+void readMujoco(const Json& m, WorldConfig& c) {
+  const std::string path = "physics.mujoco";
+  config::requireObject(m, path);
+  config::rejectUnknownKeys(m, path, {"rate_hz", "contact_time_constant", "contact_damping_ratio", "link_armature", "impratio", "noslip_iterations"});
+  auto& s = c.mujoco;
+  s.rate = positive(m, "rate_hz", s.rate, path);
+  const double per_tick = s.rate / 1000.0;
+  if (std::abs(per_tick - std::round(per_tick)) > 1e-9 || per_tick < 1.0 || per_tick > 20.0)
+    throw online::InvalidInput("physics.mujoco.rate_hz", "a multiple of the world's 1 kHz tick, 1000 … 20000 Hz");
+  s.contact_time_constant = positive(m, "contact_time_constant", s.contact_time_constant, path);
+  s.contact_damping_ratio = positive(m, "contact_damping_ratio", s.contact_damping_ratio, path);
+  s.link_armature = positive(m, "link_armature", s.link_armature, path);
+  s.impratio = positive(m, "impratio", s.impratio, path);
+  if (m.contains("noslip_iterations")) s.noslip_iterations = config::readInteger(m.at("noslip_iterations"), "physics.mujoco.noslip_iterations");
+  if (s.noslip_iterations < 0 || s.noslip_iterations > 1000) throw online::InvalidInput("physics.mujoco.noslip_iterations", "0 … 1000");
+}
+
 void readPhysics(const Json& p, WorldConfig& c) {
   const std::string path = "physics";
   config::requireObject(p, path);
-  config::rejectUnknownKeys(p, path, {"normal_stiffness", "normal_damping", "tangential_stiffness", "tangential_damping",
-                                      "link_damping", "motor_speed", "contact_radius"});
+  config::rejectUnknownKeys(p, path, {"engine", "normal_stiffness", "normal_damping", "tangential_stiffness", "tangential_damping",
+                                      "link_damping", "motor_speed", "contact_radius", "mujoco"});
+  if (p.contains("engine")) {
+    const std::string engine = config::readString(p.at("engine"), "physics.engine");
+    if (engine == "penalty") c.engine = PhysicsEngine::Penalty;
+    else if (engine == "mujoco") c.engine = PhysicsEngine::Mujoco;
+    else throw online::InvalidInput("physics.engine", "'penalty' or 'mujoco', not '" + engine + "'");
+  }
+  if (p.contains("mujoco")) readMujoco(p.at("mujoco"), c);
   auto& law = c.object.law;
   law.normal_stiffness = positive(p, "normal_stiffness", law.normal_stiffness, path);
   law.normal_damping = positive(p, "normal_damping", law.normal_damping, path);
@@ -82,6 +107,10 @@ void readTactile(const Json& t, WorldConfig& c) {
 }
 
 }  // namespace
+
+std::string_view toString(PhysicsEngine engine) {
+  return engine == PhysicsEngine::Mujoco ? "mujoco" : "penalty";
+}
 
 WorldConfig parseWorldConfig(const Json& d, const std::string& base_dir) {
   config::requireObject(d, "mock world");
@@ -136,6 +165,8 @@ WorldConfig parseWorldConfig(const Json& d, const std::string& base_dir) {
     if (c.rates.physics < 1000.0) throw online::InvalidInput("rates_hz.physics", "≥ 1000 Hz (the hand's springs need it)");
   }
   if (d.contains("physics")) readPhysics(d.at("physics"), c);
+  if (c.mujoco.contact_time_constant < 2.0 / c.mujoco.rate)
+    throw online::InvalidInput("physics.mujoco.contact_time_constant", "at least two MuJoCo steps (2 / physics.mujoco.rate_hz s)");
   if (!d.contains("tactile")) throw online::InvalidInput("tactile", "the sheet and its fingertip regions");
   readTactile(d.at("tactile"), c);
   if (static_cast<int>(c.tactile.regions.size()) != c.hand.model.fingerCount())

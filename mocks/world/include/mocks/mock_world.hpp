@@ -21,7 +21,9 @@
 //   place                               the object back at its configured pose, at rest
 //   clear                               every fault off (the arm reset to stopped; the bridge
 //                                       state is sent again only by bridge_status)
-//   state                               (control socket) one JSON line of the world's state
+//   state                               (control socket) one JSON line of the world's state:
+//                                       its engine, time, object, wrist, arm, contacts, the
+//                                       hand's other contacts (world_physics.hpp), joints
 #pragma once
 
 #include <atomic>
@@ -33,7 +35,7 @@
 
 #include "mocks/stream_server.hpp"
 #include "mocks/world_config.hpp"
-#include "mocks/world_simulation.hpp"
+#include "mocks/world_physics.hpp"
 #include "wire/can_protocol.hpp"
 
 namespace graspd::mocks {
@@ -45,6 +47,7 @@ struct WorldSnapshot {
   Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
   std::vector<double> joint_position, motor_position, joint_torque, motor_command;
   std::vector<ContactState> contacts;
+  HandPartContacts hand_parts;  // links, palm or pads touching what the sheet cannot see
   std::uint64_t hand_commands = 0;  // command frames received
   std::uint64_t arm_commands = 0;
   std::uint64_t arm_bad_commands = 0;  // command bytes that failed framing or payload checks
@@ -76,7 +79,7 @@ class MockWorld {
   WorldSnapshot snapshot() const;
 
   // Direct access for tests, only while stopped.
-  WorldSimulation& simulation() { return sim_; }
+  WorldPhysics& simulation() { return *sim_; }
 
  private:
   void run();
@@ -97,7 +100,7 @@ class MockWorld {
   void publishSnapshot();
 
   WorldConfig config_;
-  WorldSimulation sim_;
+  std::unique_ptr<WorldPhysics> sim_;  // the back end the config's physics.engine names
   CanHandServer hand_;
   TcpStreamServer arm_;
   TcpStreamServer tactile_;

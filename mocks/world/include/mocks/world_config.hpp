@@ -8,8 +8,12 @@
 //   wrist: {position: […], orientation: […]}   # the arm's start pose
 //   endpoints: {hand: unix:/tmp/…, arm: 127.0.0.1:0, tactile: 127.0.0.1:0, control: 127.0.0.1:0}
 //   rates_hz: {physics: 10000, hand_status: 1000, tactile: 200, arm_state: 200}
-//   physics: {normal_stiffness, normal_damping, tangential_stiffness, tangential_damping,
-//             link_damping, motor_speed, contact_radius}
+//   physics: {engine: penalty | mujoco,   # the back end (world_physics.hpp); penalty if absent
+//             normal_stiffness, normal_damping, tangential_stiffness, tangential_damping,
+//                                         #   the penalty contacts (rigid_object.hpp)
+//             link_damping, motor_speed, contact_radius,   # both engines
+//             mujoco: {rate_hz, contact_time_constant, contact_damping_ratio, link_armature, impratio,
+//                      noslip_iterations}}
 //   tactile: {rows: 8, cols: 20, regions: "r,c;…", counts_per_newton, spread, noise, seed}
 //   faults: ["corrupt tactile 0.01", …]   # fault-injection commands run at start
 //   priority: 60                          # the world thread's SCHED_FIFO priority when
@@ -18,6 +22,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -44,6 +49,35 @@ struct WorldRates {
   double arm_state = 200.0;     // Hz, arm state frames
 };
 
+// Which physics steps the scene (world_physics.hpp).
+enum class PhysicsEngine {
+  Penalty,  // the project's own: penalty contacts, overdamped links (world_simulation.hpp)
+  Mujoco,   // MuJoCo 2.2: soft constraints, elliptic friction cones, links with inertia
+};
+std::string_view toString(PhysicsEngine engine);  // "penalty", "mujoco"
+
+// MuJoCo's contact and joint parameters (`physics.mujoco`), each MuJoCo's own meaning.
+struct MujocoSettings {
+  // Hz, MuJoCo's step (its own: rates_hz.physics is the penalty world's 10 kHz, which MuJoCo's
+  // implicit joint damping and soft contacts do not need). A multiple of mock_world's 1 kHz tick.
+  double rate = 2000.0;
+  // solref[0], s: how fast a contact's penetration is pushed out. ASSUMED 4 ms: MuJoCo's 20 ms
+  // default lets a fingertip sink millimetres under a grasp's newtons (the penalty world's 3 mm
+  // for 10 N). MuJoCo needs it ≥ 2 time steps (2 / rate).
+  double contact_time_constant = 0.004;
+  double contact_damping_ratio = 1.0;  // solref[1]: critically damped, no bounce
+  // kg·m² on each actuated joint: the motor-side inertia reflected through the spring is not in
+  // the link; a little keeps the 15 g distal link (≈ 1e-6 kg·m²) from ringing at the step.
+  // ASSUMED 1e-5, a tenth of the proximal link's own inertia.
+  double link_armature = 1e-5;
+  // MuJoCo's friction is a soft constraint: a pinch that holds creeps (≈ 4 mm/s for the 100 g
+  // box of the tests at impratio 1). impratio makes friction stiffer than the normal; the noslip
+  // solver then removes what slip remains inside the cone. ASSUMED 10 and 10 (MuJoCo's own advice
+  // for grasping with elliptic cones is impratio > 1 and noslip).
+  double impratio = 10.0;
+  int noslip_iterations = 10;
+};
+
 struct WorldConfig {
   config::HandConfig hand;
   config::ObjectRequest object_model;  // shape, dimensions and start pose
@@ -52,6 +86,8 @@ struct WorldConfig {
   WorldEndpoints endpoints;
   WorldRates rates;
   HandSimulationSettings hand_settings;
+  PhysicsEngine engine = PhysicsEngine::Penalty;
+  MujocoSettings mujoco;
   TactileSimulationSettings tactile;
   std::vector<std::string> faults;
   // The world thread (physics and every stream server) runs SCHED_FIFO at this priority when the
