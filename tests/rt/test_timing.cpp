@@ -104,9 +104,12 @@ TEST_CASE("PeriodicLoop counts the deadlines an overrun misses and does not burs
   CHECK(after.deadline_ns - before.deadline_ns == static_cast<std::int64_t>(after.missed_before + 1) * 1'000'000);
   CHECK(loop.overruns() == 1);
   CHECK(loop.missedDeadlines() == after.missed_before);
+  // The cycle after is on the grid again, the next free slot: a thread preempted for more than a
+  // period between two cycles (a clean-clone CI run saw missed_before 1 here) counts the slots it
+  // skipped instead of running them.
   const auto next = loop.waitForNextCycle();
-  CHECK(next.missed_before == 0);
-  CHECK(next.deadline_ns - after.deadline_ns == 1'000'000);
+  CHECK(next.deadline_ns - after.deadline_ns == static_cast<std::int64_t>(next.missed_before + 1) * 1'000'000);
+  CHECK(loop.missedDeadlines() == after.missed_before + next.missed_before);
   CHECK(loop.execution().stats().max_ns >= 3'500'000);
 }
 
