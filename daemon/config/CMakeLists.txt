@@ -10,6 +10,7 @@ add_library(graspd_config
   src/plan_request.cpp
   src/planned_grasp.cpp
   src/table_plane.cpp
+  src/object_relocation.cpp
   src/daemon_config.cpp
   src/dds_security_files.cpp
 )

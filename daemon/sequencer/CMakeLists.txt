@@ -3,8 +3,10 @@
 add_library(graspd_sequencer STATIC
   src/approach_planner.cpp
   src/closing_preshape.cpp
+  src/object_pose_source.cpp
   src/object_position_fit.cpp
   src/grasp_motion.cpp
+  src/lift_off.cpp
   src/grasp_sequencer.cpp
   src/grasp_state.cpp
   src/sequencer_put_down.cpp

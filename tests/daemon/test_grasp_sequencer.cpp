@@ -142,7 +142,7 @@ TEST_CASE("A second goal while one runs is refused with the running goal's state
   SequencerRig rig;
   REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
   REQUIRE(rig.runUntilState(GraspState::Closing));
-  const std::string refused = rig.seq.submit(rig.goal(), rig.now);
+  const std::string refused = rig.seq.submit(rig.goal(), rig.now).reason;
   CHECK(refused.find("is running (state CLOSING)") != std::string::npos);
 }
 
@@ -190,7 +190,7 @@ TEST_CASE("An arm that stops following while holding or in a task state times ou
   rig.arm_follows = true;
   REQUIRE(rig.seq.reset(rig.now).empty());
   REQUIRE(rig.runUntilState(GraspState::Held));
-  CHECK_THAT(rig.seq.submit(rig.goal(), rig.now), Catch::Contains("an object may be in the hand"));
+  CHECK_THAT(rig.seq.submit(rig.goal(), rig.now).reason, Catch::Contains("an object may be in the hand"));
   const std::size_t before = rig.arm_targets.size();
   REQUIRE(rig.seq.release(rig.now).empty());
   REQUIRE(rig.runUntilState(GraspState::Idle));
@@ -303,7 +303,7 @@ TEST_CASE("Every loop fault but torque_limit ends in FAULT naming it, holding, a
     REQUIRE(rig.seq.heldObject());
     REQUIRE(rig.seq.reset(rig.now).empty());
     REQUIRE(rig.runUntilState(GraspState::Held, 1.0));
-    CHECK(rig.seq.submit(rig.goal(), rig.now).find(std::string(graspd::control::toString(fault))) != std::string::npos);
+    CHECK(rig.seq.submit(rig.goal(), rig.now).reason.find(std::string(graspd::control::toString(fault))) != std::string::npos);
     REQUIRE(rig.seq.release(rig.now).empty());
     REQUIRE(rig.runUntilState(GraspState::Idle, 60.0));
     CHECK_FALSE(rig.seq.heldObject());

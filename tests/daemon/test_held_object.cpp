@@ -28,7 +28,14 @@ int firstAction(const SequencerRig& rig, std::size_t from, Pred pred) {
   return -1;
 }
 
-bool opens(const graspd::sequencer::SequencerActions& a) { return a.loop && a.loop->mode == HandMode::MoveTo; }
+// The hand opening: a move that is not one of the synchronized moves that let go of a set-down
+// object (the springs unloaded, the lift-off).
+bool opens(const graspd::sequencer::SequencerActions& a) {
+  return a.loop && a.loop->mode == HandMode::MoveTo && !a.loop->synchronized;
+}
+bool liftsOff(const graspd::sequencer::SequencerActions& a) {
+  return a.loop && a.loop->mode == HandMode::MoveTo && a.loop->synchronized;
+}
 bool movesArm(const graspd::sequencer::SequencerActions& a) {
   return a.arm.kind == ArmRequest::Kind::MoveTo || a.arm.kind == ArmRequest::Kind::Trajectory;
 }
@@ -112,18 +119,26 @@ TEST_CASE("torque_limit turned in the task without verified relief forces sets t
   REQUIRE(rig.runUntilState(GraspState::Idle));
   CHECK(rig.seq.outcome() == Outcome::Fault);
   // Arm moves after the fault: the put-down, the back-out, then above.
-  std::vector<int> moves, openings;
+  std::vector<int> moves, openings, lift_offs;
   for (std::size_t k = at; k < rig.actions.size(); ++k) {
     if (movesArm(rig.actions[k])) moves.push_back(static_cast<int>(k));
     if (opens(rig.actions[k])) openings.push_back(static_cast<int>(k));
+    if (liftsOff(rig.actions[k])) lift_offs.push_back(static_cast<int>(k));
   }
   REQUIRE(moves.size() >= 2);
+  // Set down, the fingers let go together: every spring unloaded (the motors to the measured
+  // links), then the lift-off, then the hand opens.
+  REQUIRE(lift_offs.size() == 2);
+  CHECK(lift_offs[0] > moves[0]);
+  for (int j = 0; j < rig.snap.joint_count; ++j)
+    CHECK(rig.actions[static_cast<std::size_t>(lift_offs[0])].loop->target[static_cast<std::size_t>(j)] ==
+          rig.snap.joint_position[static_cast<std::size_t>(j)]);
   const Eigen::Isometry3d down = graspd::sequencer::fromWristPose(rig.actions[static_cast<std::size_t>(moves[0])].arm.pose);
   const Eigen::Isometry3d out = graspd::sequencer::fromWristPose(rig.actions[static_cast<std::size_t>(moves[1])].arm.pose);
   CHECK(Eigen::AngleAxisd(down.linear().transpose() * turned.linear()).angle() < 1e-9);  // not turned back
   // Two openings between the put-down and the back-out: the pre-shape, then the open posture.
   REQUIRE(openings.size() == 2);
-  CHECK(openings[0] > moves[0]);
+  CHECK(openings[0] > lift_offs[1]);
   CHECK(openings[1] < moves[1]);
   const Eigen::VectorXd first = Eigen::Map<const Eigen::VectorXd>(rig.actions[static_cast<std::size_t>(openings[0])].loop->target.data(), rig.snap.joint_count);
   const Eigen::VectorXd second = Eigen::Map<const Eigen::VectorXd>(rig.actions[static_cast<std::size_t>(openings[1])].loop->target.data(), rig.snap.joint_count);
@@ -181,7 +196,8 @@ TEST_CASE("A shutdown with the object in the hand puts it down first, without on
     const std::size_t at = rig.actions.size();
     REQUIRE(rig.seq.shutdown(rig.now));
     REQUIRE(rig.runUntil([&] { return !rig.seq.heldObject(); }));
-    const int open = firstAction(rig, at, opens);
+    // The hand lets go (the lift-off, then the opening) only once the arm has set it down.
+    const int open = firstAction(rig, at, [](const auto& a) { return liftsOff(a) || opens(a); });
     const int down = firstAction(rig, at, movesArm);
     REQUIRE(open > down);
     REQUIRE(rig.runUntilState(GraspState::Idle));
@@ -207,7 +223,7 @@ TEST_CASE("HELD refuses goals and commands it cannot act on, and confirm-empty a
   SECTION("poses unknown: a release is refused, confirm-empty goes to IDLE") {
     rig.seq.enterHeld(held, rig.now);
     REQUIRE(rig.seq.state() == GraspState::Held);
-    CHECK_THAT(rig.seq.submit(rig.goal(), rig.now), Catch::Contains("before-the-restart") && Catch::Contains("confirm-empty"));
+    CHECK_THAT(rig.seq.submit(rig.goal(), rig.now).reason, Catch::Contains("before-the-restart") && Catch::Contains("confirm-empty"));
     CHECK_THAT(rig.seq.release(rig.now), Catch::Contains("put it down by hand"));
     CHECK_THAT(rig.seq.abort(rig.now), Catch::Contains("nothing to abort"));
     CHECK_THAT(rig.seq.reset(rig.now), Catch::Contains("nothing to reset"));

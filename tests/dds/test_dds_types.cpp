@@ -197,4 +197,19 @@ TEST_CASE("What the generated code lets through (a sequence past its bound, an e
     REQUIRE(static_cast<int>(back.object_spec().shape()) == 7);
     CHECK_THROWS_WITH(graspd::dds::goalRequest(back, config), Catch::StartsWith("object_spec.shape"));
   }
+  SECTION("ObjectPoseSource 2, of two") {
+    goal.options().pose_source(static_cast<graspd::ObjectPoseSource>(2));
+    const graspd::GraspGoal back = roundTrip<graspd::GraspGoalPubSubType>(goal);
+    REQUIRE(static_cast<int>(back.options().pose_source()) == 2);
+    CHECK_THROWS_WITH(graspd::dds::goalRequest(back, config), Catch::StartsWith("options.pose_source"));
+  }
+}
+
+TEST_CASE("A goal's pose source reaches graspd's intake as sent; a client that leaves it says: the goal's pose", "[dds]") {
+  const auto config = graspd::config::loadDaemonConfig(std::string(GRASPD_SOURCE_DIR) + "/config/sim/graspd.yaml");
+  graspd::GraspGoal goal = seedLikeGoal();
+  CHECK(graspd::dds::goalRequest(goal, config).pose_source == graspd::sequencer::ObjectPoseSource::Goal);
+  goal.options().pose_source(graspd::POSE_FROM_LAST_PUT_DOWN);
+  const graspd::GraspGoal back = roundTrip<graspd::GraspGoalPubSubType>(goal);
+  CHECK(graspd::dds::goalRequest(back, config).pose_source == graspd::sequencer::ObjectPoseSource::LastPutDown);
 }

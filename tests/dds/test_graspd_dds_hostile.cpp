@@ -262,6 +262,12 @@ TEST_CASE("SIGKILL while holding, a restart: HELD refuses goals until graspctl r
   CAPTURE(down.transpose(), rest.transpose());
   CHECK(std::abs(down.z() - rest.z()) < 0.003);
   CHECK((down - rest).head<2>().norm() < 0.03);  // the cylinder lies on its side: it may roll a little
+  // A release from HELD knows where the wrist set the object down, not where the object lies:
+  // a goal asking for the last put-down's pose is refused by that field.
+  auto from_put_down = rig.graspctl({"goal", kSeedTask, "--id", "from-put-down", "--skip-task", "--object-pose", "last-put-down"},
+                                    "from-put-down.log");
+  REQUIRE(from_put_down->wait(120.0) == std::optional<int>(3));
+  CHECK_THAT(from_put_down->output(), Contains("options.pose_source") && Contains("no put-down"));
   // Again to HOLDING, then SIGTERM: put down, exit 0 within the stop bound.
   REQUIRE(rig.client->send(withStoredPlan(heldGoal("stopped"))));
   rig.waitStatus([](const graspd::GraspStatus& st) { return st.goal_id() == "stopped" && st.state() == "HOLDING"; },

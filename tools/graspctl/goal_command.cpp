@@ -228,6 +228,7 @@ std::optional<GoalFromFile> goalFromFile(const std::string& path, const std::str
     return std::nullopt;
   }
   g.goal.options().skip_task(options.skip_task);
+  g.goal.options().pose_source(options.pose_source);
   if (options.hold_time) g.goal.options().hold_time(*options.hold_time);
   if (options.center_of_mass) {
     g.goal.uncertainty().center_of_mass_given(true);

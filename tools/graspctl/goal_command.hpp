@@ -26,6 +26,8 @@ struct GoalCommandOptions {
   bool skip_task = false;
   std::optional<double> hold_time;       // s in HOLDING and each task state
   std::optional<double> center_of_mass;  // m, overrides the task's centre-of-mass uncertainty
+  // Where the object is: the file's object.pose, or where graspd last put it down.
+  graspd::ObjectPoseSource pose_source = graspd::POSE_FROM_GOAL;
   std::optional<std::string> plan_svg;   // draw the plan here when it arrives
   // One folder for the run: plan.json, plan.txt (the table), plan.svg, run.jsonl (every
   // message), run.svg (RunPlot) and a copy of the grasp record when graspd's path is readable.

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -113,6 +114,13 @@ std::function<int()> defineClient(CLI::App& app, Client& c) {
   goal->add_option("--hold-time", c.goal.hold_time, "s in HOLDING and each task state")->check(CLI::Range(0.0, 3600.0));
   goal->add_option("--center-of-mass-uncertainty", c.goal.center_of_mass, "m, overrides the task's")
       ->check(CLI::Range(0.0, 0.5));
+  const std::map<std::string, graspd::ObjectPoseSource> sources{{"goal", graspd::POSE_FROM_GOAL},
+                                                                 {"last-put-down", graspd::POSE_FROM_LAST_PUT_DOWN}};
+  goal->add_option("--object-pose", c.goal.pose_source,
+                   "where the object is: goal (the file's object.pose) or last-put-down (where graspd last set "
+                   "an object of its shape and size down)")
+      ->transform(CLI::CheckedTransformer(sources))
+      ->default_str("goal");
   goal->add_option("--plan-svg", c.goal.plan_svg, "draw the plan into this SVG file when it arrives");
   goal->add_option("--output", c.goal.output, "keep the run in this folder: the plan, its figure, every message, "
                                               "the plot of the run and the grasp record");

@@ -80,6 +80,11 @@ Json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return a;
 }
 
+Json poseJson(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  return {{"position", vectorJson(pose.translation())}, {"orientation", Json::array({q.w(), q.x(), q.y(), q.z()})}};
+}
+
 online::Vector3 readVector3(const Json& value, const std::string& path) {
   return readVector<3>(value, path);
 }

@@ -300,19 +300,22 @@ void checkReach(const Json& doc, PlanRequest& r) {
       r.settings.problem.support = tablePlane(r.object, *r.table_height, r.table_clearance, "workspace.table_height");
     }
   }
-  const double reach = r.workspace_radius + handReach(r.hand.model);
-  const double distance = (r.object.pose.translation() - r.workspace_center).norm();
-  if (distance - r.object.model->boundingRadius() > reach) {
-    throw InvalidInput("object.pose.position",
-                       "the object is out of reach: its surface is " +
-                           std::to_string(distance - r.object.model->boundingRadius()) +
-                           " m from the workspace centre, the wrist reaches " +
-                           std::to_string(r.workspace_radius) + " m and the fingers " +
-                           std::to_string(handReach(r.hand.model)) + " m beyond");
-  }
+  checkObjectInReach(r, "object.pose.position");
 }
 
 }  // namespace
+
+void checkObjectInReach(const PlanRequest& r, const std::string& field) {
+  const double reach = r.workspace_radius + handReach(r.hand.model);
+  const double distance = (r.object.pose.translation() - r.workspace_center).norm();
+  if (distance - r.object.model->boundingRadius() > reach) {
+    throw InvalidInput(field, "the object is out of reach: its surface is " +
+                                  std::to_string(distance - r.object.model->boundingRadius()) +
+                                  " m from the workspace centre, the wrist reaches " +
+                                  std::to_string(r.workspace_radius) + " m and the fingers " +
+                                  std::to_string(handReach(r.hand.model)) + " m beyond");
+  }
+}
 
 PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const LoadedHand& loaded) {
   requireObject(doc, "request");

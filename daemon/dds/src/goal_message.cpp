@@ -123,6 +123,13 @@ service::GoalRequest goalRequest(const graspd::GraspGoal& g, const config::Daemo
   const graspd::GoalOptions& o = g.options();
   r.skip_task = o.skip_task();
   if (finite(o.hold_time(), "options.hold_time") > 0.0) r.hold_time = o.hold_time();
+  switch (o.pose_source()) {
+    case graspd::POSE_FROM_GOAL: r.pose_source = sequencer::ObjectPoseSource::Goal; break;
+    case graspd::POSE_FROM_LAST_PUT_DOWN: r.pose_source = sequencer::ObjectPoseSource::LastPutDown; break;
+    default:
+      throw InvalidInput("options.pose_source", "unknown source " + std::to_string(static_cast<int>(o.pose_source())) +
+                                                    "; expected POSE_FROM_GOAL or POSE_FROM_LAST_PUT_DOWN");
+  }
   if (g.uncertainty().center_of_mass_given())
     r.center_of_mass_uncertainty = finite(g.uncertainty().center_of_mass_uncertainty(), "uncertainty.center_of_mass_uncertainty");
   if (o.use_plan())

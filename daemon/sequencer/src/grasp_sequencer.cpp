@@ -26,14 +26,17 @@ GraspSequencer::GraspSequencer(SequencerSettings settings, const config::HandCon
   if (open_.size() != hand_.jointCount()) open_ = Eigen::VectorXd::Zero(hand_.jointCount());
 }
 
-std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
-  if (state_ == GraspState::Fault) return "graspd is in FAULT (" + cause_ + "): send a reset first";
+GoalRefusal GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
+  if (state_ == GraspState::Fault) return {"", "graspd is in FAULT (" + cause_ + "): send a reset first"};
   if (state_ == GraspState::Held)
-    return "an object may be in the hand (goal \"" + held_object_->goal_id + "\": " + held_object_->since +
-           "): graspctl release puts it down where it was taken, graspctl confirm-empty once the hand is seen empty";
+    return {"", "an object may be in the hand (goal \"" + held_object_->goal_id + "\": " + held_object_->since +
+                "): graspctl release puts it down where it was taken, graspctl confirm-empty once the hand is seen empty"};
   if (state_ != GraspState::Idle || pending_start_)
-    return "goal \"" + goal_.id + "\" is running (state " + std::string(toString(pending_start_ ? GraspState::Planning : state_)) + ")";
-  if (!goal.request) return "the goal has no request";
+    return {"", "goal \"" + goal_.id + "\" is running (state " +
+                    std::string(toString(pending_start_ ? GraspState::Planning : state_)) + ")"};
+  if (!goal.request) return {"", "the goal has no request"};
+  if (goal.pose_source == ObjectPoseSource::LastPutDown)
+    if (GoalRefusal refused = placeAtLastPutDown(goal); !refused.empty()) return refused;
   goal_ = std::move(goal);
   ++goal_counter_;
   outcome_ = Outcome::None;
@@ -55,9 +58,10 @@ std::string GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   record_contacts_ = config::Json::array();
   record_forces_ = config::Json::array();
   record_object_fit_ = config::Json();
+  record_put_down_ = config::Json();
   goal_start_ns_ = now_ns;
   pending_start_ = true;
-  return "";
+  return {};
 }
 
 std::string GraspSequencer::abort(std::int64_t now_ns) {
@@ -275,7 +279,8 @@ bool GraspSequencer::turnedFromGrasp(const control::LoopSnapshot& s) const {
   return held_ && poseError(fromWristPose(s.arm.pose), grasp_).angle > settings_.arrive_angle;
 }
 
-Eigen::Isometry3d GraspSequencer::putDownPose(const control::LoopSnapshot& s, SequencerActions& out, bool as_turned) const {
+GraspSequencer::PutDown GraspSequencer::putDownPose(const control::LoopSnapshot& s, SequencerActions& out,
+                                                    bool as_turned) const {
   std::vector<Eigen::Vector3d> points;
   for (int f = 0; f < hand_.fingerCount(); ++f) {
     const control::FingerState& finger = s.fingers[static_cast<std::size_t>(f)];
@@ -286,12 +291,14 @@ Eigen::Isometry3d GraspSequencer::putDownPose(const control::LoopSnapshot& s, Se
   const Eigen::Isometry3d in_hand = fit.converged ? fit.object_in_hand : object_in_hand_;
   const char* located = fit.converged ? "located from the contacts" : "not located again: as at CONTACT";
   Eigen::Isometry3d pose = grasp_;
+  double raised_centre = 0.0;  // m: set down turned, how much higher its centre rests
   char text[200];
   if (as_turned) {
     // The wrist keeps its orientation; the object's lowest point goes where it was at rest.
     pose.linear() = wrist_.linear();
     const Eigen::Matrix3d now = (wrist_ * in_hand).linear(), rest = (grasp_ * object_in_hand_).linear();
     const double raised = depthBelowCentre(shape, now) - depthBelowCentre(shape, rest);
+    raised_centre = raised;
     const Eigen::Vector3d centre = rest_centre_ + Eigen::Vector3d(0.0, 0.0, raised);
     pose.translation() = centre - pose.linear() * in_hand.translation();
     std::snprintf(text, sizeof text, "putting down as it is turned: its centre %.1f mm %s than at rest (%s)",
@@ -305,7 +312,13 @@ Eigen::Isometry3d GraspSequencer::putDownPose(const control::LoopSnapshot& s, Se
   }
   pose.translation().z() += settings_.sequence.put_down_clearance;
   out.events.push_back(text);
-  return pose;
+  // Where it then rests: across the table where the contacts place it, at the height it was
+  // taken from (the table has not moved; the contacts' own height error, ~1 mm, would otherwise
+  // add up over goals that each start from the last put-down), or, set down turned, that height
+  // changed by how much higher its centre now lies above its lowest point.
+  Eigen::Isometry3d object = pose * in_hand;
+  object.translation().z() = goal_.request->object.pose.translation().z() + (as_turned ? raised_centre : 0.0);
+  return {pose, object, in_hand};
 }
 
 bool GraspSequencer::armAt(const Eigen::Isometry3d& pose, const control::LoopSnapshot& s) const {

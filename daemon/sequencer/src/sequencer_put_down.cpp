@@ -5,10 +5,35 @@
 // "Reactions by state".
 #include <cstdio>
 
+#include "config/object_relocation.hpp"
+#include "planner_online/degrees.hpp"
+#include "planner_online/invalid_input.hpp"
 #include "sequencer/grasp_motion.hpp"
 #include "sequencer/grasp_sequencer.hpp"
 
 namespace graspd::sequencer {
+
+GoalRefusal GraspSequencer::placeAtLastPutDown(GraspGoal& goal) const {
+  const char* field = "options.pose_source";
+  if (!last_put_down_)
+    return {field, std::string(field) + ": graspd knows no put-down of an object since it started, or a later grasp touched it: give the pose in the goal"};
+  const RestingObject& rest = *last_put_down_;
+  const config::ObjectRequest& declared = goal.request->object;
+  if (!sameObject(declared.dimensions, rest.dimensions))
+    return {field, std::string(field) + ": the last object put down (goal \"" + rest.goal_id + "\", a " +
+                       std::string(config::shapeName(rest.dimensions)) + " " + config::dimensionsJson(rest.dimensions).dump() +
+                       ") is not this goal's " + std::string(declared.shape()) + " " +
+                       config::dimensionsJson(declared.dimensions).dump()};
+  try {
+    auto request = std::make_shared<config::PlanRequest>(config::relocatedRequest(*goal.request, rest.pose, field));
+    if (goal.plan)
+      goal.plan = std::make_shared<config::PlannedGrasp>(config::relocatedPlan(*goal.plan, declared.pose, rest.pose, field));
+    goal.request = std::move(request);
+  } catch (const online::InvalidInput& e) {
+    return {e.field(), e.what()};
+  }
+  return {};
+}
 
 void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what) {
   const control::LoopSnapshot& s = *in.loop;
@@ -29,23 +54,25 @@ void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActio
   } else if (phase_ == 1 && (armAt(lifted_, s) || !turnedFromGrasp(s))) {
     beginPutDown(s, out, false);
   } else if (phase_ == 2 && armAt(put_down_, s)) {
-    phase_ = 3;
-    out.set_force_task = true;
-    out.force_task = nullptr;
-    task_.reset();
-    held_ = false;  // it rests on the table: opening now lets go of nothing in the air
+    beginLetGo(s, out);
+  } else if (phase_ == 3 && handAt(unloaded_, s)) {
+    phase_ = 4;
+    commandLoop(control::HandMode::MoveTo, lift_off_, settings_.limits.opening_speed, out);
+    out.loop->synchronized = true;
+  } else if (phase_ == 4 && handAt(lift_off_, s)) {
+    phase_ = 5;
     commandLoop(control::HandMode::MoveTo, put_down_opening_, settings_.limits.opening_speed, out);
-  } else if (phase_ == 3 && handAt(put_down_opening_, s) && open_fully_after_) {
+  } else if (phase_ == 5 && handAt(put_down_opening_, s) && open_fully_after_) {
     open_fully_after_ = false;
     put_down_opening_ = open_;
     commandLoop(control::HandMode::MoveTo, open_, settings_.limits.opening_speed, out);
-  } else if (phase_ == 3 && handAt(put_down_opening_, s)) {
-    phase_ = 4;
+  } else if (phase_ == 5 && handAt(put_down_opening_, s)) {
+    phase_ = 6;
     commandArm(back_out_, true, out);
-  } else if (phase_ == 4 && armAt(back_out_, s)) {
-    phase_ = 5;
+  } else if (phase_ == 6 && armAt(back_out_, s)) {
+    phase_ = 7;
     commandArm(above_, false, out);
-  } else if (phase_ == 5 && armAt(above_, s)) {
+  } else if (phase_ == 7 && armAt(above_, s)) {
     return finish(outcome_ == Outcome::None ? Outcome::Succeeded : outcome_, cause_, in.now_ns, out);
   }
   if (timedOut(settings_.timeouts.release, in.now_ns)) fault(std::string(what) + " did not complete in time", in.now_ns, out);
@@ -56,7 +83,10 @@ void GraspSequencer::beginPutDown(const control::LoopSnapshot& s, SequencerActio
   // Coming down, the table takes the object's weight back and a contact may lift off: the
   // forces stay, the loop stops judging lost contacts and slip.
   commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
-  put_down_ = putDownPose(s, out, as_turned);
+  const PutDown down = putDownPose(s, out, as_turned);
+  put_down_ = down.wrist;
+  put_down_object_ = down.object;
+  put_down_in_hand_ = down.object_in_hand;
   // The open hand leaves the way it came, in the hand's own frame: turned, the same retreat.
   // Turned, it then opens fully before it backs out: the pre-shape's standoffs were planned for
   // the object where the grasp found it, and a task that ends in a torque fault has moved it in
@@ -66,6 +96,63 @@ void GraspSequencer::beginPutDown(const control::LoopSnapshot& s, SequencerActio
   put_down_opening_ = preshape_.size() ? preshape_ : open_;
   open_fully_after_ = as_turned && preshape_.size();
   commandArm(put_down_, true, out);
+}
+
+void GraspSequencer::beginLetGo(const control::LoopSnapshot& s, SequencerActions& out) {
+  phase_ = 3;
+  out.set_force_task = true;
+  out.force_task = nullptr;
+  task_.reset();
+  held_ = false;  // it rests on the table: opening now lets go of nothing in the air
+  rememberPutDown(out);
+  // The fingers let go together: first every joint's spring unloads, its motor brought to the
+  // link in one synchronized move, so that every contact force falls in proportion and none
+  // pushes the object while the others have let go (a lying cylinder rolls away from the last
+  // finger); then each contact leaves along its normal, before the hand opens. The lift-off is
+  // worked out now, while the tactile contacts are still there.
+  lift_off_ = liftOff(s, out);
+  unloaded_.resize(hand_.jointCount());
+  for (int j = 0; j < hand_.jointCount(); ++j) unloaded_[j] = s.joint_position[static_cast<std::size_t>(j)];
+  commandLoop(control::HandMode::MoveTo, unloaded_, settings_.limits.opening_speed, out);
+  out.loop->synchronized = true;
+}
+
+Eigen::VectorXd GraspSequencer::liftOff(const control::LoopSnapshot& s, SequencerActions& out) const {
+  const planner::ObjectShape& shape = *goal_.request->object.model;
+  Eigen::VectorXd joints(hand_.jointCount());
+  for (int j = 0; j < hand_.jointCount(); ++j) joints[j] = s.joint_position[static_cast<std::size_t>(j)];
+  std::vector<std::optional<FingerContact>> contacts(static_cast<std::size_t>(hand_.fingerCount()));
+  for (int f = 0; f < hand_.fingerCount(); ++f) {
+    const control::FingerState& finger = s.fingers[static_cast<std::size_t>(f)];
+    if (!finger.point_valid) continue;
+    const Eigen::Vector3d in_hand(finger.point[0], finger.point[1], finger.point[2]);
+    const Eigen::Vector3d normal = put_down_in_hand_.linear() * shape.outwardNormal(put_down_in_hand_.inverse() * in_hand);
+    contacts[static_cast<std::size_t>(f)] =
+        FingerContact{Eigen::Vector3d(finger.point_in_tip[0], finger.point_in_tip[1], finger.point_in_tip[2]), normal};
+  }
+  const LiftOff lift = liftOffPosture(hand_, joints, contacts, settings_.lift_off);
+  std::string text = "lifting the fingers off along the contact normals:";
+  for (int f = 0; f < hand_.fingerCount(); ++f) {
+    char finger[64];
+    std::snprintf(finger, sizeof finger, "%s %s %.1f mm", f ? "," : "", hand_.finger_names[static_cast<std::size_t>(f)].c_str(),
+                  lift.lifted[static_cast<std::size_t>(f)] * 1e3);
+    text += finger;
+  }
+  out.events.push_back(text);
+  return lift.posture;
+}
+
+void GraspSequencer::rememberPutDown(SequencerActions& out) {
+  last_put_down_ = RestingObject{goal_.id, goal_.request->object.dimensions, put_down_object_};
+  record_put_down_ = config::poseJson(put_down_object_);
+  Eigen::Isometry3d taken = goal_.request->object.pose;  // as located at CONTACT
+  taken.translation() = rest_centre_;
+  const PoseError moved = poseError(put_down_object_, taken);
+  char text[200];
+  std::snprintf(text, sizeof text, "object set down at (%.4f, %.4f, %.4f) m: %.1f mm and %.1f° from the pose it was taken at",
+                put_down_object_.translation().x(), put_down_object_.translation().y(), put_down_object_.translation().z(),
+                moved.position * 1e3, moved.angle * online::kDegreesPerRadian);
+  out.events.push_back(text);
 }
 
 void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out) {
@@ -164,7 +251,7 @@ void GraspSequencer::finishReset(const SequencerInputs& in, SequencerActions& ou
   relief_generation_ = 0;
   if (held_object_) {
     // The object stayed in the hand: HELD, never IDLE, so that no goal's pre-shape opens it.
-    if (held_ && goal_.request) held_object_->put_down = putDownPose(s, out);
+    if (held_ && goal_.request) held_object_->put_down = putDownPose(s, out).wrist;
     held_ = false;
     if (task_) {
       out.set_force_task = true;

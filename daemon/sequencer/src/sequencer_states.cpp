@@ -90,6 +90,8 @@ void GraspSequencer::onReaching(const SequencerInputs& in, SequencerActions& out
     commandArm(grasp_, true, out);
   } else if (phase_ == 3 && armAt(grasp_, s)) {
     reached_grasp_ = true;
+    // The fingers may move the object from here on: where the last put-down left it is past.
+    if (last_put_down_ && sameObject(last_put_down_->dimensions, goal_.request->object.dimensions)) last_put_down_.reset();
     enter(GraspState::Closing, in.now_ns, out);
     commandLoop(control::HandMode::Close, closing_target_, settings_.limits.closing_speed, out);
     out.loop->synchronized = true;
@@ -425,6 +427,10 @@ config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
         {"reason", last_failed_answer_->reason},
         {"problem", last_failed_answer_->problem ? config::forceProblemJson(*last_failed_answer_->problem) : config::Json()}};
   r["object_fit"] = record_object_fit_;
+  if (goal_.request)
+    r["object"] = config::Json{{"pose_source", std::string(toString(goal_.pose_source))},
+                               {"pose", config::poseJson(goal_.request->object.pose)},
+                               {"put_down_pose", record_put_down_}};
   return r;
 }
 

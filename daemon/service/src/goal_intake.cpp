@@ -120,6 +120,7 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
   goal.hold_time = request.hold_time;
   goal.center_of_mass_uncertainty = request.center_of_mass_uncertainty;
   goal.plan = request.plan;
+  goal.pose_source = request.pose_source;
   if (parsed->task) {
     goal.mass = parsed->task->mass;
     if (request.mass && *request.mass != goal.mass)

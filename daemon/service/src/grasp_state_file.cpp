@@ -12,11 +12,6 @@ namespace {
 
 constexpr std::uintmax_t kMaxBytes = 64 * 1024;
 
-config::Json poseJson(const Eigen::Isometry3d& pose) {
-  const Eigen::Quaterniond q(pose.linear());
-  return {{"position", config::vectorJson(pose.translation())}, {"orientation", config::Json::array({q.w(), q.x(), q.y(), q.z()})}};
-}
-
 double finiteAt(const config::Json& list, std::size_t k, const std::string& field) {
   if (!list.is_array() || k >= list.size() || !list[k].is_number() || !std::isfinite(list[k].get<double>()))
     throw std::runtime_error(field + ": expected a finite number at [" + std::to_string(k) + "]");
@@ -58,9 +53,9 @@ sequencer::HeldObject heldFrom(const config::Json& doc, int joints) {
 config::Json graspStateJson(const GraspStateRecord& r) {
   config::Json doc = {{"format", "graspd-state 1"}, {"state", r.state}, {"goal", r.goal}, {"object_in_hand", r.held.has_value()}};
   if (r.held && r.held->poses_known)
-    doc["held"] = {{"put_down", poseJson(r.held->put_down)},
-                   {"pregrasp", poseJson(r.held->pregrasp)},
-                   {"above", poseJson(r.held->above)},
+    doc["held"] = {{"put_down", config::poseJson(r.held->put_down)},
+                   {"pregrasp", config::poseJson(r.held->pregrasp)},
+                   {"above", config::poseJson(r.held->above)},
                    {"opening", config::vectorJson(r.held->opening)},
                    {"since", r.held->since}};
   return doc;

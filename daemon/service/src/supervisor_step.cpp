@@ -69,7 +69,11 @@ void GraspService::takeGoals(std::int64_t now_ns) {
     std::string field = answer->field;
     if (answer->goal) {
       if (stopping_.load()) refused = "graspd is stopping";
-      else refused = sequencer_->submit(*answer->goal, now_ns);
+      else {
+        sequencer::GoalRefusal r = sequencer_->submit(*answer->goal, now_ns);
+        refused = std::move(r.reason);
+        field = std::move(r.field);
+      }
     }
     const std::string id = logging::printable(answer->id);
     if (refused.empty()) {

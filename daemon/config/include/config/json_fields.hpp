@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <string>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "planner_online/wrench_types.hpp"
@@ -29,6 +30,8 @@ online::Vector6 readVector6(const Json& value, const std::string& path);
 
 // [v0, v1, …] of an Eigen vector.
 Json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& v);
+// {"position": [x, y, z], "orientation": [w, x, y, z]}, as a request's object.pose (m; unit quaternion).
+Json poseJson(const Eigen::Isometry3d& pose);
 
 // Field helpers: `parent[key]` with the path "prefix.key" (or "key" at the top level).
 std::string fieldPath(const std::string& parent, const std::string& key);

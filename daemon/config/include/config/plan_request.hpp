@@ -97,6 +97,10 @@ struct LoadedHand {
 // arm's reach, a task without disturbances, …
 PlanRequest parsePlanRequest(const Json& document, const std::string& base_dir, const LoadedHand& loaded = {});
 
+// Throws InvalidInput naming `field` when the object's surface lies beyond what the wrist
+// (workspace_center, workspace_radius) and the fingers can reach.
+void checkObjectInReach(const PlanRequest& request, const std::string& field);
+
 // The `object` entry alone (shape, dimensions, pose), with the same checks and messages.
 ObjectRequest parseObjectRequest(const Json& object);
 

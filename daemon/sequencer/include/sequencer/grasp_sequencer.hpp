@@ -31,6 +31,8 @@
 #include "config/planned_grasp.hpp"
 #include "control/loop_interface.hpp"
 #include "sequencer/grasp_state.hpp"
+#include "sequencer/lift_off.hpp"
+#include "sequencer/object_pose_source.hpp"
 #include "worker/grasp_worker.hpp"
 
 namespace graspd::sequencer {
@@ -45,6 +47,17 @@ struct GraspGoal {
   std::optional<double> contact_uncertainty;  // δp_max of the force LP, m; default: config
   // δc of the force LP, m; default: the task's (or, without a task, the config's).
   std::optional<double> center_of_mass_uncertainty;
+  // Where the object is: as `request` declares it, or where graspd last put it down (submit()
+  // moves the request, and a supplied plan with it, there).
+  ObjectPoseSource pose_source = ObjectPoseSource::Goal;
+};
+
+// Why submit() did not take a goal: the IDL field at fault (empty when graspd's state refused
+// it: a goal runs, a fault waits, an object may be in the hand), and the reason in words.
+struct GoalRefusal {
+  std::string field;
+  std::string reason;
+  bool empty() const { return reason.empty(); }
 };
 
 struct ArmRequest {
@@ -103,6 +116,7 @@ struct SequencerSettings {
   // step is a chord: the object leaves its arc by r(1 − cos(step/2)), 0.7 mm at r = 0.19 m.
   double turn_step = 0.0873;
   double contact_region_floor = 0.004;  // m: the smallest region radius around a planned contact
+  LiftOffSettings lift_off;             // the fingers leave a set-down object along its normals
 };
 
 // The sequencer's settings from graspd's configuration (time-outs, sequence, limits, defaults).
@@ -112,9 +126,9 @@ class GraspSequencer {
  public:
   GraspSequencer(SequencerSettings settings, const config::HandConfig& hand);
 
-  // Supervisor thread. Each returns "" when taken, otherwise why not (a goal runs, a fault
-  // waits, an object may be in the hand, nothing to act on).
-  std::string submit(GraspGoal goal, std::int64_t now_ns);
+  // Supervisor thread. Each returns "" (an empty refusal) when taken, otherwise why not (a goal
+  // runs, a fault waits, an object may be in the hand, nothing to act on, no put-down known).
+  GoalRefusal submit(GraspGoal goal, std::int64_t now_ns);
   std::string abort(std::int64_t now_ns);    // ABORT from any running state
   // HOLDING or TASK: release now (the task is cut short); HELD: put the object down where it
   // was taken, then open and back out.
@@ -134,6 +148,9 @@ class GraspSequencer {
   // The object in the hand, if any: from FORCE until the hand opens after a put-down, and in
   // HELD (and in FAULT when the fault left it there).
   std::optional<HeldObject> heldObject() const;
+  // Where graspd last put an object down (ObjectPoseSource::LastPutDown), if it still stands: a
+  // later goal that closed the hand on an object of its size forgets it.
+  const std::optional<RestingObject>& lastPutDown() const { return last_put_down_; }
 
   SequencerActions step(const SequencerInputs& in);
 
@@ -195,7 +212,23 @@ class GraspSequencer {
   // The wrist pose that sets the object down where it rested (plus put_down_clearance), with the
   // object located in the hand again from the contacts of `s`: in the grasp's orientation, or
   // `as_turned` in the wrist's present one (its lowest point where that rested).
-  Eigen::Isometry3d putDownPose(const control::LoopSnapshot& s, SequencerActions& out, bool as_turned = false) const;
+  // Also returns where the object then rests ({W}: its pose with the wrist there, lowered by the
+  // clearance it falls when let go).
+  struct PutDown {
+    Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d object = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d object_in_hand = Eigen::Isometry3d::Identity();  // {H}, as located there
+  };
+  PutDown putDownPose(const control::LoopSnapshot& s, SequencerActions& out, bool as_turned = false) const;
+  // Its phase 3, the object resting: the force task stopped, the put-down kept, the springs
+  // unloaded (then the lift-off, then the opening).
+  void beginLetGo(const control::LoopSnapshot& s, SequencerActions& out);
+  // The hand's joints with every contact lifted off the set-down object along its normal (lift_off.hpp).
+  Eigen::VectorXd liftOff(const control::LoopSnapshot& s, SequencerActions& out) const;
+  // The object rests on the table, the hand about to let go: where it rests is the last put-down.
+  void rememberPutDown(SequencerActions& out);
+  // submit(): the goal's request and plan moved to where the last put-down left the object.
+  GoalRefusal placeAtLastPutDown(GraspGoal& goal) const;
   void nextTaskState(std::int64_t now_ns, SequencerActions& out);
   config::Json recordJson(std::int64_t now_ns) const;
   // HOLDING and TASK: takes the worker's newest answer; false when the grasp failed on it.
@@ -241,6 +274,11 @@ class GraspSequencer {
   Eigen::Isometry3d pregrasp_, grasp_, lifted_, task_pose_, turn_pose_, above_;
   Eigen::Isometry3d task_from_ = Eigen::Isometry3d::Identity();  // the wrist pose a task state turns from
   Eigen::Isometry3d put_down_ = Eigen::Isometry3d::Identity();   // where RELEASE lowers the wrist to
+  Eigen::Isometry3d put_down_object_ = Eigen::Isometry3d::Identity();  // {W}: where the object then rests
+  Eigen::Isometry3d put_down_in_hand_ = Eigen::Isometry3d::Identity();  // {H}: the object located at the put-down
+  Eigen::VectorXd unloaded_;  // rad: every motor at its link, the springs unloaded, once it rests
+  Eigen::VectorXd lift_off_;  // rad: then the fingers lifted off it before the hand opens
+  std::optional<RestingObject> last_put_down_;  // the newest object set down and let go
   Eigen::Isometry3d back_out_ = Eigen::Isometry3d::Identity();   // where the open hand then retreats to
   Eigen::Vector3d rest_centre_ = Eigen::Vector3d::Zero();         // {W}: the object located at CONTACT
   Eigen::VectorXd open_, preshape_, closing_target_;
@@ -262,6 +300,7 @@ class GraspSequencer {
   config::Json record_contacts_ = config::Json::array();
   config::Json record_forces_ = config::Json::array();
   config::Json record_object_fit_;
+  config::Json record_put_down_;  // where the object was set down ({W} pose), when it was
 };
 
 }  // namespace graspd::sequencer

@@ -30,6 +30,9 @@ struct GoalRequest {
   // which also shapes the plan's task wrench set).
   std::optional<double> center_of_mass_uncertainty;
   std::shared_ptr<const config::PlannedGrasp> plan;  // supplied with the goal: no planning
+  // Where the object is: the request's pose, or where graspd last put it down (the sequencer
+  // moves the request and the plan there when it takes the goal).
+  sequencer::ObjectPoseSource pose_source = sequencer::ObjectPoseSource::Goal;
 };
 
 sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonConfig& config);
