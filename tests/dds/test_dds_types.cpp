@@ -205,7 +205,7 @@ TEST_CASE("What the generated code lets through (a sequence past its bound, an e
   }
 }
 
-TEST_CASE("A goal's pose source reaches graspd's intake as sent; a client that leaves it says: the goal's pose", "[dds]") {
+TEST_CASE("A goal's pose source reaches graspd's intake as sent, and a client that leaves it means the goal's pose", "[dds]") {
   const auto config = graspd::config::loadDaemonConfig(std::string(GRASPD_SOURCE_DIR) + "/config/sim/graspd.yaml");
   graspd::GraspGoal goal = seedLikeGoal();
   CHECK(graspd::dds::goalRequest(goal, config).pose_source == graspd::sequencer::ObjectPoseSource::Goal);

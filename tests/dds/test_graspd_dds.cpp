@@ -74,7 +74,10 @@ TEST_CASE("An abort while the fingers close ends in the open hand, idle, the goa
   rig.ready();
   auto watch = rig.graspctl({"watch", "--json", "--interval", "1"}, "watch.log");
   REQUIRE(rig.client->waitForGraspd(graspd::dds::Topic::Status, 60.0));
-  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "aborted", "--json", "--skip-task"}, "goal.log");
+  // A long hold: graspctl abort's own start takes seconds under the sanitizers, and an abort that
+  // came after the hold (in RELEASE) would be moot. Within it, the abort meets the closing or the
+  // grasp it made; either way the goal ends aborted, the hand at its pre-shape.
+  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "aborted", "--json", "--skip-task", "--hold-time", "60"}, "goal.log");
   // Mid-closing: 0.5 s into CLOSING, the farthest-travelling joint has come ~0.2 rad from the
   // pre-shape at limits.closing_speed_deg_s = 25 (unless a contact stopped it first).
   std::int64_t closing_since = 0;

@@ -111,6 +111,9 @@ int runCommand(const ClientOptions& client, const CommandOptions& options, std::
     return 4;
   }
   const auto sent = Clock::now();
+  // An abort while graspd already ends the goal (RELEASE puts the object down, ABORT backs out)
+  // is taken and changes nothing: the goal is ending as the abort would end it.
+  const bool ending = state_before == "RELEASE" || state_before == "ABORT";
   while (secondsSince(sent) < options.timeout) {
     if (!daemon.nextStatus(s, 0.05)) continue;
     if (s.refusals() > refusals_before) {
@@ -121,6 +124,12 @@ int runCommand(const ClientOptions& client, const CommandOptions& options, std::
     if (s.state() != state_before) {
       if (client.json) out << config::Json{{"type", "result"}, {"command", name}, {"refused", false}, {"state", s.state()}}.dump() << "\n";
       else out << name << ": graspd is " << stateLine(s) << "\n";
+      return 0;
+    }
+    // Not refused within a status period or two: taken.
+    if (options.kind == graspd::COMMAND_ABORT && ending && secondsSince(sent) > 0.5) {
+      if (client.json) out << config::Json{{"type", "result"}, {"command", name}, {"refused", false}, {"state", s.state()}}.dump() << "\n";
+      else out << name << ": graspd is already ending the goal: " << stateLine(s) << "\n";
       return 0;
     }
   }
