@@ -12,8 +12,8 @@ namespace graspd::sequencer {
 namespace {
 
 // One damped, weighted least-squares step Δq of the free joints toward the residual r: the
-// tangential part of r weighs `tangential_weight` times more, so that a finger its limits stop
-// rises less rather than sliding along the surface. Joints a step would push past a limit are
+// tangential part of r weighs `tangential_weight` against the normal part (below 1, a finger its
+// limits stop rises more and slides more). Joints a step would push past a limit are
 // held there and the step is solved again without them (an active set, at most n rounds).
 Eigen::VectorXd boundedStep(const Eigen::Matrix3Xd& jacobian, const Eigen::Vector3d& residual, const Eigen::Vector3d& normal,
                             const Eigen::VectorXd& q, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,

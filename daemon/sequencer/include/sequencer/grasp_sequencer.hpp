@@ -212,8 +212,8 @@ class GraspSequencer {
   // The wrist pose that sets the object down where it rested (plus put_down_clearance), with the
   // object located in the hand again from the contacts of `s`: in the grasp's orientation, or
   // `as_turned` in the wrist's present one (its lowest point where that rested).
-  // Also returns where the object then rests ({W}: its pose with the wrist there, lowered by the
-  // clearance it falls when let go).
+  // Also returns where the object then rests ({W}: across the table as located in the hand with
+  // the wrist there, at the height it was taken from) and where it is in the hand.
   struct PutDown {
     Eigen::Isometry3d wrist = Eigen::Isometry3d::Identity();
     Eigen::Isometry3d object = Eigen::Isometry3d::Identity();

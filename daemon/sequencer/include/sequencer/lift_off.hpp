@@ -10,8 +10,9 @@
 //     min ‖c_f(q_f) − (c_f(q_f⁰) + d n_f)‖²_W,   W = n nᵀ + w² (I − n nᵀ),
 //     Δq_f = (Jᵀ W J + λ² I)⁻¹ Jᵀ W r   over the joints not held at a limit (an active set),
 // with c_f the contact point fixed in the fingertip frame and J its 3 × n_a Jacobian. Where the
-// limits allow the whole rise the answer is exact; where they do not, the weight w makes the
-// finger rise less rather than slide along the surface. A finger without a contact keeps its joints.
+// limits allow the whole rise the answer is exact; where they do not, the weight w trades the
+// rise against a slide along the surface (w < 1: rise more, slide more). A finger without a
+// contact keeps its joints. The sequencer unloads the joint springs before this move.
 //
 // Frames and units: {H} the hand frame; m, rad. Supervisor thread (allocates; never throws for
 // a posture it cannot reach: `lifted` says how far each contact rises).
@@ -28,7 +29,8 @@ namespace graspd::sequencer {
 
 struct LiftOffSettings {
   // m, 8 mm: more than the tactile uncertainty and the put-down's clearance together, so that no
-  // finger still touches; small enough that every finger of the seed's grasp reaches it.
+  // finger still touches; small enough that four of the seed grasp's five fingers reach it
+  // straight out (the index, at its joint limit, rises 4.4 mm).
   double distance = 0.008;
   int iterations = 10;
   double damping = 1e-3;  // m: λ of the damped least squares (steps near a singular finger stay short)

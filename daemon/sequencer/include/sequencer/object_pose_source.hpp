@@ -8,7 +8,7 @@
 // Frames and units: poses of {O} in the world {W}; m.
 #pragma once
 
-#include <optional>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
