@@ -77,6 +77,7 @@ sequence:
   force_ramp_time: 0.5
   hold_time: 0.5
   overshoot_deg: 12
+  grasp_attempts: 3            # closings per goal: a miss or a contact off its region re-plans where the contacts put the object
 record_directory: /var/lib/graspd
 state_directory: /var/lib/graspd    # grasp-state.json: whether an object may be in the hand, across restarts
 flight_records_kept: 20

@@ -78,6 +78,7 @@ sequence:
   force_ramp_time: 0.5
   hold_time: 0.5
   overshoot_deg: 12
+  grasp_attempts: 3            # closings per goal: a miss or a contact off its region re-plans where the contacts put the object
 record_directory: ../../build/records   # under systemd: /var/lib/graspd (the unit passes --record-directory)
 state_directory: ../../build/state      # whether an object may be in the hand, across restarts (systemd: /var/lib/graspd)
 flight_records_kept: 20

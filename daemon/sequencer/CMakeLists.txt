@@ -10,6 +10,7 @@ add_library(graspd_sequencer STATIC
   src/grasp_sequencer.cpp
   src/grasp_state.cpp
   src/sequencer_put_down.cpp
+  src/sequencer_regrasp.cpp
   src/sequencer_states.cpp
 )
 add_library(graspd::sequencer ALIAS graspd_sequencer)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -118,6 +119,12 @@ inline std::string writeReloadConfig(const ScratchDirectory& dir, const config::
   return path;
 }
 
+// What a test changes of the rig's world and graspd before they start.
+struct RigOptions {
+  std::optional<Eigen::Isometry3d> world_object;  // {W}: the world's object here, not where its file puts it
+  int grasp_attempts = 0;                         // sequence.grasp_attempts; 0: the file's
+};
+
 struct GraspdRig {
   ScratchDirectory records{"graspd"};
   ScratchDirectory state{"graspd-state"};  // the state file, apart from the records
@@ -132,8 +139,8 @@ struct GraspdRig {
   // whatever $NOTIFY_SOCKET and $WATCHDOG_USEC name (a test's NotifySocket). engine: the world's
   // physics (world_physics.hpp).
   explicit GraspdRig(const ListenerFactory& attach = nullptr, bool under_systemd = false,
-                     mocks::PhysicsEngine engine = mocks::PhysicsEngine::Penalty)
-      : world(privateWorldConfig(engine)) {
+                     mocks::PhysicsEngine engine = mocks::PhysicsEngine::Penalty, const RigOptions& options = {})
+      : world(worldConfig(engine, options)) {
     world.start();
     config::DaemonConfig& c = config;
     c = config::loadDaemonConfig(configPath("sim/graspd.yaml"));
@@ -151,17 +158,23 @@ struct GraspdRig {
     c.timeouts.planning = 600.0;
     // …and the simulated world runs behind real time there: the arm's motions take longer.
     c.timeouts.reaching = c.timeouts.holding = c.timeouts.release = c.timeouts.task_state = 120.0;
+    if (options.grasp_attempts > 0) c.sequence.grasp_attempts = options.grasp_attempts;
     c.path = writeReloadConfig(reload, c);
     auto logger = std::make_shared<spdlog::logger>("graspd-test", std::make_shared<spdlog::sinks::null_sink_mt>());
-    service::ServiceOptions options;
-    options.notify_systemd = under_systemd;
-    daemon = std::make_unique<service::GraspService>(c, options, logger);
+    service::ServiceOptions service_options;
+    service_options.notify_systemd = under_systemd;
+    daemon = std::make_unique<service::GraspService>(c, service_options, logger);
     if (attach) events.forwardTo(attach(*daemon, config));
     daemon->setListener(&events);
     daemon->start();
     supervisor = std::thread([this] { daemon->run(); });
   }
   ~GraspdRig() { stop(); }
+  static mocks::WorldConfig worldConfig(mocks::PhysicsEngine engine, const RigOptions& options) {
+    mocks::WorldConfig w = privateWorldConfig(engine);
+    if (options.world_object) w.object_model.pose = *options.world_object;
+    return w;
+  }
   void stop() {
     if (!supervisor.joinable()) return;
     daemon->requestStop();

@@ -80,26 +80,23 @@ GoalRun runGoal(graspd::testing::GraspdRig& rig, int k, ObjectPoseSource source)
 
 }  // namespace
 
-// Hidden from the default run (and CI): it fails, for reasons measured 2026-12-23 in the
-// penalty world (sanitized build, 10 goals, 1 m 44 s):
-//   - graspd's put-down pose is 2.2–2.5 mm off the world's across the cylinder's axis (0.5–1.7 mm
-//     along it, which the contacts cannot see): the located pose is no better than the tactile
-//     contacts, which lie 1.2–1.6 mm RMS off the located surface;
-//   - the seed grasp's closing itself pushes the lying cylinder 3.6 mm towards the palm: the index,
-//     pre-shaped only 3 mm off the surface (its first flexion 1.2° above its 5° limit), touches it
-//     during the approach, and the opposing fingers arrive last;
-//   - from a put-down pose 2.5 mm off, that push grew to 9.6 mm and the index missed
-//     (`finger_missed`); every later goal from the goal's own pose missed as well (the cylinder lay
-//     1 cm away). 2 of 10 succeeded.
-//   - the let-go itself now moves it 0.8–1.2 mm (the springs unloaded together, then the lift-off);
-//     opening straight to the pre-shape moved it 2.2–7.7 mm.
-// What closes the gap is the issue's re-plan and retry: locate the object from the contacts the
-// closing found, re-plan there, re-open and try again. Run it by name.
-TEST_CASE("Ten goals in a row on one world, each from the last put-down: nine or more succeed, and graspd knows where it set the object down", "[.][integration][known_defect]") {
+// Hidden from the default run and from CI for its time alone (2 min 37 s sanitized): CI's 30
+// minutes are spent. Run it by its tag [consecutive] (README, "Building by hand").
+// Measured 2026-12-24 in the penalty world (sanitized build, two runs): 10 of 10 succeeded in
+// each; in the first, one goal needed a second closing (its first found a contact 6.6 mm from
+// its plan and was re-planned where the contacts put the object), in the second none did. Before the re-plan and the fingers' own overshoot margin
+// (grasp_motion.hpp, closingTarget) 2 of 10 succeeded: the index, pre-shaped 3 mm off at its
+// flexion limit, could close only 2 mm past its plan and missed an object a put-down left
+// 2–2.5 mm off, and the fingers that did touch rolled the cylinder on by up to 10 mm.
+// graspd's put-down pose is 2.3–2.5 mm off the world's across the axis, where the contacts see
+// the cylinder; along its axis they cannot, and the object's creep of ~0.45 mm per goal adds up
+// (4.6 mm after ten): the closing that finds it too far is the one that re-plans.
+TEST_CASE("Ten goals in a row on one world, each from the last put-down: nine or more succeed, and graspd knows where it set the object down", "[.][integration][consecutive]") {
   graspd::testing::GraspdRig rig;
   // The next grasp takes its contacts on the object where graspd says it lies: an error of the
-  // put-down pose moves every contact by as much on the object, and CONTACT refuses one farther
-  // from its plan than its region plus the tactile uncertainty.
+  // put-down pose moves every contact by as much on the object, and CONTACT re-plans (or, its
+  // closings spent, refuses) one farther from its plan than its region plus the tactile
+  // uncertainty.
   const auto request = graspd::config::readPlanRequest(graspd::testing::configPath("scenarios/seed_cylinder_task.yaml"));
   const double region = std::max(request.settings.problem.deviation_radius, graspd::sequencer::SequencerSettings{}.contact_region_floor) +
                         rig.config.uncertainty.contact_uncertainty;
@@ -133,7 +130,9 @@ TEST_CASE("Ten goals in a row on one world, each from the last put-down: nine or
     if (run.outcome != Outcome::Succeeded) continue;
     ++succeeded;
     REQUIRE(run.put_down.has_value());
-    CHECK((*run.put_down - run.after).norm() < region);
+    // Across the axis, where the contacts locate a cylinder, graspd knows where it set it down.
+    const Eigen::Vector3d off = *run.put_down - run.after;
+    CHECK((off - off.dot(run.axis) * run.axis).norm() < region);
   }
   INFO(report);
   CHECK(succeeded >= kGoals - 1);

@@ -36,6 +36,43 @@ TEST_CASE("Closing fingers move at their speed and each one freezes on its own t
   CHECK_FALSE(rig.snap().fingers[1].reached_target);
 }
 
+TEST_CASE("A synchronized closing brings every joint to arrive_together at the same moment, then each on at its rate", "[control]") {
+  // Flexions from 0.5 rad: the thumb's to meet at 0.70 and go on to 0.75, the index's to meet at
+  // 0.52 and go on to 0.64; the other fingers stay. At 0.4 rad/s the thumb, farthest from the
+  // meeting posture, sets the pace: both meet after 0.2 / 0.4 = 0.5 s, the index at a tenth of the
+  // speed (0.02 of 0.2), which it keeps: its last 0.12 rad take 3 s more, the thumb's 0.05 0.125 s.
+  // Synchronized on the targets instead, the index would be at 0.5 + 0.14·0.2/0.25 = 0.612 then.
+  LoopRig rig;
+  rig.cycle();
+  graspd::control::LoopCommand c = rig.send(HandMode::Close, kFlexion, 0.4);
+  c.generation = ++rig.generation;
+  c.synchronized = c.has_arrive_together = true;
+  c.arrive_together = c.target;
+  for (int j : {1, 2}) {
+    c.arrive_together[static_cast<std::size_t>(j)] = 0.70;
+    c.target[static_cast<std::size_t>(j)] = 0.75;
+  }
+  for (int j : {4, 5}) {
+    c.arrive_together[static_cast<std::size_t>(j)] = 0.52;
+    c.target[static_cast<std::size_t>(j)] = 0.64;
+  }
+  rig.send(c);
+  rig.cycles(500);
+  CHECK(rig.command(1) == Approx(0.70).margin(1e-6));
+  CHECK(rig.command(2) == Approx(0.70).margin(1e-6));
+  CHECK(rig.command(4) == Approx(0.52).margin(1e-6));
+  CHECK(rig.command(5) == Approx(0.52).margin(1e-6));
+  CHECK(rig.command(7) == Approx(kFlexion).margin(1e-12));
+  rig.cycles(125);
+  CHECK(rig.command(1) == Approx(0.75).margin(1e-6));
+  CHECK(rig.command(4) == Approx(0.52 + 0.04 * 0.125).margin(1e-6));
+  CHECK(rig.snap().fingers[0].reached_target);
+  CHECK_FALSE(rig.snap().fingers[1].reached_target);
+  rig.cycles(2900);
+  CHECK(rig.command(4) == Approx(0.64).margin(1e-6));
+  CHECK(rig.snap().fingers[1].reached_target);
+}
+
 TEST_CASE("A finger stopped on contact keeps the chosen share of its spring's deflection", "[control]") {
   // θ_frozen = q + r·(θ_cmd − q): the link q stays at kFlexion in the fake hand; the command
   // leads it by 0.04 rad after 0.1 s of closing at 0.4 rad/s, and by 3 cycles more when the

@@ -37,6 +37,7 @@ TEST_CASE("The default configuration loads with its documented values in SI unit
   CHECK(c.record_directory == "/var/lib/graspd");
   CHECK(c.state_directory == "/var/lib/graspd");
   CHECK(c.timeouts.shutdown == 20.0);
+  CHECK(c.sequence.grasp_attempts == 3);
   CHECK(c.world == graspd::config::WorldKind::Hardware);
 }
 
@@ -107,6 +108,14 @@ TEST_CASE("Each configuration error names the file, the line and the key path", 
     const ConfigError e = errorOf(path);
     CHECK(e.key() == "sequence.open_posture_deg[1]");
     CHECK(std::string(e.what()).find("outside the joint limits of flexion_1") != std::string::npos);
+  }
+  SECTION("closings per goal: none, or a fraction") {
+    const ConfigError none = errorOf(variant(dir, "  grasp_attempts: 3", "  grasp_attempts: 0"));
+    CHECK(none.key() == "sequence.grasp_attempts");
+    CHECK(std::string(none.what()).find("expected a number in [1, 5], got 0") != std::string::npos);
+    const ConfigError fraction = errorOf(variant(dir, "  grasp_attempts: 3", "  grasp_attempts: 2.5"));
+    CHECK(fraction.key() == "sequence.grasp_attempts");
+    CHECK(std::string(fraction.what()).find("expected an integer") != std::string::npos);
   }
   SECTION("a non-number") {
     const auto path = variant(dir, "  rate_hz: 1000", "  rate_hz: fast");

@@ -99,6 +99,42 @@ TEST_CASE("Each finger's pre-shape closes onto its planned contact, where openin
   }
 }
 
+TEST_CASE("Each finger closes on past its plan by its share of the overshoot, and at least by its own margin", "[sequencer]") {
+  // Per finger (abduction, flexion 1, flexion 2) from a pre-shape with flexions at 0.5 rad: the thumb travels
+  // 0.30 rad on both flexions (the largest travel), the index 0.05 on flexion 1 and 0.025 on
+  // flexion 2, the middle 0.01 on flexion 1, the ring and little fingers nothing.
+  // Overshoot 0.18 rad, a finger's own margin 0.14 rad (8°):
+  //   thumb   0.18 (its share, 0.18·0.30/0.30, is the larger), on both flexions (flexion 2's
+  //           limit, 65° = 1.134 rad, is above);
+  //   index   its share 0.18·0.05/0.30 = 0.03 < 0.14 ≤ 3·0.05: 0.14 along its travel (0.14, 0.07);
+  //   middle  its share 0.006, its margin capped at 3·0.01 = 0.03;
+  //   ring, little: nothing to go, nothing past.
+  const SeedGrasp seed;
+  const auto& hand = seed.hand.model;
+  Eigen::VectorXd open = Eigen::VectorXd::Constant(15, 0.5);
+  for (int f = 0; f < 5; ++f) open[3 * f] = 0.1;  // abductions inside their ±15°
+  Eigen::VectorXd planned = open;
+  planned[1] = planned[2] = 0.80;
+  planned[4] = 0.55;
+  planned[5] = 0.525;
+  planned[7] = 0.51;
+  using graspd::sequencer::closingTarget;
+  const Eigen::VectorXd t = closingTarget(hand, open, planned, 0.18, 0.14);
+  CHECK(t[1] == Approx(0.98));
+  CHECK(t[2] == Approx(0.98));
+  CHECK(t[4] == Approx(0.69));
+  CHECK(t[5] == Approx(0.595));
+  CHECK(t[7] == Approx(0.54));
+  CHECK(t[8] == 0.5);  // the middle's flexion 2 did not travel
+  for (int j : {0, 3, 6, 9, 10, 11, 12, 13, 14}) CHECK(t[j] == planned[j]);
+  // Without a margin, every joint's share alone: the index 0.03 along its travel (0.03, 0.015).
+  const Eigen::VectorXd shared = closingTarget(hand, open, planned, 0.18);
+  CHECK(shared[1] == Approx(0.98));
+  CHECK(shared[4] == Approx(0.58));
+  CHECK(shared[5] == Approx(0.54));
+  CHECK(shared[7] == Approx(0.516));
+}
+
 TEST_CASE("The object's position is recovered from contacts on its displaced surface", "[sequencer]") {
   SeedGrasp g;
   // The true cylinder is displaced by d: 3 mm across its axis, 2 mm across, 5 mm along it.

@@ -263,7 +263,7 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
     c.open_posture[j] = std::clamp(0.0, hand.model.lower[j / per_finger][j % per_finger], hand.model.upper[j / per_finger][j % per_finger]);
   if (!doc.contains("sequence")) return c;
   const std::string p = "sequence";
-  const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "preshape_standoff", "approach_clearance", "put_down_clearance", "lift_height", "settle_time", "force_ramp_time", "hold_time", "overshoot_deg"});
+  const Json& s = r.object(doc["sequence"], p, {"open_posture_deg", "approach_distance", "preshape_opening_deg", "preshape_standoff", "approach_clearance", "put_down_clearance", "lift_height", "settle_time", "force_ramp_time", "hold_time", "overshoot_deg", "grasp_attempts"});
   if (s.contains("open_posture_deg")) {
     const Json& o = s["open_posture_deg"];
     const std::string op = "sequence.open_posture_deg";
@@ -289,6 +289,7 @@ SequenceConfig readSequence(const Reader& r, const Json& doc, const HandConfig& 
   c.force_ramp_time = r.number(s, p, "force_ramp_time", c.force_ramp_time, 0.0, 10.0);
   c.hold_time = r.number(s, p, "hold_time", c.hold_time, 0.0, 3600.0);
   c.overshoot = r.number(s, p, "overshoot_deg", c.overshoot / online::kRadiansPerDegree, 0.0, 45.0, online::kRadiansPerDegree);
+  c.grasp_attempts = r.integer(s, p, "grasp_attempts", c.grasp_attempts, 1, 5);
   return c;
 }
 

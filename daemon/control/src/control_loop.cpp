@@ -160,11 +160,21 @@ void ControlLoop::takeCommand() noexcept {
     contact_stop_.reset();
     contacts_.resetDetectors();
   }
-  // Each joint's share of the speed: its distance to go over the farthest one's.
-  double farthest = 0.0;
-  for (int j = 0; j < layout_.jointCount(); ++j) farthest = std::max(farthest, std::abs(command_.target[j] - output_[j]));
-  for (int j = 0; j < layout_.jointCount(); ++j)
-    rate_share_[j] = command_.synchronized && farthest > 0.0 ? std::abs(command_.target[j] - output_[j]) / farthest : 1.0;
+  // Each joint's share of the speed: its distance to go over the farthest one's, to the posture
+  // where all arrive together (the target, or arrive_together when given). A joint with nothing
+  // to go to that posture but some to its target keeps the share of its distance to the target.
+  const bool together = command_.has_arrive_together && command_.mode == HandMode::Close;
+  const JointArray& meet = together ? command_.arrive_together : command_.target;
+  double farthest = 0.0, farthest_target = 0.0;
+  for (int j = 0; j < layout_.jointCount(); ++j) {
+    farthest = std::max(farthest, std::abs(meet[j] - output_[j]));
+    farthest_target = std::max(farthest_target, std::abs(command_.target[j] - output_[j]));
+  }
+  for (int j = 0; j < layout_.jointCount(); ++j) {
+    double share = farthest > 0.0 ? std::abs(meet[j] - output_[j]) / farthest : 0.0;
+    if (share == 0.0 && farthest_target > 0.0) share = std::abs(command_.target[j] - output_[j]) / farthest_target;
+    rate_share_[j] = command_.synchronized ? share : 1.0;
+  }
   holding_started_ = false;
   lost_streak_.fill(0);
 }

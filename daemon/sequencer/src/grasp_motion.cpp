@@ -77,18 +77,25 @@ std::vector<drivers::TrajectoryPoint> turnTrajectory(const Eigen::Isometry3d& fr
 }
 
 Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::VectorXd& open,
-                              const Eigen::VectorXd& planned, double overshoot) {
+                              const Eigen::VectorXd& planned, double overshoot, double min_finger_overshoot) {
   // Overshoot in proportion to each joint's travel, so that a synchronised close reaches every
-  // planned angle at the same moment.
+  // planned angle at the same moment; a finger's own margin scales its own travel alike.
+  constexpr double kMaxTravelMultiple = 3.0;
   const double farthest = (planned - open).cwiseAbs().maxCoeff();
   Eigen::VectorXd target = planned;
   if (farthest <= 0.0) return target;
-  for (int f = 0; f < hand.fingerCount(); ++f)
-    for (int k = 0; k < hand.fingers[f].actuated_count; ++k) {
-      const int j = hand.jointOffset(f) + k;
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    const int first = hand.jointOffset(f), n = hand.fingers[f].actuated_count;
+    const double finger_travel = (planned.segment(first, n) - open.segment(first, n)).cwiseAbs().maxCoeff();
+    if (finger_travel <= 0.0) continue;
+    const double margin = std::max(overshoot * finger_travel / farthest,
+                                   std::min(min_finger_overshoot, kMaxTravelMultiple * finger_travel));
+    for (int k = 0; k < n; ++k) {
+      const int j = first + k;
       const double travel = planned[j] - open[j];
-      target[j] = std::clamp(planned[j] + overshoot * travel / farthest, hand.lower[f][k], hand.upper[f][k]);
+      target[j] = std::clamp(planned[j] + margin * travel / finger_travel, hand.lower[f][k], hand.upper[f][k]);
     }
+  }
   return target;
 }
 

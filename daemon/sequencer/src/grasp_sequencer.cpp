@@ -38,13 +38,16 @@ GoalRefusal GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   if (goal.pose_source == ObjectPoseSource::LastPutDown)
     if (GoalRefusal refused = placeAtLastPutDown(goal); !refused.empty()) return refused;
   goal_ = std::move(goal);
-  ++goal_counter_;
+  ++plan_counter_;
   outcome_ = Outcome::None;
   cause_.clear();
   plan_.reset();
   forces_.reset();
   task_.reset();
-  held_ = reached_grasp_ = put_down_on_abort_ = releasing_held_ = false;
+  held_ = reached_grasp_ = put_down_on_abort_ = releasing_held_ = regrasping_ = false;
+  attempt_ = 1;
+  replanned_.reset();
+  record_attempts_ = config::Json::array();
   relief_generation_ = 0;
   held_object_.reset();
   preshape_.resize(0);
@@ -193,7 +196,11 @@ void GraspSequencer::finish(Outcome outcome, const std::string& cause, std::int6
 
 void GraspSequencer::fail(Outcome outcome, const std::string& cause, std::int64_t now_ns, SequencerActions& out) {
   out.events.push_back(std::string(toString(outcome)) + ": " + cause);
-  if (state_ == GraspState::Planning || state_ == GraspState::Idle) {
+  replanned_.reset();
+  // Before the arm first reached the object nothing is to be backed out of; a re-plan after a
+  // failed closing is near it still.
+  regrasping_ = false;
+  if ((state_ == GraspState::Planning && !reached_grasp_) || state_ == GraspState::Idle) {
     finish(outcome, cause, now_ns, out);
     return;
   }
@@ -359,7 +366,7 @@ SequencerActions GraspSequencer::step(const SequencerInputs& in) {
     } else {
       enter(GraspState::Planning, in.now_ns, out);
       out.plan_request = goal_.request;
-      out.plan_goal = goal_counter_;
+      out.plan_goal = plan_counter_;
     }
     return out;
   }

@@ -23,12 +23,16 @@ Eigen::Vector3d toVector(const control::Point3& p) { return {p[0], p[1], p[2]}; 
 }  // namespace
 
 void GraspSequencer::onPlanning(const SequencerInputs& in, SequencerActions& out) {
-  if (in.plan != nullptr && in.plan->goal_id == goal_counter_) {
-    if (!in.plan->error.empty()) return fail(Outcome::PlanRejected, "the planner failed: " + in.plan->error, in.now_ns, out);
+  if (in.plan != nullptr && in.plan->goal_id == plan_counter_) {
+    const std::string replan = regrasping_ ? "re-plan for closing " + std::to_string(attempt_) + ": " : "";
+    if (!in.plan->error.empty()) return fail(Outcome::PlanRejected, replan + "the planner failed: " + in.plan->error, in.now_ns, out);
     if (!in.plan->plan.result.feasible)
-      return fail(Outcome::PlanInfeasible, in.plan->plan.result.failure, in.now_ns, out);
-    return startPlan(std::make_shared<config::PlannedGrasp>(in.plan->plan), in.now_ns, out);
+      return fail(Outcome::PlanInfeasible, replan + in.plan->plan.result.failure, in.now_ns, out);
+    auto plan = std::make_shared<config::PlannedGrasp>(in.plan->plan);
+    if (!regrasping_) return startPlan(std::move(plan), in.now_ns, out);
+    replanned_ = std::move(plan);
   }
+  if (regrasping_) return onRegraspBackOut(in, out);
   if (timedOut(settings_.timeouts.planning, in.now_ns))
     fail(Outcome::Timeout, "PLANNING took longer than its time-out", in.now_ns, out);
 }
@@ -67,7 +71,7 @@ void GraspSequencer::startPlan(std::shared_ptr<const config::PlannedGrasp> plan,
   preshape_ = a.preshape;
   lifted_ = liftedPose(grasp_, settings_.sequence.lift_height);
   lifted_centre_ = centre + Eigen::Vector3d(0.0, 0.0, settings_.sequence.lift_height);
-  closing_target_ = closingTarget(hand_, preshape_, planned, settings_.sequence.overshoot);
+  closing_target_ = closingTarget(hand_, preshape_, planned, settings_.sequence.overshoot, settings_.min_finger_overshoot);
   // Rise to the safe height and turn there, travel above the pre-grasp pose, come down to it.
   turn_pose_ = pregrasp_;
   turn_pose_.translation() = start_wrist_.translation();
@@ -94,7 +98,11 @@ void GraspSequencer::onReaching(const SequencerInputs& in, SequencerActions& out
     if (last_put_down_ && sameObject(last_put_down_->dimensions, goal_.request->object.dimensions)) last_put_down_.reset();
     enter(GraspState::Closing, in.now_ns, out);
     commandLoop(control::HandMode::Close, closing_target_, settings_.limits.closing_speed, out);
-    out.loop->synchronized = true;
+    out.loop->synchronized = true;  // every finger at its planned contact at the same moment
+    out.loop->has_arrive_together = true;
+    const Eigen::VectorXd& planned = plan_->result.final().posture;
+    for (int j = 0; j < hand_.jointCount() && j < control::kMaxJoints; ++j)
+      out.loop->arrive_together[static_cast<std::size_t>(j)] = planned[j];
     return;
   }
   if (timedOut(settings_.timeouts.reaching, in.now_ns)) {
@@ -111,14 +119,20 @@ void GraspSequencer::onReaching(const SequencerInputs& in, SequencerActions& out
 
 void GraspSequencer::onClosing(const SequencerInputs& in, SequencerActions& out) {
   const control::LoopSnapshot& s = *in.loop;
-  bool all = true;
+  bool all = true, closed = true;
+  int missed = -1;
   for (int f = 0; f < hand_.fingerCount(); ++f) {
     const control::FingerState& finger = s.fingers[static_cast<std::size_t>(f)];
-    if (finger.reached_target)
-      return fail(Outcome::FingerMissed, "finger " + hand_.finger_names[static_cast<std::size_t>(f)] +
-                  " reached its planned angle without tactile contact", in.now_ns, out);
+    if (finger.reached_target && missed < 0) missed = f;
     all = all && finger.stopped;
+    closed = closed && (finger.stopped || finger.reached_target);
   }
+  // A finger that missed fails this closing. With closings left, the others close on until each
+  // has stopped on the object or reached its own target: every contact they find locates the
+  // object for the re-plan. Without, the hand stops closing at once.
+  if (missed >= 0 && (closed || attempt_ >= settings_.sequence.grasp_attempts))
+    return regraspOrFail(Outcome::FingerMissed, "finger " + hand_.finger_names[static_cast<std::size_t>(missed)] +
+                         " reached its planned angle without tactile contact", s, in.now_ns, out);
   if (all) {
     enter(GraspState::Contact, in.now_ns, out);
     return;
@@ -126,7 +140,11 @@ void GraspSequencer::onClosing(const SequencerInputs& in, SequencerActions& out)
   if (timedOut(settings_.timeouts.closing, in.now_ns)) {
     std::string open;
     for (int f = 0; f < hand_.fingerCount(); ++f)
-      if (!s.fingers[static_cast<std::size_t>(f)].stopped) open += " " + hand_.finger_names[static_cast<std::size_t>(f)];
+      if (!s.fingers[static_cast<std::size_t>(f)].stopped && !s.fingers[static_cast<std::size_t>(f)].reached_target)
+        open += " " + hand_.finger_names[static_cast<std::size_t>(f)];
+    if (missed >= 0)
+      return regraspOrFail(Outcome::FingerMissed, "finger " + hand_.finger_names[static_cast<std::size_t>(missed)] +
+                           " reached its planned angle without tactile contact (and no contact in time for" + open + ")", s, in.now_ns, out);
     fail(Outcome::Timeout, "CLOSING: no contact in time for" + open, in.now_ns, out);
   }
 }
@@ -189,9 +207,9 @@ void GraspSequencer::onContact(const SequencerInputs& in, SequencerActions& out)
                                             {"deviation_m", d}});
   }
   if (worst > allowed)
-    return fail(Outcome::ContactOutsideRegion, "finger " + hand_.finger_names[static_cast<std::size_t>(worst_finger)] +
-                ": the measured contact is " + millimetres(worst) + " from the planned one on the object, outside its region of " +
-                millimetres(region) + " by more than its own uncertainty of " + millimetres(contact_uncertainty_), in.now_ns, out);
+    return regraspOrFail(Outcome::ContactOutsideRegion, "finger " + hand_.finger_names[static_cast<std::size_t>(worst_finger)] +
+                         ": the measured contact is " + millimetres(worst) + " from the planned one on the object, outside its region of " +
+                         millimetres(region) + " by more than its own uncertainty of " + millimetres(contact_uncertainty_), s, in.now_ns, out);
   startForceTask(out);
   enter(GraspState::Force, in.now_ns, out);
 }
@@ -427,6 +445,7 @@ config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
         {"reason", last_failed_answer_->reason},
         {"problem", last_failed_answer_->problem ? config::forceProblemJson(*last_failed_answer_->problem) : config::Json()}};
   r["object_fit"] = record_object_fit_;
+  r["attempts"] = record_attempts_;
   if (goal_.request)
     r["object"] = config::Json{{"pose_source", std::string(toString(goal_.pose_source))},
                                {"pose", config::poseJson(goal_.request->object.pose)},

@@ -141,6 +141,12 @@ struct SequenceConfig {
   double force_ramp_time = 0.5;
   double hold_time = 1.0;         // s in HOLDING and in each task state (a goal may set more)
   double overshoot = 0.15;        // rad: fingers close this far past the planned angles
+  // How many times a goal closes the hand on its object: a closing that finds the object off its
+  // planned pose (a finger that misses, a contact outside its region) locates the object from
+  // the contacts it has, re-plans there, re-opens and tries again, up to this many closings in all.
+  // 1: no retry. 3 by default: in the simulated world a retry after a nudge succeeds at once, and
+  // a third closing that fails too points at a wrong object model, not at a pose error.
+  int grasp_attempts = 3;
 };
 
 struct ObjectEntry {  // an entry of the object library, in the plan request's terms

@@ -43,6 +43,12 @@ struct LoopCommand {
   // MoveTo, Close: every joint arrives at the same time — `speed` is the joint with the
   // farthest to go, the others slower in proportion (fingers touch together, not one by one).
   bool synchronized = false;
+  // Close with `synchronized`: every joint reaches `arrive_together` (rad: the planned contact
+  // posture) at the same moment instead of `target`, and goes on at its rate toward `target`.
+  // Each finger may then overshoot its planned contact by its own margin (a finger with little
+  // travel would otherwise get a sliver of the overshoot) while the fingers still touch together.
+  bool has_arrive_together = false;
+  JointArray arrive_together{};
   bool clear_fault = false;      // a reset: forget the latched fault (the device must be healthy)
   bool watch_contacts = false;   // holding: contact lost and slip are faults
   std::uint64_t min_force_task = 0;  // Force: only setpoints of this force task or a newer one

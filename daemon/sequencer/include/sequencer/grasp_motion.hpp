@@ -5,10 +5,12 @@
 //               onto gravity of the first state (the smallest such rotation), so in state k the
 //               object sees exactly the task's gravity g_k;
 //   closing     each joint's planned angle carried on in the closing direction (open → planned)
-//               by `overshoot` times its travel over the largest travel, clamped to the joint
-//               limits: closed synchronised, every joint passes its planned angle at the same
-//               moment; a finger that meets nothing arrives at the target, which is how a missed
-//               contact is told.
+//               by `overshoot` times its travel over the largest travel, and each finger by at
+//               least min_finger_overshoot along its own travel (at most 3 times that travel),
+//               clamped to the joint limits. Closed synchronised at the planned posture
+//               (LoopCommand::arrive_together), every joint passes its planned angle at the same
+//               moment and goes on at its rate; a finger that meets nothing arrives at the
+//               target, which is how a missed contact is told.
 // Frames: poses in the world {W} (the arm's base), the object's frame {O}; m, rad.
 #pragma once
 
@@ -58,8 +60,12 @@ std::vector<drivers::TrajectoryPoint> turnTrajectory(const Eigen::Isometry3d& fr
 // puts its lowest point, not its centre, where it rested.
 double depthBelowCentre(const planner::ObjectShape& shape, const Eigen::Matrix3d& object_in_world);
 
+// The closing target (above). A finger pre-shaped close to its contact (the DLR/HIT II's index at
+// its flexion limit: 2.9° of travel beside 30°) got 1.2° of a 12° overshoot, under 2 mm at its
+// tip, and missed an object 2 mm off; its own margin lets it reach on. Capped at 3 times its
+// travel: at its synchronised rate that is 3 times the closing time, inside timeouts_s.closing.
 Eigen::VectorXd closingTarget(const online::HandModel& hand, const Eigen::VectorXd& open,
-                              const Eigen::VectorXd& planned, double overshoot);
+                              const Eigen::VectorXd& planned, double overshoot, double min_finger_overshoot = 0.0);
 
 // Distance between two poses: position (m) and angle (rad).
 struct PoseError {

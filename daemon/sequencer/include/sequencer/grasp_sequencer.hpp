@@ -2,7 +2,10 @@
 //
 //   IDLE → PLANNING → REACHING → CLOSING → CONTACT → FORCE → HOLDING → TASK → RELEASE → IDLE,
 //   ABORT (back out, then IDLE with the outcome) and FAULT (hold, wait for a reset) from anywhere,
-//   HELD (an object may be in the hand: goals refused until a release or confirm-empty).
+//   HELD (an object may be in the hand: goals refused until a release or confirm-empty),
+//   CLOSING or CONTACT → PLANNING again when the closing found the object off its pose and the
+//   goal has closings left (sequence.grasp_attempts): the object located from the contacts, the
+//   hand re-opened and backed out while the goal is re-planned there (sequencer_regrasp.cpp).
 //
 // A held object is never let go in the air (docs/faults.md, "Reactions by state"): ABORT with an
 // object in the hand puts it down the way RELEASE does; torque_limit with it lifted puts it down
@@ -117,6 +120,10 @@ struct SequencerSettings {
   double turn_step = 0.0873;
   double contact_region_floor = 0.004;  // m: the smallest region radius around a planned contact
   LiftOffSettings lift_off;             // the fingers leave a set-down object along its normals
+  // rad, 8° (≈ 12 mm at the DLR/HIT II's fingertip): the least a finger closes on past its planned
+  // contact before it counts as missed, whatever its share of sequence.overshoot (grasp_motion.hpp,
+  // closingTarget). A put-down is 2–2.5 mm off; the index, pre-shaped 3 mm off, had 2 mm.
+  double min_finger_overshoot = 0.14;
 };
 
 // The sequencer's settings from graspd's configuration (time-outs, sequence, limits, defaults).
@@ -184,6 +191,15 @@ class GraspSequencer {
   bool handAt(const Eigen::VectorXd& target, const control::LoopSnapshot& s) const;
 
   void onPlanning(const SequencerInputs& in, SequencerActions& out);
+  // CLOSING (a finger missed) and CONTACT (a contact outside its region): with closings left,
+  // the object located from the fingers that touch it, the goal moved there and re-planned (a
+  // supplied plan moved rigidly), the hand re-opened; otherwise, or when the contacts do not
+  // locate it, the grasp fails with `outcome` and says why it was not retried.
+  void regraspOrFail(Outcome outcome, const std::string& cause, const control::LoopSnapshot& s, std::int64_t now_ns,
+                     SequencerActions& out);
+  // PLANNING after a failed closing: the hand re-opens to its pre-shape and the arm backs out to
+  // the pre-grasp pose; the new plan starts once both that and the plan are there.
+  void onRegraspBackOut(const SequencerInputs& in, SequencerActions& out);
   void onReaching(const SequencerInputs& in, SequencerActions& out);
   void onClosing(const SequencerInputs& in, SequencerActions& out);
   void onContact(const SequencerInputs& in, SequencerActions& out);
@@ -245,7 +261,7 @@ class GraspSequencer {
   Outcome outcome_ = Outcome::None;
   std::string cause_;
   GraspGoal goal_;
-  std::uint64_t goal_counter_ = 0;
+  std::uint64_t plan_counter_ = 0;  // the plan waited for: one per goal and per re-plan
   std::shared_ptr<const config::PlannedGrasp> plan_;
   std::shared_ptr<const worker::ForceAnswer> forces_;
   std::shared_ptr<const worker::ForceTask> task_;
@@ -271,6 +287,10 @@ class GraspSequencer {
   bool relief_verified_ = false;         // …and it was verified (applied)
   std::optional<HeldObject> held_object_;  // HELD: what may be in the hand
   bool reached_grasp_ = false;        // the arm reached the grasp pose
+  int attempt_ = 1;                   // the closing this goal is at (1 … sequence.grasp_attempts)
+  bool regrasping_ = false;           // PLANNING after a failed closing: re-opening, re-planning
+  std::shared_ptr<const config::PlannedGrasp> replanned_;  // its plan, once there
+  config::Json record_attempts_ = config::Json::array();    // the closings that failed and were retried
   Eigen::Isometry3d pregrasp_, grasp_, lifted_, task_pose_, turn_pose_, above_;
   Eigen::Isometry3d task_from_ = Eigen::Isometry3d::Identity();  // the wrist pose a task state turns from
   Eigen::Isometry3d put_down_ = Eigen::Isometry3d::Identity();   // where RELEASE lowers the wrist to

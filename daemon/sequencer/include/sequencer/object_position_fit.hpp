@@ -19,7 +19,9 @@
 namespace graspd::sequencer {
 
 struct PositionFitSettings {
-  int iterations = 30;
+  // Two or three contacts (the closing a finger missed) leave a near-flat valley along which
+  // Levenberg creeps: a fit from two contacts 11 mm off stopped unconverged after 30.
+  int iterations = 100;
   double damping = 1e-3;         // Levenberg λ, relative to the largest eigenvalue of JᵀJ
   double step_tolerance = 1e-7;  // m: converged when a step is shorter
   double max_shift = 0.02;       // m: a larger correction is not believed (a contact is wrong)…
