@@ -44,7 +44,7 @@ GoalRefusal GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   plan_.reset();
   forces_.reset();
   task_.reset();
-  held_ = reached_grasp_ = put_down_on_abort_ = releasing_held_ = regrasping_ = false;
+  held_ = reached_grasp_ = put_down_on_abort_ = releasing_held_ = false;
   attempt_ = 1;
   replanned_.reset();
   record_attempts_ = config::Json::array();
@@ -199,8 +199,7 @@ void GraspSequencer::fail(Outcome outcome, const std::string& cause, std::int64_
   replanned_.reset();
   // Before the arm first reached the object nothing is to be backed out of; a re-plan after a
   // failed closing is near it still.
-  regrasping_ = false;
-  if ((state_ == GraspState::Planning && !reached_grasp_) || state_ == GraspState::Idle) {
+  if ((state_ == GraspState::Planning && !regrasping()) || state_ == GraspState::Idle) {
     finish(outcome, cause, now_ns, out);
     return;
   }

@@ -101,7 +101,6 @@ void GraspSequencer::regraspOrFail(Outcome outcome, const std::string& cause, co
   goal_.request = request;
   if (goal_.plan) goal_.plan = moved;
   replanned_ = moved;  // a supplied plan is there at once; a planned one comes from the worker
-  regrasping_ = true;
   enter(GraspState::Planning, now_ns, out);
   out.arm.kind = ArmRequest::Kind::Hold;
   // Open all fingers together, as they closed, so that none pushes the object on its own.
@@ -122,7 +121,6 @@ void GraspSequencer::onRegraspBackOut(const SequencerInputs& in, SequencerAction
     phase_ = 2;
   }
   if (phase_ == 2 && replanned_) {
-    regrasping_ = false;
     start_wrist_ = wrist_;
     startPlan(std::exchange(replanned_, nullptr), in.now_ns, out);
     if (state_ == GraspState::Reaching) reached_grasp_ = false;

@@ -24,15 +24,15 @@ Eigen::Vector3d toVector(const control::Point3& p) { return {p[0], p[1], p[2]}; 
 
 void GraspSequencer::onPlanning(const SequencerInputs& in, SequencerActions& out) {
   if (in.plan != nullptr && in.plan->goal_id == plan_counter_) {
-    const std::string replan = regrasping_ ? "re-plan for closing " + std::to_string(attempt_) + ": " : "";
+    const std::string replan = regrasping() ? "re-plan for closing " + std::to_string(attempt_) + ": " : "";
     if (!in.plan->error.empty()) return fail(Outcome::PlanRejected, replan + "the planner failed: " + in.plan->error, in.now_ns, out);
     if (!in.plan->plan.result.feasible)
       return fail(Outcome::PlanInfeasible, replan + in.plan->plan.result.failure, in.now_ns, out);
     auto plan = std::make_shared<config::PlannedGrasp>(in.plan->plan);
-    if (!regrasping_) return startPlan(std::move(plan), in.now_ns, out);
+    if (!regrasping()) return startPlan(std::move(plan), in.now_ns, out);
     replanned_ = std::move(plan);
   }
-  if (regrasping_) return onRegraspBackOut(in, out);
+  if (regrasping()) return onRegraspBackOut(in, out);
   if (timedOut(settings_.timeouts.planning, in.now_ns))
     fail(Outcome::Timeout, "PLANNING took longer than its time-out", in.now_ns, out);
 }

@@ -200,6 +200,9 @@ class GraspSequencer {
   // PLANNING after a failed closing: the hand re-opens to its pre-shape and the arm backs out to
   // the pre-grasp pose; the new plan starts once both that and the plan are there.
   void onRegraspBackOut(const SequencerInputs& in, SequencerActions& out);
+  // PLANNING after a failed closing (re-opening, re-planning): the only PLANNING the arm has
+  // reached the object before.
+  bool regrasping() const { return state_ == GraspState::Planning && reached_grasp_; }
   void onReaching(const SequencerInputs& in, SequencerActions& out);
   void onClosing(const SequencerInputs& in, SequencerActions& out);
   void onContact(const SequencerInputs& in, SequencerActions& out);
@@ -288,7 +291,6 @@ class GraspSequencer {
   std::optional<HeldObject> held_object_;  // HELD: what may be in the hand
   bool reached_grasp_ = false;        // the arm reached the grasp pose
   int attempt_ = 1;                   // the closing this goal is at (1 … sequence.grasp_attempts)
-  bool regrasping_ = false;           // PLANNING after a failed closing: re-opening, re-planning
   std::shared_ptr<const config::PlannedGrasp> replanned_;  // its plan, once there
   config::Json record_attempts_ = config::Json::array();    // the closings that failed and were retried
   Eigen::Isometry3d pregrasp_, grasp_, lifted_, task_pose_, turn_pose_, above_;
