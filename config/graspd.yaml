@@ -83,7 +83,7 @@ state_directory: /var/lib/graspd    # grasp-state.json: whether an object may be
 flight_records_kept: 20
 objects:
   seed_cylinder: {shape: cylinder, dimensions: {radius: 0.0225, height: 0.13}, mass: 0.1, friction: 0.3}
-dds: {domain: 0, interfaces: [], status_rate_hz: 100}
+dds: {domain: 0, interfaces: [], status_rate_hz: 100, object_pose_max_age: 1.0}
 plausibility:
   joint_tolerance_deg: 3     # link and motor angles this far past the hand file's limits: bad_sample
   # The PA10-7C's joint ranges (S1 S2 S3 E1 E2 W1 W2), degrees: check your unit's manual.

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Makes a development PKI for graspd's DDS Security (docs/dds.md, "Security"): an identity CA
-# and a permissions CA, a certificate and key for each of graspd, an operator and an observer,
-# and the governance and permissions documents (config/dds_security/) signed by the permissions
-# CA. Each role gets a folder that is everything one participant needs:
+# and a permissions CA, a certificate and key for each of graspd, an operator, an observer and a
+# perception node, and the governance and permissions documents (config/dds_security/) signed by
+# the permissions CA. Each role gets a folder that is everything one participant needs:
 #
-#   OUT/graspd/   OUT/operator/   OUT/observer/
+#   OUT/graspd/   OUT/operator/   OUT/observer/   OUT/perception/
 #     identity_ca.pem     the identity CA's certificate (whom to trust)
 #     permissions_ca.pem  the permissions CA's certificate (who signs the rules)
 #     cert.pem, key.pem   this participant's identity (key mode 0600)
@@ -41,7 +41,7 @@ done
 
 here=$(cd "$(dirname "$0")/.." && pwd)
 templates=$here/config/dds_security
-roles=(graspd operator observer)
+roles=(graspd operator observer perception)
 mkdir -p "$out"
 umask 077
 mkdir -p "$out/ca"
@@ -75,7 +75,7 @@ done
 not_before=$(date -u +%Y-%m-%dT%H:%M:%S)
 not_after=$(date -u -d "+$days days" +%Y-%m-%dT%H:%M:%S)
 sed -e "s|@GRASPD_SUBJECT@|$(subject graspd/cert.pem)|" -e "s|@OPERATOR_SUBJECT@|$(subject operator/cert.pem)|" \
-    -e "s|@OBSERVER_SUBJECT@|$(subject observer/cert.pem)|" -e "s|@NOT_BEFORE@|$not_before|g" \
+    -e "s|@OBSERVER_SUBJECT@|$(subject observer/cert.pem)|" -e "s|@PERCEPTION_SUBJECT@|$(subject perception/cert.pem)|" -e "s|@NOT_BEFORE@|$not_before|g" \
     -e "s|@NOT_AFTER@|$not_after|g" "$templates/permissions.xml.in" > ca/permissions.xml
 cp "$templates/governance.xml" ca/governance.xml
 for doc in governance permissions; do
@@ -91,4 +91,4 @@ for role in "${roles[@]}"; do
   chmod 0600 "$role/key.pem"
   chmod 0755 "$role"
 done
-echo "make_dds_pki: $out/{graspd,operator,observer} valid until $not_after UTC (CA keys in $out/ca)"
+echo "make_dds_pki: $out/{graspd,operator,observer,perception} valid until $not_after UTC (CA keys in $out/ca)"

@@ -84,7 +84,7 @@ state_directory: ../../build/state      # whether an object may be in the hand, 
 flight_records_kept: 20
 objects:
   seed_cylinder: {shape: cylinder, dimensions: {radius: 0.0225, height: 0.13}, mass: 0.1, friction: 0.3}
-dds: {domain: 0, interfaces: [], status_rate_hz: 100}
+dds: {domain: 0, interfaces: [], status_rate_hz: 100, object_pose_max_age: 1.0}
 plausibility:
   joint_tolerance_deg: 3
   workspace_margin: 0.2

@@ -35,6 +35,7 @@ add_library(graspd_dds STATIC
   src/goal_message.cpp
   src/goal_results.cpp
   src/message_bounds.cpp
+  src/object_pose_inbox.cpp
   src/plan_message.cpp
   src/status_message.cpp
 )

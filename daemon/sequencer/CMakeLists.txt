@@ -9,6 +9,7 @@ add_library(graspd_sequencer STATIC
   src/lift_off.cpp
   src/grasp_sequencer.cpp
   src/grasp_state.cpp
+  src/sequencer_object_placement.cpp
   src/sequencer_put_down.cpp
   src/sequencer_regrasp.cpp
   src/sequencer_states.cpp

@@ -38,6 +38,7 @@ TEST_CASE("The default configuration loads with its documented values in SI unit
   CHECK(c.state_directory == "/var/lib/graspd");
   CHECK(c.timeouts.shutdown == 20.0);
   CHECK(c.sequence.grasp_attempts == 3);
+  CHECK(c.dds.object_pose_max_age == 1.0);
   CHECK(c.world == graspd::config::WorldKind::Hardware);
 }
 
@@ -116,6 +117,14 @@ TEST_CASE("Each configuration error names the file, the line and the key path", 
     const ConfigError fraction = errorOf(variant(dir, "  grasp_attempts: 3", "  grasp_attempts: 2.5"));
     CHECK(fraction.key() == "sequence.grasp_attempts");
     CHECK(std::string(fraction.what()).find("expected an integer") != std::string::npos);
+  }
+  SECTION("an object pose that may be any age, or a negative one") {
+    const std::string line = "object_pose_max_age: 1.0";
+    for (const char* age : {"0", "-1", "61"}) {
+      const ConfigError e = errorOf(variant(dir, line, std::string("object_pose_max_age: ") + age));
+      CHECK(e.key() == "dds.object_pose_max_age");
+      CHECK(std::string(e.what()).find("expected a number in [0.01, 60]") != std::string::npos);
+    }
   }
   SECTION("a non-number") {
     const auto path = variant(dir, "  rate_hz: 1000", "  rate_hz: fast");

@@ -18,7 +18,7 @@ using namespace graspd::testing::config_variant;
 
 namespace {
 
-const std::string kDds = "dds: {domain: 0, interfaces: [], status_rate_hz: 100}";
+const std::string kDds = "dds: {domain: 0, interfaces: [], status_rate_hz: 100, object_pose_max_age: 1.0}";
 
 // The default file with this dds line, at dir/graspd.yaml (each call overwrites the last).
 std::string withDds(const graspd::testing::ScratchDirectory& dir, const std::string& dds) { return variant(dir, kDds, dds); }

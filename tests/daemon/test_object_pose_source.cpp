@@ -96,3 +96,97 @@ TEST_CASE("Where a grasp found the object is where it sets it down, and the next
     CHECK(rig.seq.lastPutDown().has_value());
   }
 }
+
+namespace {
+
+// What a perception node saw: the rig's object 4 mm along x and −2 mm along y of {W} from its
+// declared pose, turned 3° about the world's vertical.
+graspd::sequencer::ObservedObject seenOff(const SequencerRig& rig) {
+  graspd::sequencer::ObservedObject seen;
+  seen.source = "camera-1";
+  seen.dimensions = rig.request->object.dimensions;
+  seen.pose = rig.request->object.pose;
+  seen.pose.translation() += Eigen::Vector3d(0.004, -0.002, 0.0);
+  seen.pose.linear() = Eigen::AngleAxisd(3.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix() * seen.pose.linear();
+  seen.age = 0.12;
+  return seen;
+}
+
+bool said(const SequencerRig& rig, const std::string& text) {
+  for (const auto& a : rig.actions)
+    for (const std::string& e : a.events)
+      if (e.find(text) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("A goal from graspd/object_pose is taken where the perception node saw the object", "[sequencer]") {
+  SequencerRig rig;
+  const graspd::sequencer::ObservedObject seen = seenOff(rig);
+  const Eigen::Vector3d centre = rig.request->object.pose.translation();
+
+  SECTION("a supplied plan turns and slides with the object: the wrist about the object's centre") {
+    auto goal = rig.goal(true);
+    goal.pose_source = ObjectPoseSource::Topic;
+    goal.observed = seen;
+    REQUIRE(rig.seq.submit(goal, rig.now).empty());
+    REQUIRE(rig.runUntilState(GraspState::Closing));
+    // The grasp, worked out as a turn of 3° about the vertical through the declared centre, then
+    // the slide: c′ + R_z(3°)(w − c).
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(3.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d expected = seen.pose.translation() + turn * (rig.plan->wrist_in_world.translation() - centre);
+    const Eigen::Isometry3d grasp = rig.arm_targets[3];
+    CHECK((grasp.translation() - expected).norm() < 1e-9);
+    CHECK(grasp.linear().isApprox(turn * rig.plan->wrist_in_world.linear(), 1e-9));
+    // √(4² + 2²) = 4.47 mm and 3.0° from the goal's pose, said as the goal starts.
+    CHECK(said(rig, "object pose from graspd/object_pose (\"camera-1\", 120 ms old)"));
+    CHECK(said(rig, "4.5 mm and 3.0° from the goal's"));
+    REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle; }));
+    const auto& object = rig.records.back()["object"];
+    CHECK(object["pose_source"] == "topic");
+    CHECK(object["observed"]["source"] == "camera-1");
+    CHECK(object["observed"]["age_s"].get<double>() == Approx(0.12));
+    CHECK((position(object["pose"]) - seen.pose.translation()).norm() < 1e-12);
+  }
+  SECTION("a goal to be planned is planned where the object was seen") {
+    auto goal = rig.goal();
+    goal.pose_source = ObjectPoseSource::Topic;
+    goal.observed = seen;
+    REQUIRE(rig.seq.submit(goal, rig.now).empty());
+    rig.step();
+    std::shared_ptr<const graspd::config::PlanRequest> asked;
+    for (const auto& a : rig.actions)
+      if (a.plan_request) asked = a.plan_request;
+    REQUIRE(asked);
+    CHECK(asked->object.pose.isApprox(seen.pose, 1e-12));
+  }
+  SECTION("refused by field: no sample, another object, a tilt a supplied plan cannot follow") {
+    auto goal = rig.goal(true);
+    goal.pose_source = ObjectPoseSource::Topic;
+    auto refused = rig.seq.submit(goal, rig.now);
+    CHECK(refused.field == "options.pose_source");
+    CHECK_THAT(refused.reason, Catch::Contains("carries no sample"));
+
+    graspd::sequencer::ObservedObject bigger = seen;
+    std::get<graspd::config::CylinderDimensions>(bigger.dimensions).radius += 0.0015;  // over the 1 mm
+    goal.observed = bigger;
+    refused = rig.seq.submit(goal, rig.now);
+    CHECK(refused.field == "options.pose_source");
+    CHECK_THAT(refused.reason, Catch::Contains("\"camera-1\" sees a cylinder") && Catch::Contains("not this goal's cylinder"));
+
+    graspd::sequencer::ObservedObject tilted = seen;
+    tilted.pose.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()).toRotationMatrix() * tilted.pose.linear();
+    goal.observed = tilted;
+    refused = rig.seq.submit(goal, rig.now);
+    CHECK(refused.field == "options.pose_source");
+    CHECK_THAT(refused.reason, Catch::Contains("tilted by 2.9°"));
+    CHECK(rig.seq.state() == GraspState::Idle);
+
+    // 0.5 mm of difference is the same object.
+    graspd::sequencer::ObservedObject close = seen;
+    std::get<graspd::config::CylinderDimensions>(close.dimensions).radius += 0.0005;
+    goal.observed = close;
+    CHECK(rig.seq.submit(goal, rig.now).empty());
+  }
+}

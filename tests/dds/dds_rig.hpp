@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "config/daemon_config.hpp"
@@ -65,8 +66,8 @@ inline std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockW
   REQUIRE(d != std::string::npos);
   text.replace(d, text.find('\n', d) - d, "state_directory: " + dir.file("state"));
   if (!security.empty())
-    replace(text, "dds: {domain: 0, interfaces: [], status_rate_hz: 100}",
-            "dds: {domain: 0, interfaces: [], status_rate_hz: 100, security: {directory: " + security + "}}");
+    replace(text, "dds: {domain: 0, interfaces: [], status_rate_hz: 100, object_pose_max_age: 1.0}",
+            "dds: {domain: 0, interfaces: [], status_rate_hz: 100, object_pose_max_age: 1.0, security: {directory: " + security + "}}");
   const std::string path = dir.file("graspd.yaml");
   std::ofstream(path) << text;
   return path;
@@ -75,7 +76,9 @@ inline std::string writeConfig(const ScratchDirectory& dir, graspd::mocks::MockW
 // One graspd process, its world and a client, on one domain. With `pki` (a folder of
 // scripts/make_dds_pki.sh), graspd is its graspd and the client its operator.
 struct DdsRig {
-  explicit DdsRig(int domain_id, const std::string& pki = "") : domain(domain_id) {
+  // world_object: {W}, the world's object there instead of where its file puts it.
+  explicit DdsRig(int domain_id, const std::string& pki = "", std::optional<Eigen::Isometry3d> world_object = std::nullopt)
+      : domain(domain_id), world(worldConfig(world_object)) {
     world.start();
     config = writeConfig(scratch, world, pki.empty() ? "" : pki + "/graspd");
     startGraspd();
@@ -87,6 +90,11 @@ struct DdsRig {
   ~DdsRig() {
     graspd.reset();
     world.stop();
+  }
+  static graspd::mocks::WorldConfig worldConfig(const std::optional<Eigen::Isometry3d>& object) {
+    graspd::mocks::WorldConfig w = graspd::testing::privateWorldConfig();
+    if (object) w.object_model.pose = *object;
+    return w;
   }
   void startGraspd() {
     graspd = std::make_unique<ChildProcess>(
@@ -130,7 +138,7 @@ struct DdsRig {
 
   int domain;
   ScratchDirectory scratch{"dds"};
-  graspd::mocks::MockWorld world{graspd::testing::privateWorldConfig()};
+  graspd::mocks::MockWorld world;
   std::string config;
   std::unique_ptr<ChildProcess> graspd;
   int starts = 0;

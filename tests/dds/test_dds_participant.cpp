@@ -51,6 +51,7 @@ TEST_CASE("Each topic's writer and reader carry the QoS of graspd's interface ta
       {Topic::Forces, "graspd/forces", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 4, fdds::KEEP_LAST_HISTORY_QOS},
       {Topic::Refusal, "graspd/refusal", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 64, fdds::KEEP_LAST_HISTORY_QOS},
       {Topic::Result, "graspd/result", fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 64, fdds::KEEP_LAST_HISTORY_QOS},
+      {Topic::ObjectPose, "graspd/object_pose", fdds::BEST_EFFORT_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 1, fdds::KEEP_LAST_HISTORY_QOS},
   };
   for (const Row& row : table) {
     INFO(row.name);

@@ -4,6 +4,7 @@
 // every field surviving a serialise–deserialise round trip, and broken payloads refused.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -197,11 +198,12 @@ TEST_CASE("What the generated code lets through (a sequence past its bound, an e
     REQUIRE(static_cast<int>(back.object_spec().shape()) == 7);
     CHECK_THROWS_WITH(graspd::dds::goalRequest(back, config), Catch::StartsWith("object_spec.shape"));
   }
-  SECTION("ObjectPoseSource 2, of two") {
-    goal.options().pose_source(static_cast<graspd::ObjectPoseSource>(2));
+  SECTION("ObjectPoseSource 3, of three") {
+    goal.options().pose_source(static_cast<graspd::ObjectPoseSource>(3));
     const graspd::GraspGoal back = roundTrip<graspd::GraspGoalPubSubType>(goal);
-    REQUIRE(static_cast<int>(back.options().pose_source()) == 2);
-    CHECK_THROWS_WITH(graspd::dds::goalRequest(back, config), Catch::StartsWith("options.pose_source"));
+    REQUIRE(static_cast<int>(back.options().pose_source()) == 3);
+    CHECK_THROWS_WITH(graspd::dds::goalRequest(back, config),
+                      Catch::StartsWith("options.pose_source") && Catch::Contains("POSE_FROM_TOPIC"));
   }
 }
 
@@ -212,4 +214,28 @@ TEST_CASE("A goal's pose source reaches graspd's intake as sent, and a client th
   goal.options().pose_source(graspd::POSE_FROM_LAST_PUT_DOWN);
   const graspd::GraspGoal back = roundTrip<graspd::GraspGoalPubSubType>(goal);
   CHECK(graspd::dds::goalRequest(back, config).pose_source == graspd::sequencer::ObjectPoseSource::LastPutDown);
+  goal.options().pose_source(graspd::POSE_FROM_TOPIC);
+  const graspd::GraspGoal topic = roundTrip<graspd::GraspGoalPubSubType>(goal);
+  const graspd::service::GoalRequest request = graspd::dds::goalRequest(topic, config);
+  CHECK(request.pose_source == graspd::sequencer::ObjectPoseSource::Topic);
+  CHECK_FALSE(request.observed.has_value());  // the adapter adds the sample, not the conversion
+}
+
+TEST_CASE("An ObjectPoseSample crosses the wire whole: CDR keeps the source, shape, dimensions, pose and latency", "[dds]") {
+  graspd::ObjectPoseSample s;
+  s.source("camera-1");
+  s.shape(graspd::SHAPE_BOX);
+  s.dimensions({0.04, 0.05, 0.06});
+  s.pose().position().x(0.61);
+  s.pose().position().z(0.042);
+  s.pose().orientation().w(std::sqrt(0.5));
+  s.pose().orientation().z(std::sqrt(0.5));
+  s.latency(0.035);
+  const graspd::ObjectPoseSample back = roundTrip<graspd::ObjectPoseSamplePubSubType>(s);
+  CHECK(back.source() == "camera-1");
+  CHECK(back.shape() == graspd::SHAPE_BOX);
+  CHECK(back.dimensions() == std::vector<double>{0.04, 0.05, 0.06});
+  CHECK(back.pose().position().x() == 0.61);
+  CHECK(back.pose().orientation().z() == std::sqrt(0.5));
+  CHECK(back.latency() == 0.035);
 }

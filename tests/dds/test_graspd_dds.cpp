@@ -3,8 +3,10 @@
 // its own domain id (210–229) and nothing outside loopback. The seed's goal is held through its
 // task and released with every applied force inside the friction cone of its measured contact; an
 // abort while closing ends in the open, idle hand, its graspd/result read by graspctl goal and
-// graspctl watch alike; malformed and out-of-bounds goals are refused
-// by name while a valid goal after them succeeds, and a late client gets its plan; killing graspd
+// graspctl watch alike; malformed and out-of-bounds goals, and goals from hostile, stale or
+// foreign graspd/object_pose samples, are refused by name while a valid goal after them, from the
+// pose `graspctl object-pose` says for a cylinder 10 mm off its file's pose, succeeds at its first
+// closing, and a late client gets its plan; killing graspd
 // mid-grasp leaves a record directory a restarted graspd serves from.
 #include <catch2/catch.hpp>
 
@@ -13,6 +15,8 @@
 #include <csignal>
 #include <filesystem>
 #include <limits>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
 
 #include "dds_rig.hpp"
 
@@ -139,8 +143,53 @@ TEST_CASE("An abort while the fingers close ends in the open hand, idle, the goa
   CHECK_THAT(again->output(), Contains("nothing to abort: graspd is in IDLE"));
 }
 
-TEST_CASE("Malformed and out-of-bounds goals are refused by name while graspd serves, and a late client gets the plan") {
-  DdsRig rig(212);
+namespace {
+
+// The world's cylinder 10 mm across its axis (world x) from where the seed's goal file declares
+// it: a goal from the file's pose closes on it only after a re-plan, or not at all
+// (docs/robustness.md); a goal from graspd/object_pose takes it where the perception node says.
+Eigen::Isometry3d displacedObject() {
+  Eigen::Isometry3d pose = graspd::testing::privateWorldConfig().object_model.pose;
+  pose.translation().x() += 0.010;
+  return pose;
+}
+
+// A perception node in the test: writes one sample a few times (best-effort: the newest counts).
+struct PerceptionNode {
+  explicit PerceptionNode(int domain) : participant({domain, {}, {}}, "perception-test") {
+    (void)participant.writer(graspd::dds::Topic::ObjectPose);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (participant.matchedReaders(graspd::dds::Topic::ObjectPose) == 0 && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    REQUIRE(participant.matchedReaders(graspd::dds::Topic::ObjectPose) > 0);
+  }
+  void say(graspd::ObjectPoseSample sample) {
+    for (int k = 0; k < 5; ++k) {
+      REQUIRE(participant.writer(graspd::dds::Topic::ObjectPose).write(&sample));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  graspd::dds::DdsParticipant participant;
+};
+
+graspd::ObjectPoseSample seenAt(const Eigen::Isometry3d& pose) {
+  const graspd::ObjectSpec spec = seedGoal("sample", true).object_spec();
+  graspd::ObjectPoseSample s;
+  s.source("perception-test");
+  s.shape(spec.shape());
+  s.dimensions(spec.dimensions());
+  s.pose(spec.pose());
+  s.pose().position().x(pose.translation().x());
+  s.pose().position().y(pose.translation().y());
+  s.pose().position().z(pose.translation().z());
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("Malformed goals and object poses are refused by name while graspd serves, a goal from graspd/object_pose grasps the object where it is seen, and a late client gets the plan") {
+  const Eigen::Isometry3d object = displacedObject();
+  DdsRig rig(212, "", object);
   std::uint32_t refusals = rig.ready().refusals();
   auto refused = [&](graspd::GraspGoal g, const std::string& field, const char* state = "IDLE") {
     INFO(field);
@@ -186,7 +235,43 @@ TEST_CASE("Malformed and out-of-bounds goals are refused by name while graspd se
   g = seedGoal("", true);
   refused(g, "goal_id");
 
-  REQUIRE(rig.client->send(seedGoal("valid", true)));
+  // Where the object is, from graspd/object_pose: refused by name until a fresh, valid sample
+  // of this goal's object has come.
+  auto from_topic = [](const std::string& id) {
+    graspd::GraspGoal goal = seedGoal(id, true);
+    goal.options().pose_source(graspd::POSE_FROM_TOPIC);
+    return goal;
+  };
+  refused(from_topic("no-pose"), "options.pose_source: POSE_FROM_TOPIC: graspd has received no graspd/object_pose sample");
+  {
+    PerceptionNode node(rig.domain);
+    graspd::ObjectPoseSample bad = seenAt(object);
+    bad.pose().orientation().w(2.0);
+    node.say(bad);
+    refused(from_topic("bad-pose"), "(from \"perception-test\") was refused: pose.orientation");
+    graspd::ObjectPoseSample stale = seenAt(object);
+    stale.latency(1.5);
+    node.say(stale);
+    refused(from_topic("stale-pose"), "over dds.object_pose_max_age 1.000 s");
+    graspd::ObjectPoseSample other = seenAt(object);
+    other.dimensions({other.dimensions()[0] + 0.005, other.dimensions()[1]});
+    node.say(other);
+    refused(from_topic("other-object"), "\"perception-test\" sees a cylinder");
+  }
+  // graspctl object-pose as the perception node, where the object really is: the goal plans
+  // there and its first closing holds the object.
+  const Eigen::Vector3d at = object.translation();
+  auto seen = rig.graspctl({"object-pose", kSeedTask, "--position", std::to_string(at.x()), std::to_string(at.y()),
+                            std::to_string(at.z()), "--rate", "20", "--duration", "900", "--source", "graspctl-test"},
+                           "object-pose.log");
+  const auto heard = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (seen->output().find("Hz, for") == std::string::npos && std::chrono::steady_clock::now() < heard)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  INFO("graspctl object-pose:\n" << seen->output());
+  REQUIRE(seen->output().find("Hz, for") != std::string::npos);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a few samples at graspd
+
+  REQUIRE(rig.client->send(from_topic("valid")));
   rig.waitStatus([](const graspd::GraspStatus& s) { return s.goal_id() == "valid" && s.state() == "REACHING"; },
                  kGoalSeconds, "REACHING");
   refused(seedGoal("second", true), "is running", "REACHING");
@@ -203,6 +288,31 @@ TEST_CASE("Malformed and out-of-bounds goals are refused by name while graspd se
       [](const graspd::GraspStatus& s) { return s.goal_id() == "valid" && (s.state() == "IDLE" || s.state() == "FAULT"); },
       kGoalSeconds, "the end of the valid goal");
   CHECK(end.outcome() == "succeeded");
+  seen->signal(SIGINT);
+  const auto stopped = seen->wait(30.0);
+  REQUIRE(stopped);
+  CHECK(*stopped == 0);
+  CHECK_THAT(seen->output(), Contains("samples written"));
+  // The record: the pose came from the topic; the contacts found the object there (their fit
+  // moved it by less than the 5 mm of a contact region plus δp), and no closing was retried.
+  graspd::GraspResult result;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  bool ended = false;
+  while (!ended && std::chrono::steady_clock::now() < until) {
+    while (!ended && rig.client->takeResult(result)) ended = result.goal_id() == "valid";
+    if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  REQUIRE(ended);
+  REQUIRE_FALSE(result.record().empty());
+  const graspd::config::Json record = graspd::config::readDocumentFile(result.record());
+  const graspd::config::Json& taken = record["object"];
+  CHECK(taken["pose_source"] == "topic");
+  CHECK(taken["observed"]["source"] == "graspctl-test");
+  CHECK(taken["observed"]["age_s"].get<double>() < 1.0);
+  const Eigen::Vector3d planned(taken["pose"]["position"][0], taken["pose"]["position"][1], taken["pose"]["position"][2]);
+  CHECK((planned - at).norm() < 1e-6);  // std::to_string's 6 decimals
+  CHECK(record["attempts"].empty());
+  CHECK(record["object_fit"]["shift_m"].get<double>() < 0.005);
 }
 
 TEST_CASE("Killing graspd mid-grasp leaves a record directory a restarted graspd serves from") {

@@ -1,7 +1,8 @@
 // graspd with DDS Security (docs/dds.md, "Security"), end to end: a throw-away PKI made by
 // scripts/make_dds_pki.sh, graspd on its graspd identity. An operator's graspctl sends the seed's
 // goal and it succeeds; an observer's graspctl watches, and its goal, abort and reset are not
-// sent (graspctl says why) and never reach graspd; a participant without certificates, and one
+// sent (graspctl says why) and never reach graspd; a perception node's graspctl says where the
+// object is, and its goal is not sent, nor an observer's object pose; a participant without certificates, and one
 // whose certificates come from another CA, discover nothing of graspd and their goals never
 // arrive. What graspd saw is judged by its own status (its refusal count, the goal it runs).
 #include <catch2/catch.hpp>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <tuple>
 
 #include <fastdds/dds/publisher/DataWriter.hpp>
 
@@ -19,7 +21,8 @@ using namespace graspd::testing::dds_rig;
 
 namespace {
 
-// A development PKI in `folder` (its graspd, operator and observer folders), as the README shows.
+// A development PKI in `folder` (its graspd, operator, observer and perception folders), as the
+// README shows.
 std::string makePki(const ScratchDirectory& scratch, const std::string& folder) {
   const std::string out = scratch.file(folder);
   const std::string command = "bash " GRASPD_SOURCE_DIR "/scripts/make_dds_pki.sh '" + out + "' > '" + out + ".log' 2>&1";
@@ -86,8 +89,27 @@ TEST_CASE("With DDS Security an observer only watches, and an operator's seed go
     CHECK_THAT(sent->output(), Contains("DDS Security: this participant may not") && Contains(says) &&
                                    Contains("is not an operator's"));
   }
+  // A perception node says where the object is, and nothing else; an observer may not say it.
+  const std::vector<std::string> perception{"--security", pki + "/perception"};
+  auto seen = rig.graspctl(with({"object-pose", kSeedTask, "--duration", "1", "--rate", "20"}, perception), "perception-pose.log");
+  const auto said = seen->wait(120.0);
+  INFO("perception's object-pose:\n" << seen->output());
+  REQUIRE(said);
+  CHECK(*said == 0);
+  CHECK_THAT(seen->output(), Contains("samples written") && !Contains(" 0 samples"));
+  const std::vector<std::tuple<std::vector<std::string>, std::vector<std::string>, std::string>> not_theirs{
+      {{"goal", kSeedTask, "--id", "perception-goal", "--skip-task"}, perception, "may not read graspd/status"},
+      {{"object-pose", kSeedTask, "--duration", "1"}, observer, "may not write graspd/object_pose"}};
+  for (const auto& [args, who, says] : not_theirs) {
+    auto sent = rig.graspctl(with(args, who), "not-theirs-" + args.front() + ".log");
+    const auto status = sent->wait(120.0);
+    INFO("graspctl " << args.front() << " as " << who.back() << ":\n" << sent->output());
+    REQUIRE(status);
+    CHECK(*status == 1);
+    CHECK_THAT(sent->output(), Contains("DDS Security: this participant may not") && Contains(says));
+  }
   // An abort or reset that reached graspd in IDLE would have been refused (and counted).
-  requireUntouched(rig, "after the observer's goal, abort and reset");
+  requireUntouched(rig, "after the observer's goal, abort and reset, and the perception node's goal");
 
   // The operator's goal: the seed's task, held and put back.
   auto goal = rig.graspctl({"goal", kSeedTask, "--id", "operator-seed", "--skip-task", "--hold-time", "1", "--json",

@@ -7,6 +7,7 @@ add_library(graspctl_commands
   goal_command.cpp
   message_text.cpp
   monitor_commands.cpp
+  object_pose_command.cpp
   plan_command.cpp
   plan_svg.cpp
   robustness_command.cpp

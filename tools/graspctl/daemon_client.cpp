@@ -29,8 +29,6 @@ void installInterruptHandler() {
   std::signal(SIGTERM, onSignal);
 }
 
-namespace {
-
 dds::TransportSettings transportOf(const ClientOptions& options) {
   dds::TransportSettings t{options.domain, {}, {}};
   if (options.security.empty()) return t;
@@ -39,8 +37,6 @@ dds::TransportSettings transportOf(const ClientOptions& options) {
     throw std::runtime_error("--security " + options.security + ": " + problem->message);
   return t;
 }
-
-}  // namespace
 
 DaemonClient::DaemonClient(const ClientOptions& options, ClientUse use)
     : options_(options), participant_(transportOf(options), "graspctl-" + std::to_string(getpid())) {

@@ -28,6 +28,10 @@ struct ClientOptions {
   std::string security;
 };
 
+// The participant's transport for these options (the --security folder's files, checked);
+// throws std::runtime_error naming what is missing or unfit.
+dds::TransportSettings transportOf(const ClientOptions& options);
+
 // What a client command does with graspd, and so which endpoints it opens: watching opens the
 // readers of status, plan and forces (and of results where its permissions allow: an
 // observer's do not); a goal or a command opens every endpoint of the table above, the writer

@@ -1,6 +1,6 @@
 // graspctl: the command-line client of graspd and the planner's front end. The offline commands
 // (analyze, forces, plan, robustness) run the maths here; the client commands (goal, watch,
-// status, abort, release, reset) talk to a running graspd over DDS (docs/dds.md). The command
+// status, abort, release, reset, object-pose) talk to a running graspd over DDS (docs/dds.md). The command
 // line is CLI11's: `graspctl --help`, `graspctl <command> --help`; bad usage exits 2.
 #include <fstream>
 #include <functional>
@@ -15,6 +15,7 @@
 #include "forces_command.hpp"
 #include "goal_command.hpp"
 #include "monitor_commands.hpp"
+#include "object_pose_command.hpp"
 #include "plan_command.hpp"
 #include "planner/grasp_robustness.hpp"
 #include "robustness_command.hpp"
@@ -49,6 +50,8 @@ struct Client {
   GoalCommandOptions goal;
   WatchOptions watch;
   CommandOptions command;
+  std::string pose_file;
+  ObjectPoseOptions pose;
 };
 
 void addClientOptions(CLI::App* app, Client& c) {
@@ -115,10 +118,11 @@ std::function<int()> defineClient(CLI::App& app, Client& c) {
   goal->add_option("--center-of-mass-uncertainty", c.goal.center_of_mass, "m, overrides the task's")
       ->check(CLI::Range(0.0, 0.5));
   const std::map<std::string, graspd::ObjectPoseSource> sources{{"goal", graspd::POSE_FROM_GOAL},
-                                                                 {"last-put-down", graspd::POSE_FROM_LAST_PUT_DOWN}};
+                                                                 {"last-put-down", graspd::POSE_FROM_LAST_PUT_DOWN},
+                                                                 {"topic", graspd::POSE_FROM_TOPIC}};
   goal->add_option("--object-pose", c.goal.pose_source,
-                   "where the object is: goal (the file's object.pose) or last-put-down (where graspd last set "
-                   "an object of its shape and size down)")
+                   "where the object is: goal (the file's object.pose), last-put-down (where graspd last set "
+                   "an object of its shape and size down) or topic (the newest graspd/object_pose sample)")
       ->transform(CLI::CheckedTransformer(sources))
       ->default_str("goal");
   goal->add_option("--plan-svg", c.goal.plan_svg, "draw the plan into this SVG file when it arrives");
@@ -136,6 +140,16 @@ std::function<int()> defineClient(CLI::App& app, Client& c) {
   auto* status = app.add_subcommand("status", "graspd's newest status, once");
   addClientOptions(status, c);
 
+  auto* pose = app.add_subcommand("object-pose", "say where the object is on graspd/object_pose, as a perception node would");
+  pose->add_option("FILE", c.pose_file, "a goal file: its object's shape, dimensions and pose")->required()->check(CLI::ExistingFile);
+  pose->add_option("--position", c.pose.position, "m, the object's position in {W} instead of the file's (X Y Z)");
+  pose->add_option("--yaw", c.pose.yaw_deg, "°, turns the file's orientation about the world's z axis")->check(CLI::Range(-180.0, 180.0));
+  pose->add_option("--rate", c.pose.rate, "Hz, samples per second")->check(CLI::Range(0.1, 1000.0))->capture_default_str();
+  pose->add_option("--duration", c.pose.duration, "s to write (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
+  pose->add_option("--latency", c.pose.latency, "s, the samples' latency field")->check(CLI::Range(0.0, 60.0));
+  pose->add_option("--source", c.pose.source, "the samples' source name")->capture_default_str();
+  addClientOptions(pose, c);
+
   std::vector<std::pair<CLI::App*, graspd::CommandKind>> commands;
   const std::pair<const char*, graspd::CommandKind> kinds[] = {
       {"abort", graspd::COMMAND_ABORT}, {"release", graspd::COMMAND_RELEASE}, {"reset", graspd::COMMAND_RESET},
@@ -151,8 +165,9 @@ std::function<int()> defineClient(CLI::App& app, Client& c) {
     addClientOptions(sub, c);
     commands.emplace_back(sub, kinds[i].second);
   }
-  return [&c, goal, watch, status, commands]() -> int {
+  return [&c, goal, watch, status, pose, commands]() -> int {
     if (goal->parsed()) return runGoal(c.goal_file, c.options, c.goal, std::cout, std::cerr);
+    if (pose->parsed()) return runObjectPose(c.pose_file, c.options, c.pose, std::cout, std::cerr);
     if (watch->parsed()) return runWatch(c.options, c.watch, std::cout, std::cerr);
     if (status->parsed()) return runStatus(c.options, std::cout, std::cerr);
     for (const auto& [sub, kind] : commands)

@@ -338,9 +338,10 @@ DdsSecurityFiles readDdsSecurity(const Reader& r, const Json& d, const fs::path&
 DdsConfig readDds(const Reader& r, const Json& doc, const fs::path& base) {
   DdsConfig c;
   if (!doc.contains("dds")) return c;
-  const Json& d = r.object(doc["dds"], "dds", {"domain", "interfaces", "status_rate_hz", "security", "allow_insecure_network"});
+  const Json& d = r.object(doc["dds"], "dds", {"domain", "interfaces", "status_rate_hz", "object_pose_max_age", "security", "allow_insecure_network"});
   c.domain = r.integer(d, "dds", "domain", c.domain, 0, 232);
   c.status_rate_hz = r.number(d, "dds", "status_rate_hz", c.status_rate_hz, 0.1, 1000.0);
+  c.object_pose_max_age = r.number(d, "dds", "object_pose_max_age", c.object_pose_max_age, 0.01, 60.0);
   if (d.contains("interfaces")) {
     if (!d["interfaces"].is_array()) r.fail("dds.interfaces", "expected a list of interface names");
     for (std::size_t i = 0; i < d["interfaces"].size(); ++i) {

@@ -63,11 +63,14 @@ DdsAdapter::DdsAdapter(service::GraspService& service, const config::DaemonConfi
       logger_(std::move(logger)),
       participant_(TransportSettings{config.dds.domain, config.dds.interfaces, config.dds.security}, "graspd"),
       status_period_ns_(static_cast<std::int64_t>(1e9 / config.dds.status_rate_hz)),
-      normal_forces_(static_cast<std::size_t>(config.hand.model.fingerCount()), 0.0) {
+      normal_forces_(static_cast<std::size_t>(config.hand.model.fingerCount()), 0.0),
+      object_poses_(config.dds.object_pose_max_age) {
   // Every endpoint now, so that clients match before the first goal.
   wakeup_ = std::make_unique<ReaderWakeup>(*this);
   (void)participant_.reader(Topic::Goal).set_listener(wakeup_.get(), eprosima::fastdds::dds::StatusMask::data_available());
   (void)participant_.reader(Topic::Command).set_listener(wakeup_.get(), eprosima::fastdds::dds::StatusMask::data_available());
+  // No wake-up for poses: a goal that asks for one takes what the pass before it read.
+  (void)participant_.reader(Topic::ObjectPose);
   (void)participant_.writer(Topic::Status);
   (void)participant_.writer(Topic::Plan);
   (void)participant_.writer(Topic::Forces);
@@ -164,6 +167,7 @@ void DdsAdapter::takeGoals() {
     try {
       checkGoalBounds(goal_sample_, config_.limits);  // first: a few comparisons, whatever was sent
       service::GoalRequest request = goalRequest(goal_sample_, config_);
+      if (request.pose_source == sequencer::ObjectPoseSource::Topic) request.observed = object_poses_.observed(rt::monotonicNowNs());
       if (service_.submitGoal(std::move(request))) continue;
       note.reason = "graspd's goal intake is full (16 goals wait to be checked); send it again";
     } catch (const online::InvalidInput& e) {
@@ -172,6 +176,20 @@ void DdsAdapter::takeGoals() {
       note.reason = e.what();
     }
     refuse(note);
+  }
+}
+
+void DdsAdapter::takeObjectPoses() {
+  for (int k = 0; k < kSamplesPerPass && takeNext(participant_.reader(Topic::ObjectPose), pose_sample_); ++k) {
+    const std::string refusal = object_poses_.offer(pose_sample_, rt::monotonicNowNs());
+    if (refusal.empty()) continue;
+    std::uint64_t held_back = 0;
+    const bool log = pose_refusal_log_.allow(rt::monotonicNowNs(), held_back);
+    if (held_back > 0) logger_->warn("DDS: … and {} more graspd/object_pose samples refused in the second before", held_back);
+    if (log)
+      logger_->warn("DDS: graspd/object_pose sample from \"{}\" refused ({} of {} since start): {}",
+                    logging::printable(pose_sample_.source(), ObjectPoseInbox::kSourceBytes), object_poses_.refused(),
+                    object_poses_.received(), logging::printable(refusal, 1024));
   }
 }
 
@@ -268,6 +286,7 @@ void DdsAdapter::run() {
   while (running_.load()) {
     incoming_.store(false);  // before the takes: a sample arriving during them wakes the next wait
     takeCommands();  // first: an abort never waits behind a burst of goals
+    takeObjectPoses();  // before the goals: a goal sent just after a pose finds it
     takeGoals();
     publishOutgoing();
     const std::int64_t now = rt::monotonicNowNs();

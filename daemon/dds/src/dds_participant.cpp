@@ -27,7 +27,7 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-constexpr std::size_t kTopics = 7;
+constexpr std::size_t kTopics = 8;
 // Participants on one machine find each other by unicast to 127.0.0.1 on the ports of these
 // many participant ids (graspd, its clients and tests at once).
 constexpr std::uint32_t kLocalParticipants = 32;
@@ -43,6 +43,7 @@ fdds::TypeSupport typeSupport(Topic t) {
     case Topic::Forces: return fdds::TypeSupport(new graspd::GraspForcesPubSubType());
     case Topic::Refusal: return fdds::TypeSupport(new graspd::GraspRefusalPubSubType());
     case Topic::Result: return fdds::TypeSupport(new graspd::GraspResultPubSubType());
+    case Topic::ObjectPose: return fdds::TypeSupport(new graspd::ObjectPoseSamplePubSubType());
   }
   return fdds::TypeSupport(new graspd::GraspStatusPubSubType());
 }
@@ -107,7 +108,7 @@ void applyQos(Qos& q, Topic t) {
 const char* topicName(Topic t) {
   static constexpr std::array<const char*, kTopics> kNames{"graspd/goal", "graspd/command", "graspd/status",
                                                           "graspd/plan", "graspd/forces", "graspd/refusal",
-                                                          "graspd/result"};
+                                                          "graspd/result", "graspd/object_pose"};
   return kNames[index(t)];
 }
 
@@ -115,7 +116,7 @@ const char* typeName(Topic t) {
   static constexpr std::array<const char*, kTopics> kNames{"graspd::GraspGoal", "graspd::GraspCommand",
                                                           "graspd::GraspStatus", "graspd::GraspPlan",
                                                           "graspd::GraspForces", "graspd::GraspRefusal",
-                                                          "graspd::GraspResult"};
+                                                          "graspd::GraspResult", "graspd::ObjectPoseSample"};
   return kNames[index(t)];
 }
 
@@ -128,6 +129,9 @@ TopicQos topicQos(Topic t) {
     case Topic::Forces: return {true, false, 4};
     case Topic::Refusal:
     case Topic::Result: return {true, false, 64};
+    // Best-effort: a reader so matches a perception node's writer of either reliability; only
+    // the newest pose counts, so a lost one is replaced by the next.
+    case Topic::ObjectPose: return {false, false, 1};
   }
   return {};
 }

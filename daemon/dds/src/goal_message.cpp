@@ -126,9 +126,10 @@ service::GoalRequest goalRequest(const graspd::GraspGoal& g, const config::Daemo
   switch (o.pose_source()) {
     case graspd::POSE_FROM_GOAL: r.pose_source = sequencer::ObjectPoseSource::Goal; break;
     case graspd::POSE_FROM_LAST_PUT_DOWN: r.pose_source = sequencer::ObjectPoseSource::LastPutDown; break;
+    case graspd::POSE_FROM_TOPIC: r.pose_source = sequencer::ObjectPoseSource::Topic; break;  // the adapter adds the sample
     default:
       throw InvalidInput("options.pose_source", "unknown source " + std::to_string(static_cast<int>(o.pose_source())) +
-                                                    "; expected POSE_FROM_GOAL or POSE_FROM_LAST_PUT_DOWN");
+                                                    "; expected POSE_FROM_GOAL, POSE_FROM_LAST_PUT_DOWN or POSE_FROM_TOPIC");
   }
   if (g.uncertainty().center_of_mass_given())
     r.center_of_mass_uncertainty = finite(g.uncertainty().center_of_mass_uncertainty(), "uncertainty.center_of_mass_uncertainty");

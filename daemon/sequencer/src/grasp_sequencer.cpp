@@ -35,9 +35,13 @@ GoalRefusal GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
     return {"", "goal \"" + goal_.id + "\" is running (state " +
                     std::string(toString(pending_start_ ? GraspState::Planning : state_)) + ")"};
   if (!goal.request) return {"", "the goal has no request"};
+  std::string note;
   if (goal.pose_source == ObjectPoseSource::LastPutDown)
     if (GoalRefusal refused = placeAtLastPutDown(goal); !refused.empty()) return refused;
+  if (goal.pose_source == ObjectPoseSource::Topic)
+    if (GoalRefusal refused = placeAtObserved(goal, note); !refused.empty()) return refused;
   goal_ = std::move(goal);
+  start_note_ = std::move(note);
   ++plan_counter_;
   outcome_ = Outcome::None;
   cause_.clear();
@@ -358,6 +362,8 @@ SequencerActions GraspSequencer::step(const SequencerInputs& in) {
   }
   if (pending_start_) {
     pending_start_ = false;
+    if (!start_note_.empty()) out.events.push_back(std::move(start_note_));
+    start_note_.clear();
     start_wrist_ = fromWristPose(s.arm.pose);
     if (goal_.plan) {
       state_ = GraspState::Planning;

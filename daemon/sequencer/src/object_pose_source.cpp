@@ -10,6 +10,7 @@ std::string_view toString(ObjectPoseSource source) noexcept {
   switch (source) {
     case ObjectPoseSource::Goal: return "goal";
     case ObjectPoseSource::LastPutDown: return "last_put_down";
+    case ObjectPoseSource::Topic: return "topic";
   }
   return "?";
 }

@@ -5,35 +5,11 @@
 // "Reactions by state".
 #include <cstdio>
 
-#include "config/object_relocation.hpp"
 #include "planner_online/degrees.hpp"
-#include "planner_online/invalid_input.hpp"
 #include "sequencer/grasp_motion.hpp"
 #include "sequencer/grasp_sequencer.hpp"
 
 namespace graspd::sequencer {
-
-GoalRefusal GraspSequencer::placeAtLastPutDown(GraspGoal& goal) const {
-  const char* field = "options.pose_source";
-  if (!last_put_down_)
-    return {field, std::string(field) + ": graspd knows no put-down of an object since it started, or a later grasp touched it: give the pose in the goal"};
-  const RestingObject& rest = *last_put_down_;
-  const config::ObjectRequest& declared = goal.request->object;
-  if (!sameObject(declared.dimensions, rest.dimensions))
-    return {field, std::string(field) + ": the last object put down (goal \"" + rest.goal_id + "\", a " +
-                       std::string(config::shapeName(rest.dimensions)) + " " + config::dimensionsJson(rest.dimensions).dump() +
-                       ") is not this goal's " + std::string(declared.shape()) + " " +
-                       config::dimensionsJson(declared.dimensions).dump()};
-  try {
-    auto request = std::make_shared<config::PlanRequest>(config::relocatedRequest(*goal.request, rest.pose, field));
-    if (goal.plan)
-      goal.plan = std::make_shared<config::PlannedGrasp>(config::relocatedPlan(*goal.plan, declared.pose, rest.pose, field));
-    goal.request = std::move(request);
-  } catch (const online::InvalidInput& e) {
-    return {e.field(), e.what()};
-  }
-  return {};
-}
 
 void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what) {
   const control::LoopSnapshot& s = *in.loop;

@@ -446,10 +446,12 @@ config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
         {"problem", last_failed_answer_->problem ? config::forceProblemJson(*last_failed_answer_->problem) : config::Json()}};
   r["object_fit"] = record_object_fit_;
   r["attempts"] = record_attempts_;
-  if (goal_.request)
+  if (goal_.request) {
     r["object"] = config::Json{{"pose_source", std::string(toString(goal_.pose_source))},
                                {"pose", config::poseJson(goal_.request->object.pose)},
                                {"put_down_pose", record_put_down_}};
+    if (goal_.observed) r["object"]["observed"] = config::Json{{"source", goal_.observed->source}, {"age_s", goal_.observed->age}};
+  }
   return r;
 }
 

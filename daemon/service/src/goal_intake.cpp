@@ -121,6 +121,7 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
   goal.center_of_mass_uncertainty = request.center_of_mass_uncertainty;
   goal.plan = request.plan;
   goal.pose_source = request.pose_source;
+  goal.observed = request.observed;
   if (parsed->task) {
     goal.mass = parsed->task->mass;
     if (request.mass && *request.mass != goal.mass)

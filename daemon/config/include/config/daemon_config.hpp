@@ -176,6 +176,10 @@ struct DdsConfig {
   int domain = 0;
   std::vector<std::string> interfaces;  // empty: shared memory and loopback only
   double status_rate_hz = 100.0;
+  // s, 1: the oldest graspd/object_pose sample a goal with POSE_FROM_TOPIC may take (its latency
+  // plus its time at graspd). A perception node writes at 10–30 Hz; a second without a word means
+  // it stopped, and an object seen a second ago may have been moved since.
+  double object_pose_max_age = 1.0;
   // DDS Security (docs/dds.md, "Security"): off when empty. Required once `interfaces` names a
   // network interface, unless allow_insecure_network says in so many words that anyone on that
   // network may command the hand.

@@ -1,6 +1,7 @@
 // DdsAdapter: graspd's public DDS interface (docs/dds.md) on graspd's internal one. It reads
 // graspd/goal and graspd/command and hands them to the GraspService; it writes graspd/plan and
-// graspd/forces as the worker answers, graspd/refusal for every refusal, graspd/result for every
+// graspd/forces as the worker answers, keeps the newest graspd/object_pose sample for goals that
+// ask for it (object_pose_inbox.hpp), graspd/refusal for every refusal, graspd/result for every
 // goal that ended (once its record is written: goal_results.hpp), and graspd/status at
 // dds.status_rate_hz from the loop's snapshot buffer and the service's status.
 //
@@ -32,6 +33,7 @@
 #include "config/daemon_config.hpp"
 #include "dds/dds_participant.hpp"
 #include "dds/goal_results.hpp"
+#include "dds/object_pose_inbox.hpp"
 #include "dds/status_message.hpp"
 #include "logging/log_rate_limit.hpp"
 #include "graspd.h"
@@ -74,6 +76,7 @@ class DdsAdapter : public service::GraspListener {
   };
   void run();
   void takeGoals();
+  void takeObjectPoses();
   void takeCommands();
   void publishOutgoing();
   void publishStatus();
@@ -101,6 +104,9 @@ class DdsAdapter : public service::GraspListener {
   graspd::GraspResult result_sample_;
   graspd::GraspGoal goal_sample_;
   graspd::GraspCommand command_sample_;
+  graspd::ObjectPoseSample pose_sample_;
+  ObjectPoseInbox object_poses_;
+  logging::LogRateLimit pose_refusal_log_{1};  // a perception node's stream of bad samples: a line a second
   std::array<std::string, 4> command_ids_;  // per command kind: the goal_id it was sent with
 
   std::atomic<bool> running_{false};

@@ -10,6 +10,7 @@
 //   graspd/forces    graspd::GraspForces   reliable, volatile, keep-last 4
 //   graspd/refusal   graspd::GraspRefusal  reliable, volatile, keep-last 64
 //   graspd/result    graspd::GraspResult   reliable, volatile, keep-last 64
+//   graspd/object_pose  graspd::ObjectPoseSample  best-effort, volatile, keep-last 1
 //
 // Goals and commands are keep-all on both ends: a full reader turns a sample away and the
 // writer sends it again (nothing is overwritten unread), and a writer whose 64 samples are not
@@ -47,7 +48,7 @@ class DataWriter;
 
 namespace graspd::dds {
 
-enum class Topic : std::uint8_t { Goal, Command, Status, Plan, Forces, Refusal, Result };
+enum class Topic : std::uint8_t { Goal, Command, Status, Plan, Forces, Refusal, Result, ObjectPose };
 
 const char* topicName(Topic topic);  // "graspd/goal", …
 const char* typeName(Topic topic);   // "graspd::GraspGoal", …

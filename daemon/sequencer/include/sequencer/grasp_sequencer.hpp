@@ -50,9 +50,11 @@ struct GraspGoal {
   std::optional<double> contact_uncertainty;  // δp_max of the force LP, m; default: config
   // δc of the force LP, m; default: the task's (or, without a task, the config's).
   std::optional<double> center_of_mass_uncertainty;
-  // Where the object is: as `request` declares it, or where graspd last put it down (submit()
-  // moves the request, and a supplied plan with it, there).
+  // Where the object is: as `request` declares it, where graspd last put it down, or where a
+  // perception node saw it (`observed`); submit() moves the request, and a supplied plan with
+  // it, there.
   ObjectPoseSource pose_source = ObjectPoseSource::Goal;
+  std::optional<ObservedObject> observed;  // with ObjectPoseSource::Topic
 };
 
 // Why submit() did not take a goal: the IDL field at fault (empty when graspd's state refused
@@ -248,6 +250,9 @@ class GraspSequencer {
   void rememberPutDown(SequencerActions& out);
   // submit(): the goal's request and plan moved to where the last put-down left the object.
   GoalRefusal placeAtLastPutDown(GraspGoal& goal) const;
+  // submit(): the goal's request and plan moved to where a perception node saw the object;
+  // `note` says where, for the goal's first event.
+  GoalRefusal placeAtObserved(GraspGoal& goal, std::string& note) const;
   void nextTaskState(std::int64_t now_ns, SequencerActions& out);
   config::Json recordJson(std::int64_t now_ns) const;
   // HOLDING and TASK: takes the worker's newest answer; false when the grasp failed on it.
@@ -301,6 +306,7 @@ class GraspSequencer {
   Eigen::VectorXd unloaded_;  // rad: every motor at its link, the springs unloaded, once it rests
   Eigen::VectorXd lift_off_;  // rad: then the fingers lifted off it before the hand opens
   std::optional<RestingObject> last_put_down_;  // the newest object set down and let go
+  std::string start_note_;  // submit() → the goal's first step: said as it starts (where its object is)
   Eigen::Isometry3d back_out_ = Eigen::Isometry3d::Identity();   // where the open hand then retreats to
   Eigen::Vector3d rest_centre_ = Eigen::Vector3d::Zero();         // {W}: the object located at CONTACT
   Eigen::VectorXd open_, preshape_, closing_target_;

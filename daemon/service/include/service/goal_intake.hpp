@@ -30,9 +30,11 @@ struct GoalRequest {
   // which also shapes the plan's task wrench set).
   std::optional<double> center_of_mass_uncertainty;
   std::shared_ptr<const config::PlannedGrasp> plan;  // supplied with the goal: no planning
-  // Where the object is: the request's pose, or where graspd last put it down (the sequencer
-  // moves the request and the plan there when it takes the goal).
+  // Where the object is: the request's pose, where graspd last put it down, or where a
+  // perception node saw it (`observed`, the adapter's newest fresh graspd/object_pose sample);
+  // the sequencer moves the request and the plan there when it takes the goal.
   sequencer::ObjectPoseSource pose_source = sequencer::ObjectPoseSource::Goal;
+  std::optional<sequencer::ObservedObject> observed;
 };
 
 sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonConfig& config);
