@@ -7,6 +7,7 @@ add_library(graspd_config
   src/force_problem_document.cpp
   src/hand_config.cpp
   src/json_fields.cpp
+  src/plan_file.cpp
   src/plan_request.cpp
   src/planned_grasp.cpp
   src/table_plane.cpp

@@ -30,6 +30,9 @@ using graspd::testing::ScratchDirectory;
 using Catch::Matchers::Contains;
 
 inline const std::string kSeedTask = configPath("scenarios/seed_cylinder_task.yaml");
+// Its stored reference plan, as `graspctl plan` wrote it: `graspctl goal --plan` executes it
+// without planning, for cases whose subject is not planning (20 s of each sanitized goal).
+inline const std::string kSeedPlan = std::string(GRASPD_SOURCE_DIR) + "/tests/planner/reference_plans/seed_cylinder_task.plan.json";
 
 inline void replace(std::string& text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);

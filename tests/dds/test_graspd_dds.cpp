@@ -81,7 +81,7 @@ TEST_CASE("An abort while the fingers close ends in the open hand, idle, the goa
   // A long hold: graspctl abort's own start takes seconds under the sanitizers, and an abort that
   // came after the hold (in RELEASE) would be moot. Within it, the abort meets the closing or the
   // grasp it made; either way the goal ends aborted, the hand at its pre-shape.
-  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "aborted", "--json", "--skip-task", "--hold-time", "60"}, "goal.log");
+  auto goal = rig.graspctl({"goal", kSeedTask, "--plan", kSeedPlan, "--id", "aborted", "--json", "--skip-task", "--hold-time", "60"}, "goal.log");
   // Mid-closing: 0.5 s into CLOSING, the farthest-travelling joint has come ~0.2 rad from the
   // pre-shape at limits.closing_speed_deg_s = 25 (unless a contact stopped it first).
   std::int64_t closing_since = 0;
@@ -318,7 +318,7 @@ TEST_CASE("Malformed goals and object poses are refused by name while graspd ser
 TEST_CASE("Killing graspd mid-grasp leaves a record directory a restarted graspd serves from") {
   DdsRig rig(213);
   rig.ready();
-  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "killed", "--skip-task"}, "goal.log");
+  auto goal = rig.graspctl({"goal", kSeedTask, "--plan", kSeedPlan, "--id", "killed", "--skip-task"}, "goal.log");
   rig.waitStatus([](const graspd::GraspStatus& s) { return s.goal_id() == "killed" && s.state() == "CLOSING"; },
                  kGoalSeconds, "CLOSING");
   rig.graspd->signal(SIGKILL);

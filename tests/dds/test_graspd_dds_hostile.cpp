@@ -169,7 +169,7 @@ TEST_CASE("Hostile goals while a goal runs are answered or counted, an abort beh
   CHECK(rss_after < rss_before + (150u << 20));
   // graspd serves on: the next valid goal succeeds.
   rig.waitStatus([](const graspd::GraspStatus& st) { return st.state() == "IDLE"; }, 300.0, "IDLE");
-  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "after", "--skip-task"}, "after.log");
+  auto goal = rig.graspctl({"goal", kSeedTask, "--plan", kSeedPlan, "--id", "after", "--skip-task"}, "after.log");
   const auto end = goal->wait(kGoalSeconds);
   INFO("graspctl goal: " << goal->output());
   REQUIRE(end);

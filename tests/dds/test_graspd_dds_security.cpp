@@ -112,7 +112,7 @@ TEST_CASE("With DDS Security an observer only watches, and an operator's seed go
   requireUntouched(rig, "after the observer's goal, abort and reset, and the perception node's goal");
 
   // The operator's goal: the seed's task, held and put back.
-  auto goal = rig.graspctl({"goal", kSeedTask, "--id", "operator-seed", "--skip-task", "--hold-time", "1", "--json",
+  auto goal = rig.graspctl({"goal", kSeedTask, "--plan", kSeedPlan, "--id", "operator-seed", "--skip-task", "--hold-time", "1", "--json",
                             "--security", pki + "/operator"},
                            "operator-goal.log");
   const auto done = goal->wait(kGoalSeconds);

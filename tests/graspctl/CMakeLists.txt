@@ -26,3 +26,10 @@ add_test(NAME "graspctl: forces for the seed posture of Fig. 7.6"
 set_tests_properties("graspctl: forces for the seed posture of Fig. 7.6" PROPERTIES
                      PASS_REGULAR_EXPRESSION "\"feasible\": true")
 
+
+# graspctl goal --plan: a plan file made for the object elsewhere is refused by its field before
+# anything is sent (exit 1; no graspd is needed to say so).
+add_test(NAME "graspctl: goal --plan refuses a plan made for the object at another pose"
+         COMMAND sh -c "sed -e 's/position: \\[0.55, 0.0, 0.25\\]/position: [0.56, 0.0, 0.25]/' -e 's#[.][.]/hands/#${PROJECT_SOURCE_DIR}/config/hands/#' ${PROJECT_SOURCE_DIR}/config/scenarios/seed_cylinder_task.yaml > goal_moved.yaml && $<TARGET_FILE:graspctl> goal goal_moved.yaml --plan ${PROJECT_SOURCE_DIR}/tests/planner/reference_plans/seed_cylinder_task.plan.json --connect-timeout 1; test $? -eq 1")
+set_tests_properties("graspctl: goal --plan refuses a plan made for the object at another pose" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "graspctl goal: --plan [^ ]*seed_cylinder_task.plan.json: object.pose: the plan was made for the object at another pose")

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "config/document_file.hpp"
+#include "config/plan_file.hpp"
 #include "config/plan_request.hpp"
 #include "dds/goal_message.hpp"
 #include "dds/plan_message.hpp"
@@ -226,6 +227,18 @@ std::optional<GoalFromFile> goalFromFile(const std::string& path, const std::str
   } catch (const std::exception& e) {
     err << "graspctl goal: " << e.what() << "\n";
     return std::nullopt;
+  }
+  if (options.plan_file) {
+    try {
+      worker::PlanAnswer answer;
+      answer.goal_name = id;
+      answer.plan = config::plannedGraspFromFile(config::readDocumentFile(*options.plan_file), g.request);
+      g.goal.options().use_plan(true);
+      g.goal.options().plan(dds::planMessage(id, answer, g.request.hand.model));
+    } catch (const std::exception& e) {
+      err << "graspctl goal: --plan " << *options.plan_file << ": " << e.what() << "\n";
+      return std::nullopt;
+    }
   }
   g.goal.options().skip_task(options.skip_task);
   g.goal.options().pose_source(options.pose_source);

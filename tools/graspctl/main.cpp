@@ -125,6 +125,9 @@ std::function<int()> defineClient(CLI::App& app, Client& c) {
                    "an object of its shape and size down) or topic (the newest graspd/object_pose sample)")
       ->transform(CLI::CheckedTransformer(sources))
       ->default_str("goal");
+  goal->add_option("--plan", c.goal.plan_file, "execute this plan file of graspctl plan (made for the file's object and "
+                                                "pose) instead of planning")
+      ->check(CLI::ExistingFile);
   goal->add_option("--plan-svg", c.goal.plan_svg, "draw the plan into this SVG file when it arrives");
   goal->add_option("--output", c.goal.output, "keep the run in this folder: the plan, its figure, every message, "
                                               "the plot of the run and the grasp record");
