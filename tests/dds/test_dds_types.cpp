@@ -131,9 +131,14 @@ TEST_CASE("Every field of a goal, a status, a plan and forces survives the wire"
   status.loop().cycles(123456789012ULL);
   status.loop().wake_latency_p99(74e-6);
   status.stamp_ns(1'700'000'000'123'456'789LL);
+  status.object_poses(312);
+  status.object_poses_refused(2);
+  status.object_pose_source("camera-1");
+  status.object_pose_age(0.035);
   const graspd::GraspStatus status_back = roundTrip<graspd::GraspStatusPubSubType>(status);
   CHECK(status_back == status);
   CHECK(status_back.stamp_ns() == 1'700'000'000'123'456'789LL);
+  CHECK(status_back.object_pose_source() == "camera-1");  // the appended fields, after the old ones
 
   graspd::GraspPlan plan;
   plan.goal_id("seed-1");

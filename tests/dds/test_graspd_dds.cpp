@@ -249,6 +249,12 @@ TEST_CASE("Malformed goals and object poses are refused by name while graspd ser
     bad.pose().orientation().w(2.0);
     node.say(bad);
     refused(from_topic("bad-pose"), "(from \"perception-test\") was refused: pose.orientation");
+    // The status says it too, for the node to see: the newest sample, refused, and why.
+    const graspd::GraspStatus heard = rig.waitStatus([](const graspd::GraspStatus& st) { return st.object_poses_refused() > 0; },
+                                                     30.0, "counting the refused pose");
+    CHECK(heard.object_pose_source() == "perception-test");
+    CHECK_THAT(heard.object_pose_refusal(), Contains("pose.orientation"));
+    CHECK(heard.object_poses() >= heard.object_poses_refused());
     graspd::ObjectPoseSample stale = seenAt(object);
     stale.latency(1.5);
     node.say(stale);
@@ -270,6 +276,14 @@ TEST_CASE("Malformed goals and object poses are refused by name while graspd ser
   INFO("graspctl object-pose:\n" << seen->output());
   REQUIRE(seen->output().find("Hz, for") != std::string::npos);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a few samples at graspd
+  const graspd::GraspStatus usable = rig.waitStatus(
+      [](const graspd::GraspStatus& st) { return st.object_pose_source() == "graspctl-test"; }, 30.0, "the node's pose");
+  CHECK(usable.object_pose_refusal().empty());
+  CHECK(usable.object_pose_age() >= 0.0);
+  CHECK(usable.object_pose_age() < 1.0);  // fresh: within dds.object_pose_max_age (written every 50 ms)
+  auto told = rig.graspctl({"status"}, "status-pose.log");
+  REQUIRE(told->wait(60.0) == std::optional<int>(0));
+  CHECK_THAT(told->output(), Contains("object pose: newest from \"graspctl-test\"") && Contains("passed its checks"));
 
   REQUIRE(rig.client->send(from_topic("valid")));
   rig.waitStatus([](const graspd::GraspStatus& s) { return s.goal_id() == "valid" && s.state() == "REACHING"; },

@@ -117,6 +117,18 @@ TEST_CASE("A goal takes the newest graspd/object_pose sample only while it is fr
     REQUIRE(inbox.offer(moved, kSecond / 5).empty());
     CHECK(inbox.observed(kSecond / 4).pose.translation().x() == 0.61);
   }
+  SECTION("what the status shows of the newest sample: its source, its age now and its refusal") {
+    CHECK(inbox.newestAge(kSecond) == -1.0);  // none yet
+    REQUIRE(inbox.offer(cylinder(), 3 * kSecond).empty());
+    CHECK(inbox.newestAge(3 * kSecond + kSecond / 2) == Approx(0.54).epsilon(1e-12));  // 0.04 s latency + 0.5 s
+    CHECK(inbox.newestSource() == "camera-1");
+    CHECK(inbox.newestRefusal().empty());
+    graspd::ObjectPoseSample bad = cylinder();
+    bad.latency(-1.0);
+    (void)inbox.offer(bad, 4 * kSecond);
+    CHECK(inbox.newestAge(4 * kSecond + kSecond / 5) == Approx(0.2).epsilon(1e-12));  // its time at graspd alone
+    CHECK_THAT(inbox.newestRefusal(), Catch::StartsWith("latency:"));
+  }
   SECTION("a refused source is escaped in the refusal, not passed on") {
     graspd::ObjectPoseSample bad = cylinder();
     bad.source("cam\x1b[2J");
@@ -127,5 +139,6 @@ TEST_CASE("A goal takes the newest graspd/object_pose sample only while it is fr
     } catch (const graspd::online::InvalidInput& e) {
       CHECK(std::string(e.what()).find('\x1b') == std::string::npos);
     }
+    CHECK(inbox.newestSource().find('\x1b') == std::string::npos);
   }
 }

@@ -96,6 +96,12 @@ config::Json statusJson(const graspd::GraspStatus& s) {
           {"loop", loopJson(l)},
           {"goal_loop", loopJson(s.goal_loop())},
           {"devices", {{"hand", deviceJson(s.hand())}, {"arm", deviceJson(s.arm())}, {"tactile", deviceJson(s.tactile())}}},
+          {"object_pose",
+           {{"samples", s.object_poses()},
+            {"refused", s.object_poses_refused()},
+            {"source", s.object_pose_source()},
+            {"age", s.object_pose_age()},
+            {"refusal", s.object_pose_refusal()}}},
           {"stamp_ns", s.stamp_ns()}};
 }
 

@@ -93,6 +93,10 @@ int runStatus(const ClientOptions& client, std::ostream& out, std::ostream& err)
       << s.goal_loop().cycles() << " cycles, " << s.goal_loop().overruns() << " overruns, wake p99 "
       << s.goal_loop().wake_latency_p99() * 1e6 << " us\n";
   out << deviceTable(s);
+  if (s.object_poses() > 0)
+    out << "object pose: newest from \"" << s.object_pose_source() << "\", " << s.object_pose_age() << " s old, "
+        << (s.object_pose_refusal().empty() ? "passed its checks" : "refused: " + s.object_pose_refusal()) << " (" << s.object_poses()
+        << " samples, " << s.object_poses_refused() << " refused, since graspd started)\n";
   return 0;
 }
 

@@ -278,6 +278,11 @@ void DdsAdapter::publishStatus() {
   m.goals_lost(participant_.samplesLost(Topic::Goal));
   m.goals_deferred(participant_.samplesRejected(Topic::Goal));
   m.commands_lost(participant_.samplesLost(Topic::Command));
+  m.object_poses(object_poses_.received());
+  m.object_poses_refused(object_poses_.refused());
+  m.object_pose_source(object_poses_.newestSource());
+  m.object_pose_age(object_poses_.newestAge(rt::monotonicNowNs()));
+  m.object_pose_refusal(boundedFailure(object_poses_.newestRefusal()));
   (void)participant_.writer(Topic::Status).write(&m);
 }
 

@@ -71,6 +71,11 @@ std::string ObjectPoseInbox::offer(const graspd::ObjectPoseSample& sample, std::
   }
 }
 
+double ObjectPoseInbox::newestAge(std::int64_t now_ns) const {
+  if (received_ == 0) return -1.0;
+  return (newest_ ? newest_->age : 0.0) + static_cast<double>(now_ns - received_ns_) * 1e-9;
+}
+
 sequencer::ObservedObject ObjectPoseInbox::observed(std::int64_t now_ns) const {
   const char* field = "options.pose_source";
   if (received_ == 0)

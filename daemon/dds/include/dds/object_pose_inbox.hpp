@@ -46,6 +46,12 @@ class ObjectPoseInbox {
 
   std::uint64_t received() const { return received_; }
   std::uint64_t refused() const { return refused_; }
+  // The newest sample as the status shows it: its source (escaped), its age at now_ns (s: its
+  // latency plus its time at graspd, or for a refused one its time at graspd alone; −1: none
+  // yet) and its refusal ("" when it passed).
+  const std::string& newestSource() const { return newest_source_; }
+  double newestAge(std::int64_t now_ns) const;
+  const std::string& newestRefusal() const { return newest_refusal_; }
 
  private:
   double max_age_;
