@@ -274,11 +274,15 @@ void GraspService::notifySystemd(std::int64_t now_ns) {
   }
   const auto interval = notifier_->watchdogInterval();
   if (interval.count() == 0) return;
-  // Ping only while both heartbeats are fresh: the loop's (a new snapshot since the last ping)
-  // and the supervisor's own (its previous step began less than a quarter interval ago).
+  // Ping only while both heartbeats are fresh: the loop's (a new snapshot in this very step: the
+  // loop publishes every cycle, so a live loop gives each step one; a snapshot merely new since
+  // the last ping may be a quarter interval old, and a stalled loop's last one was pinged up to
+  // 0.1 s into the stall) and the supervisor's own (its previous step began less than a quarter
+  // interval ago).
   const std::int64_t quarter = interval.count() * 1000 / 4;
   const bool supervisor_fresh = now_ns - last_step_ns_ < quarter;
-  if (snapshot_.cycle != last_heartbeat_ && supervisor_fresh && now_ns - last_watchdog_ns_ >= quarter) {
+  const bool loop_fresh = snapshot_.cycle != last_heartbeat_ && last_snapshot_ns_ == now_ns;
+  if (loop_fresh && supervisor_fresh && now_ns - last_watchdog_ns_ >= quarter) {
     notifier_->watchdog();
     last_watchdog_ns_ = now_ns;
     last_heartbeat_ = snapshot_.cycle;
