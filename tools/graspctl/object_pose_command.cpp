@@ -81,7 +81,7 @@ int runObjectPose(const std::string& path, const ClientOptions& client, const Ob
     if (writer.write(&sample)) ++written;
   }
   if (client.json)
-    out << "{\"object_pose\": {\"source\": \"" << sample.source() << "\", \"samples\": " << written << "}}\n";
+    out << config::Json{{"object_pose", {{"source", sample.source()}, {"samples", written}}}}.dump() << "\n";  // a source may hold quotes
   else
     out << "object-pose: " << written << " samples written\n";
   return 0;
