@@ -218,12 +218,16 @@ TEST_CASE("DLR/HIT II driver over SOCK_SEQPACKET: status cycles, motor commands,
     REQUIRE(waitFor([&] { return status() == CycleStatus::Ok && sample.sequence > before + 2; }, 1000) >= 0);
     std::vector<double> command(sample.motor_position.begin(), sample.motor_position.begin() + 15);
     const double q_frozen = sample.joint_position[4];
+    // The spring already holds the link against gravity by a few 1e-3 N·m (a clean-clone CI run
+    // froze it at -2.6e-3): the command adds K·Δθ to that, it does not replace it.
+    const double tau_frozen = sample.joint_torque[4];
     command[4] += 0.3;
     REQUIRE(hand(driver).write(command) == CycleStatus::Ok);
-    // The motor arrives (2 rad/s: 0.15 s), the link stays: τ = K·0.3 = 0.6 N·m (K = 2 N·m/rad).
+    // The motor arrives (2 rad/s: 0.15 s), the link stays: τ grows by K·0.3 = 0.6 N·m (K = 2 N·m/rad).
     CHECK(waitFor([&] { return status() == CycleStatus::Ok && std::fabs(sample.motor_position[4] - command[4]) < 2e-4; }, 2000) >= 0);
     CHECK(sample.joint_position[4] == Approx(q_frozen).margin(2e-4));
-    CHECK(sample.joint_torque[4] == Approx(2.0 * 0.3).margin(2e-3));
+    // Margin: θ within 2e-4 rad and q within 2e-4 rad at K = 2 (8e-4 N·m), two torque LSBs (2e-4 N·m).
+    CHECK(sample.joint_torque[4] - tau_frozen == Approx(2.0 * 0.3).margin(1e-3));
   }
   SECTION("silence: Stale within stale_after_ms (10 ms) and slack") {
     REQUIRE(world->inject("silence hand on") == "ok");
