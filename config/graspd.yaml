@@ -46,6 +46,7 @@ limits:
   transfer_speed: 0.15      # m/s in free space
   approach_angular_speed_deg_s: 30
   workspace: {center: [0, 0, 0.3], radius: 0.9}
+  # pad_tilt_max_deg: 90    # every pad within this of its contact normal (docs/configuration.md); none: any tilt
   object_mass: 1.0          # kg, the heaviest object a goal may name
   object_radius: 0.15       # m, the largest bounding radius of an object a goal may name
   friction: {min: 0.05, max: 1.5}   # the friction coefficients a goal may claim

@@ -47,6 +47,7 @@ limits:
   # No table_height here (the world's table is at 0.2275): planned with the table, the seed's
   # task on its lying cylinder has no robust posture (docs/online-control.md, "Two worlds").
   workspace: {center: [0, 0, 0.3], radius: 0.9}
+  # pad_tilt_max_deg: 90    # every pad within this of its contact normal (docs/configuration.md); none: any tilt
   object_mass: 1.0          # kg, the heaviest object a goal may name
   object_radius: 0.15       # m, the largest bounding radius of an object a goal may name
   friction: {min: 0.05, max: 1.5}   # the friction coefficients a goal may claim

@@ -39,6 +39,7 @@ TEST_CASE("The default configuration loads with its documented values in SI unit
   CHECK(c.timeouts.shutdown == 20.0);
   CHECK(c.sequence.grasp_attempts == 3);
   CHECK(c.dds.object_pose_max_age == 1.0);
+  CHECK_FALSE(c.limits.pad_tilt_max);  // any tilt, as the seed
   CHECK(c.world == graspd::config::WorldKind::Hardware);
 }
 
@@ -117,6 +118,17 @@ TEST_CASE("Each configuration error names the file, the line and the key path", 
     const ConfigError fraction = errorOf(variant(dir, "  grasp_attempts: 3", "  grasp_attempts: 2.5"));
     CHECK(fraction.key() == "sequence.grasp_attempts");
     CHECK(std::string(fraction.what()).find("expected an integer") != std::string::npos);
+  }
+  SECTION("a pad tilt of nothing or beyond a half turn; 60° is taken in radians") {
+    const std::string line = "  # pad_tilt_max_deg: 90";
+    for (const char* tilt : {"0", "-10", "181"}) {
+      const ConfigError e = errorOf(variant(dir, line, std::string("  pad_tilt_max_deg: ") + tilt));
+      CHECK(e.key() == "limits.pad_tilt_max_deg");
+      CHECK(std::string(e.what()).find("expected a number in [1, 180]") != std::string::npos);
+    }
+    const auto c = loadDaemonConfig(variant(dir, line, "  pad_tilt_max_deg: 60"));
+    REQUIRE(c.limits.pad_tilt_max);
+    CHECK(*c.limits.pad_tilt_max == Approx(M_PI / 3).epsilon(1e-15));
   }
   SECTION("an object pose that may be any age, or a negative one") {
     const std::string line = "object_pose_max_age: 1.0";

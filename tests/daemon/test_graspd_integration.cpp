@@ -130,6 +130,9 @@ void graspSeedTask(graspd::mocks::PhysicsEngine engine) {
   CHECK(doc["goal"] == "seed");
   CHECK(doc["outcome"] == std::string(graspd::sequencer::toString(rig.daemon->status().outcome)));
   CHECK(doc["plan"]["feasible"] == true);
+  // graspd planned it: each finger's pad tilt off its contact normal (docs/grasp-records.md).
+  REQUIRE(doc["plan"]["pad_tilt_deg"].size() == 5);
+  for (const auto& tilt : doc["plan"]["pad_tilt_deg"]) CHECK((tilt.is_number() && tilt.get<double>() >= 0.0 && tilt.get<double>() <= 180.0));
   CHECK_FALSE(doc["approach"].get<std::string>().empty());
   CHECK(doc["force_solutions"].size() == 4);  // the hold, and each of the three task states
   for (const auto& held : doc["force_solutions"]) {
@@ -158,6 +161,11 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
 //     while the forces wind up (a contact the sheet cannot see), a re-solve is infeasible, and
 //     in the lift the index's contact goes and the thumb's is lost (`contact_lost (thumb)`).
 //   - planned with the table (workspace.table_height) the seed's task has no robust posture.
+// Measured 2026-12-24 (docs/online-control.md, "What the MuJoCo world showed next"): on the
+// table the cylinder rolls 5 mm under the index before the thumb arrives; the plan's ring and
+// index pads face 155° and 120° away from their contacts, so their contact spheres meet the
+// cylinder 5–10 mm from the plan (contact_outside_region); in a cradle (tried, not kept) HOLDING
+// is reached and the lift loses the index and then the thumb.
 // The test prints what beside the fingertips touched, and when. Run it by name.
 TEST_CASE("graspd grasps the seed's cylinder in the MuJoCo world and holds it through the task's turns", "[.][integration][mujoco][known_defect]") {
   graspSeedTask(graspd::mocks::PhysicsEngine::Mujoco);

@@ -174,6 +174,18 @@ TEST_CASE("graspd's table (limits.workspace.table_height) shapes every goal's pl
   CHECK_THAT(refusal([&] { intake(seed); }), Contains("limits.workspace.table_height") && Contains("12.5 mm below the table"));
 }
 
+TEST_CASE("graspd's pad tilt (limits.pad_tilt_max_deg) bounds every goal's plan that names none", "[pad_tilt]") {
+  graspd::config::DaemonConfig c = daemonConfig();
+  const graspd::GraspGoal seed = seedGoal();
+  auto intake = [&](const graspd::GraspGoal& g) { return graspd::service::parseGoal(graspd::dds::goalRequest(g, c), c); };
+  CHECK_FALSE(intake(seed).request->settings.problem.pad_tilt);  // none configured: any tilt
+  c.limits.pad_tilt_max = M_PI / 2;
+  const auto goal = intake(seed);
+  REQUIRE(goal.request->settings.problem.pad_tilt);
+  CHECK(goal.request->settings.problem.pad_tilt->max_tilt == M_PI / 2);
+  CHECK(goal.request->settings.problem.pad_tilt->probe_depth == graspd::planner::PadTilt{}.probe_depth);
+}
+
 TEST_CASE("A supplied plan is placed in the object frame by its world poses and checked against the fingertips") {
   const graspd::online::HandModel& hand = daemonConfig().hand.model;
   // A posture chosen directly in {O} (joints mid-range, a wrist off the object), with the

@@ -1,6 +1,7 @@
 // `graspctl plan`: running the planner and writing the plan; see plan_command.hpp.
 #include "plan_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -78,10 +79,14 @@ Json planJson(const config::PlanRequest& r, const PlannedGrasp& plan) {
     Json deviated = Json::array();
     for (int s = 0; s < plan.deviated[f].cols(); ++s)
       deviated.push_back(positionJson(plan.deviated[f].col(s)));
-    contacts.push_back(Json{{"finger", hand.finger_names[f]},
-                            {"position", positionJson(plan.contacts.col(f))},
-                            {"normal", positionJson(plan.normals.col(f))},
-                            {"deviated", deviated}});
+    Json contact{{"finger", hand.finger_names[f]},
+                 {"position", positionJson(plan.contacts.col(f))},
+                 {"normal", positionJson(plan.normals.col(f))}};
+    const auto k = static_cast<std::size_t>(f);
+    if (k < plan.pad_tilt.size())  // the pad's tilt off the contact normal; null: no pad known
+      contact["pad_tilt_deg"] = std::isnan(plan.pad_tilt[k]) ? Json(nullptr) : Json(plan.pad_tilt[k] * online::kDegreesPerRadian);
+    contact["deviated"] = deviated;
+    contacts.push_back(contact);
   }
   out["contacts"] = contacts;
   out["frame"] = "world: wrist pose, contacts, normals and deviated points; object pose as given";

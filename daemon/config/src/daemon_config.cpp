@@ -172,7 +172,8 @@ LimitsConfig readLimits(const Reader& r, const Json& doc) {
   const Json& l = r.object(doc["limits"], p,
                            {"motor_speed_deg_s", "closing_speed_deg_s", "opening_speed_deg_s",
                             "torque_margin", "fingertip_force", "approach_speed", "transfer_speed",
-                            "approach_angular_speed_deg_s", "workspace", "object_mass", "object_radius", "friction"});
+                            "approach_angular_speed_deg_s", "workspace", "object_mass", "object_radius", "friction",
+                            "pad_tilt_max_deg"});
   c.motor_speed = r.number(l, p, "motor_speed_deg_s", c.motor_speed, 1.0, 1000.0, online::kRadiansPerDegree);
   c.closing_speed = r.number(l, p, "closing_speed_deg_s", c.closing_speed, 1.0, 500.0, online::kRadiansPerDegree);
   c.opening_speed = r.number(l, p, "opening_speed_deg_s", c.opening_speed, 1.0, 500.0, online::kRadiansPerDegree);
@@ -182,6 +183,8 @@ LimitsConfig readLimits(const Reader& r, const Json& doc) {
   c.transfer_speed = r.number(l, p, "transfer_speed", c.transfer_speed, 0.001, 2.0);
   c.approach_angular_speed = r.number(l, p, "approach_angular_speed_deg_s", c.approach_angular_speed, 1.0, 180.0, online::kRadiansPerDegree);
   c.object_mass = r.number(l, p, "object_mass", c.object_mass, 0.001, 50.0);
+  if (l.contains("pad_tilt_max_deg"))
+    c.pad_tilt_max = r.number(l, p, "pad_tilt_max_deg", 0.0, 1.0, 180.0, online::kRadiansPerDegree);
   c.object_radius = r.number(l, p, "object_radius", c.object_radius, 0.005, 2.0);
   if (l.contains("friction")) {
     const std::string fp = "limits.friction";

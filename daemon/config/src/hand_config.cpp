@@ -233,6 +233,7 @@ HandConfig loadHandConfig(const std::string& path) {
     std::filesystem::path cloud(readString(doc["fingertip_cloud"], "fingertip_cloud"));
     if (cloud.is_relative()) cloud = std::filesystem::path(path).parent_path() / cloud;
     hand.fingertip_cloud = loadFingertipCloud(cloud.string());
+    for (auto& finger : hand.model.fingers) finger.pad_normal = online::padNormalAt(*hand.fingertip_cloud, finger.tip);
   }
   return hand;
 }

@@ -205,6 +205,26 @@ void parseUncertainty(const Json& doc, PlanRequest& r) {
   r.deviation_source = DeviationSource::JointError;
 }
 
+// `fingertips.pad_tilt_max_deg`: the tactile pads face their contacts (posture_problem.hpp,
+// PadTilt). The pad's normal comes from the hand's fingertip cloud, so a hand without one
+// cannot be asked.
+void parseFingertips(const Json& doc, PlanRequest& r) {
+  if (!doc.contains("fingertips")) return;
+  const Json& f = requireObject(doc["fingertips"], "fingertips");
+  rejectUnknownKeys(f, "fingertips", {"pad_tilt_max_deg"});
+  if (!f.contains("pad_tilt_max_deg")) return;
+  const double tilt = readNumber(f["pad_tilt_max_deg"], "fingertips.pad_tilt_max_deg");
+  if (!(tilt > 0.0 && tilt <= 180.0))
+    throw InvalidInput("fingertips.pad_tilt_max_deg", "must be an angle > 0 and ≤ 180 (degrees)");
+  for (std::size_t k = 0; k < r.hand.model.fingers.size(); ++k)
+    if (r.hand.model.fingers[k].pad_normal.isZero())
+      throw InvalidInput("fingertips.pad_tilt_max_deg", "the hand (" + r.hand_path + ") has no fingertip_cloud with nodes at finger " +
+                                                            r.hand.model.finger_names[k] + "'s tip: its pad's normal is unknown");
+  planner::PadTilt pad;
+  pad.max_tilt = tilt * online::kRadiansPerDegree;
+  r.settings.problem.pad_tilt = pad;
+}
+
 void parseWeights(const Json& doc, PlanRequest& r) {
   if (!doc.contains("weights")) return;
   const Json& w = requireObject(doc["weights"], "weights");
@@ -321,7 +341,7 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const
   requireObject(doc, "request");
   rejectUnknownKeys(doc, "",
                     {"description", "hand", "object", "friction", "cone_edges", "torque_scale",
-                     "uncertainty", "task", "weights", "seed", "optimizer", "workspace"});
+                     "uncertainty", "task", "weights", "seed", "optimizer", "workspace", "fingertips"});
   PlanRequest r;
   r.hand_path = resolveHand(doc, base_dir);
   std::error_code ec;
@@ -340,6 +360,7 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const
   wrench.torque_scale = doc.contains("torque_scale") ? positive(doc, "torque_scale", "")
                                                      : r.object.model->boundingRadius();
   parseUncertainty(doc, r);
+  parseFingertips(doc, r);
   parseWeights(doc, r);
   parseOptimizer(doc, r);
   if (doc.contains("seed")) {

@@ -1,13 +1,39 @@
 // The planner's answer placed in the world; see planned_grasp.hpp.
 #include "config/planned_grasp.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 #include "planner/posture_problem.hpp"
 
 namespace graspd::config {
 
 using namespace graspd::planner;
+
+namespace {
+
+// The pad's normal carried from the fingertip frame to {W} (two points of the frame, so the
+// rotation alone), against the inward contact normal.
+std::vector<double> padTilts(const HandModel& hand, const HandPosture& posture, const Matrix3X& normals,
+                             const Eigen::Isometry3d& object) {
+  std::vector<double> tilt;
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    const FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
+    if (finger.pad_normal.isZero()) {
+      tilt.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const int last = static_cast<int>(finger.rows.size()) - 1;
+    const Vector3 pad = object.linear() * (posture.linkPoint(f, last, finger.tip + finger.pad_normal) -
+                                           posture.linkPoint(f, last, finger.tip));
+    tilt.push_back(std::acos(std::clamp(pad.normalized().dot(normals.col(f)), -1.0, 1.0)));
+  }
+  return tilt;
+}
+
+}  // namespace
 
 PlannedGrasp planRequest(const PlanRequest& request, const CancelToken& cancel) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -32,6 +58,7 @@ PlannedGrasp planRequest(const PlanRequest& request, const CancelToken& cancel) 
   plan.normals.resize(3, tips.cols());
   for (int f = 0; f < tips.cols(); ++f)
     plan.normals.col(f) = -(object.linear() * request.object.model->outwardNormal(tips.col(f)));
+  plan.pad_tilt = padTilts(request.hand.model, posture, plan.normals, object);
   for (const auto& points : evaluation.deviatedContactsAt(tips)) {
     Matrix3X world(3, static_cast<Eigen::Index>(points.size()));
     for (std::size_t s = 0; s < points.size(); ++s)

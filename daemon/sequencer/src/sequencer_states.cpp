@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "config/force_problem_document.hpp"
+#include "planner_online/degrees.hpp"
 #include "sequencer/approach_planner.hpp"
 #include "sequencer/grasp_motion.hpp"
 #include "sequencer/grasp_sequencer.hpp"
@@ -421,6 +422,11 @@ config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
                              {"q_distance", plan_->result.final().q_distance},
                              {"compatibility_index", plan_->result.final().compatibility},
                              {"planner_seconds", plan_->seconds}};
+    if (!plan_->pad_tilt.empty()) {  // planned here (a supplied plan does not carry it)
+      config::Json tilts = config::Json::array();
+      for (const double t : plan_->pad_tilt) tilts.push_back(std::isnan(t) ? config::Json(nullptr) : config::Json(t / online::kRadiansPerDegree));
+      r["plan"]["pad_tilt_deg"] = tilts;
+    }
   }
   r["approach"] = approach_;
   r["contacts"] = record_contacts_;

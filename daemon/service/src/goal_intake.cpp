@@ -114,6 +114,12 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
     parsed->settings.problem.support =
         config::tablePlane(parsed->object, *parsed->table_height, parsed->table_clearance, "limits.workspace.table_height");
   }
+  // The lab's pad tilt, unless the request names its own.
+  if (!parsed->settings.problem.pad_tilt && config.limits.pad_tilt_max) {
+    planner::PadTilt pad;
+    pad.max_tilt = *config.limits.pad_tilt_max;
+    parsed->settings.problem.pad_tilt = pad;
+  }
   sequencer::GraspGoal goal;
   goal.id = request.id;
   goal.skip_task = request.skip_task;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
+
 #include "planner_online/invalid_input.hpp"
 
 namespace graspd::online {
@@ -19,6 +21,20 @@ void validateFingertipCloud(const FingertipCloud& cloud) {
                          "must index a node (0 … " + std::to_string(cloud.nodes.cols() - 1) + ")");
     }
   }
+}
+
+Vector3 padNormalAt(const FingertipCloud& cloud, const Vector3& tip) {
+  std::vector<Vector3> near;
+  for (Eigen::Index k = 0; k < cloud.nodes.cols(); ++k)
+    if ((cloud.nodes.col(k) - tip).norm() < kPadNormalRadius) near.emplace_back(cloud.nodes.col(k));
+  if (near.size() < 3) return Vector3::Zero();
+  Vector3 mean = Vector3::Zero();
+  for (const Vector3& p : near) mean += p / static_cast<double>(near.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Vector3& p : near) scatter += (p - mean) * (p - mean).transpose();
+  const Vector3 n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+  const Vector3 pad_centroid = cloud.nodes.rowwise().mean();
+  return n.dot(tip - pad_centroid) < 0.0 ? Vector3(-n) : n;
 }
 
 int nearestNodeByDistances(const FingertipCloud& cloud, const Eigen::Vector2d& c) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "planner/deviated_quality.hpp"
 #include "planner/solid_clearance.hpp"
@@ -215,12 +216,21 @@ int solidCount(const HandModel& hand) {
 
 int PostureProblem::penetrationCount() const {
   const HandModel& hand = posture_.hand();
-  return settings_.support ? 2 * solidCount(hand) + hand.fingerCount() : solidCount(hand);
+  const int solids = settings_.support ? 2 * solidCount(hand) + hand.fingerCount() : solidCount(hand);
+  return solids + (settings_.pad_tilt ? hand.fingerCount() : 0);
 }
 
 std::string PostureProblem::solidName(int row) const {
   const HandModel& hand = posture_.hand();
   const int solids = solidCount(hand);
+  const int pads = penetrationCount() - (settings_.pad_tilt ? hand.fingerCount() : 0);
+  if (row >= pads) {
+    std::ostringstream name;
+    name << hand.finger_names[static_cast<std::size_t>(row - pads)] << " pad's probe ("
+         << settings_.pad_tilt->probe_depth * 1e3 << " mm behind the pad: the pad tilted more than "
+         << std::lround(settings_.pad_tilt->max_tilt * 180.0 / std::numbers::pi) << "° off its contact normal)";
+    return name.str();
+  }
   if (row >= 2 * solids) return hand.finger_names[static_cast<std::size_t>(row - 2 * solids)] + " fingertip below the table";
   if (row >= solids) return solidName(row - solids) + " below the table";
   for (int f = 0; f < hand.fingerCount(); ++f) {
@@ -293,6 +303,25 @@ void PostureProblem::penetrationResiduals(const Eigen::VectorXd& v, Eigen::Vecto
         [&] { return posture_.handPointJacobian(posture_.toHand(d.point)); });
   }
   if (settings_.support) supportResiduals(*settings_.support, r, jac, row);
+  if (settings_.pad_tilt) padTiltResiduals(*settings_.pad_tilt, r, jac, penetrationCount() - hand.fingerCount());
+}
+
+void PostureProblem::padTiltResiduals(const PadTilt& pad, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row) {
+  const HandModel& hand = posture_.hand();
+  for (int f = 0; f < hand.fingerCount(); ++f, ++row) {
+    const FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
+    if (finger.pad_normal.isZero()) {  // nothing known of the pad: the row never binds
+      r[row] = -pad.probe_depth;
+      if (jac) jac->row(row).setZero();
+      continue;
+    }
+    // depth·cos θ − sd(x) ≤ 0 at x fixed in the fingertip frame, ∂/∂v = −∇sd(x)ᵀ ∂x/∂v.
+    const int last = static_cast<int>(finger.rows.size()) - 1;
+    const Vector3 local = finger.tip - pad.probe_depth * finger.pad_normal;
+    const Vector3 x = posture_.linkPoint(f, last, local);
+    r[row] = pad.probe_depth * std::cos(pad.max_tilt) - shape_.signedDistance(x);
+    if (jac) jac->row(row) = -signedDistanceGradient(shape_, x).transpose() * posture_.linkPointJacobian(f, last, local);
+  }
 }
 
 void PostureProblem::supportResiduals(const SupportPlane& plane, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row) {

@@ -77,6 +77,10 @@ struct LimitsConfig {
   // the hand kept table_clearance above it (config/table_plane.hpp). None: no table is known.
   std::optional<double> table_height;
   double table_clearance = 0.003;  // m
+  // rad: a goal whose request names no fingertips.pad_tilt_max_deg is planned with every tactile
+  // pad within this of its contact normal (planner/posture_problem.hpp, PadTilt). None: any tilt,
+  // as the seed's point fingertips (docs/graspctl-plan.md says what that costs).
+  std::optional<double> pad_tilt_max;
   double object_mass = 1.0;        // kg: the heaviest object a goal may name (the hand's payload)
   double object_radius = 0.15;     // m: the largest bounding radius of an object a goal may name
                                    //   (the DLR/HIT II spans about 0.2 m)

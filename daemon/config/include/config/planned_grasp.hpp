@@ -21,6 +21,10 @@ struct PlannedGrasp {
   planner::Matrix3X contacts;               // {W}, m
   planner::Matrix3X normals;                // {W}, unit, into the object
   std::vector<planner::Matrix3X> deviated;  // per finger, {W}
+  // Per finger, rad: the angle between the tactile pad's outward normal and `normals` (0: the
+  // pad faces its contact; > 90°: the finger touches with the back of its tip). Empty for a
+  // plan read from a file; NaN for a finger whose hand names no pad (posture_problem.hpp, PadTilt).
+  std::vector<double> pad_tilt;
   double seconds = 0.0;                     // wall time of the planner
 };
 

@@ -51,6 +51,9 @@ struct FingerModel {
   int actuated_count = 0;  // n_a, the joints with a motor
   std::vector<LinkMass> masses;
   Vector3 tip = Vector3::Zero();  // fingertip contact centroid in the last frame, m
+  // The tactile pad's outward unit normal at the tip, in the last frame (padNormalAt of the
+  // hand's fingertip cloud); zero when the hand file names no cloud.
+  Vector3 pad_normal = Vector3::Zero();
 };
 
 class FingerKinematics {

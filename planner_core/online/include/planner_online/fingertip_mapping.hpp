@@ -31,6 +31,13 @@ void validateFingertipCloud(const FingertipCloud& cloud);
 // The eq. 6.1 objective minimiser by exhaustive search (the reference for the table).
 int nearestNodeByDistances(const FingertipCloud& cloud, const Eigen::Vector2d& centroid);
 
+// The pad's outward unit normal at `tip` (fingertip frame): the least principal axis of the
+// cloud's nodes within kPadNormalRadius of the tip, turned away from the centroid of the whole
+// (convex) pad. Zero when fewer than 3 nodes lie that close (a tip off the pad). Both worlds'
+// contact spheres and the planner's pad-tilt constraint use it.
+inline constexpr double kPadNormalRadius = 0.003;  // m: the DLR/HIT II pad's nodes are ~1 mm apart
+Vector3 padNormalAt(const FingertipCloud& cloud, const Vector3& tip);
+
 class FingertipMap {
  public:
   // Tabulates the array's corner rectangle with square cells of side `cell` (m).

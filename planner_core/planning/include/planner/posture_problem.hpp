@@ -7,8 +7,9 @@
 //                  D′(v) ≥ m_D   or   task margin ≥ 0       (eq. 5.7 / 7.7)
 //   both:     RHC — joint limits (bounds), fingertips on the surface (equalities, eq. 5.3),
 //             abduction ordering (eq. 5.4), every link capsule and palm plate outside the
-//             object (eq. 5.5, solid_clearance.hpp) and, when the object rests on a table,
-//             above it (SupportPlane).
+//             object (eq. 5.5, solid_clearance.hpp), when the object rests on a table, above
+//             it (SupportPlane), and, when asked, each tactile pad facing its contact (PadTilt,
+//             not in the seed: its point fingertips touch with any side).
 //
 // Gradients: d_Q exactly, from the optimal LP basis through the surface-contact wrenches and
 // the posture Jacobians (at kinks the basis's one-sided derivative, see q_distance.hpp); the
@@ -57,6 +58,19 @@ struct SupportPlane {
   double clearance = 0.003;           // m the hand keeps above it
 };
 
+// The tactile pad faces its contact: the angle between the pad's outward normal (FingerModel::
+// pad_normal) and the object's inward normal at the tip stays ≤ max_tilt. Held as a point
+// `probe_depth` behind the pad centroid, inside the fingertip, staying outside the object:
+//     depth·cos(max_tilt) − sd(tip − depth·n_pad) ≤ 0,
+// which is the tilt bound to O(depth / the surface's radius of curvature) for a tip on the
+// surface (sd(tip − d·n) = d·cos(tilt) on a plane), and has the exact point Jacobian of eq. 5.5's
+// rows. Without it the seed's point fingertips may touch with the back of the fingertip, where
+// no tactile sensel is (the DLR/HIT II's pad covers its front).
+struct PadTilt {
+  double max_tilt = 1.0471975511965976;  // rad (60°)
+  double probe_depth = 0.001;            // m: ≪ the object's curvature radius, ≫ the RHC tolerance
+};
+
 struct PostureProblemSettings {
   WrenchSpaceOptions wrench;  // hard finger; center = centre of mass in {O}; torque_scale set
   QSet q = QSet::regularSimplex();
@@ -73,6 +87,7 @@ struct PostureProblemSettings {
   double force_closure_margin = 1e-3;  // m_fc
   double d_prime_margin = 1e-4;        // m_D
   std::optional<SupportPlane> support;  // none: no table (the object held in the air, a fixture)
+  std::optional<PadTilt> pad_tilt;      // none: the seed's point fingertips, any side may touch
 };
 
 // Values of every constraint family at a posture (violations ≥ 0, 0 when satisfied).
@@ -117,7 +132,8 @@ class PostureProblem {
   // fingertip signed distances (= 0), ordering q_j − q_{j+1} (≤ 0), and per hand solid (link
   // capsules finger by finger, then palm plates) radius − min sd over the solid (≤ 0); with a
   // support plane, then per solid again and per fingertip offset + clearance + radius − the
-  // lowest n·x of the solid (≤ 0: a capsule's lowest point is an end, a plate's a corner).
+  // lowest n·x of the solid (≤ 0: a capsule's lowest point is an end, a plate's a corner);
+  // with a pad tilt, then per finger the PadTilt row (a finger without a pad normal: −depth).
   int surfaceCount() const { return fingerCount(); }
   int abductionCount() const;
   int penetrationCount() const;
@@ -136,6 +152,7 @@ class PostureProblem {
  private:
   Eigen::VectorXd marginTermsAt(const Matrix3X& tips, SimplicialHull& hull) const;
   void supportResiduals(const SupportPlane& plane, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row);
+  void padTiltResiduals(const PadTilt& pad, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row);
   double compatibilityAt(const Eigen::VectorXd& v);
 
   HandPosture posture_;

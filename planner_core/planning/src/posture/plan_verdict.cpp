@@ -21,7 +21,11 @@ std::pair<ConstraintFamily, std::string> worstRhc(const StageResult& s, double t
     return {ConstraintFamily::FingertipOnSurface, text.str()};
   }
   if (c.penetration >= c.abduction) {
-    text << "the " << c.deepest_solid << " reaches " << c.penetration << " m into the object";
+    // A pad-tilt row (posture_problem.hpp, PadTilt) is a no-penetration row of a probe point.
+    if (c.deepest_solid.find("pad's probe") != std::string::npos)
+      text << "the " << c.deepest_solid << " misses its clearance by " << c.penetration << " m";
+    else
+      text << "the " << c.deepest_solid << " reaches " << c.penetration << " m into the object";
     return {ConstraintFamily::NoPenetration, text.str()};
   }
   text << "the abduction ordering is violated by " << c.abduction << " rad";
