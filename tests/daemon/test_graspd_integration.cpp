@@ -129,8 +129,11 @@ void graspSeedTask(graspd::mocks::PhysicsEngine engine) {
   const auto doc = graspd::config::Json::parse(in);
   CHECK(doc["goal"] == "seed");
   CHECK(doc["outcome"] == std::string(graspd::sequencer::toString(rig.daemon->status().outcome)));
+  // (Checked before reading: a const JSON read of a missing key is undefined behaviour.)
+  REQUIRE(doc.contains("plan"));
   CHECK(doc["plan"]["feasible"] == true);
   // graspd planned it: each finger's pad tilt off its contact normal (docs/grasp-records.md).
+  REQUIRE(doc["plan"].contains("pad_tilt_deg"));
   REQUIRE(doc["plan"]["pad_tilt_deg"].size() == 5);
   for (const auto& tilt : doc["plan"]["pad_tilt_deg"]) CHECK((tilt.is_number() && tilt.get<double>() >= 0.0 && tilt.get<double>() <= 180.0));
   CHECK_FALSE(doc["approach"].get<std::string>().empty());
