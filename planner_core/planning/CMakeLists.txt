@@ -8,6 +8,7 @@ add_library(planner
   src/glpk_lp.cpp
   src/grasp_analysis.cpp
   src/grasp_robustness.cpp
+  src/held_forces.cpp
   src/independent_contact_regions.cpp
   src/job_pool.cpp
   src/object_shape.cpp

@@ -168,7 +168,11 @@ TEST_CASE("graspd grasps the seed's cylinder in the simulated world and holds it
 // table the cylinder rolls 5 mm under the index before the thumb arrives; the plan's ring and
 // index pads face 155° and 120° away from their contacts, so their contact spheres meet the
 // cylinder 5–10 mm from the plan (contact_outside_region); in a cradle (tried, not kept) HOLDING
-// is reached and the lift loses the index and then the thumb.
+// is reached and the lift loses the index and then the thumb. A plan of the lift alone that keeps
+// the pads facing, the links clear and the held forces within the torque limits
+// (config/scenarios/seed_cylinder_lift.yaml, "A plan the fingertips can make") is touched by all
+// five fingertips in MuJoCo's first closing, and FORCE finds no forces at μ = 0.3 on the contacts
+// the fingertip spheres make, 2.4–4.2 mm from the planned ones.
 // The test prints what beside the fingertips touched, and when. Run it by name.
 TEST_CASE("graspd grasps the seed's cylinder in the MuJoCo world and holds it through the task's turns", "[.][integration][mujoco][known_defect]") {
   graspSeedTask(graspd::mocks::PhysicsEngine::Mujoco);

@@ -7,10 +7,13 @@
 // request key refused by name.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "config/document_file.hpp"
 #include "config/hand_config.hpp"
+#include "config/plan_file.hpp"
 #include "config/plan_request.hpp"
 #include "config/planned_grasp.hpp"
 #include "planner/posture_problem.hpp"
@@ -175,4 +178,44 @@ TEST_CASE("A plan asked for fingertips.pad_tilt_max_deg keeps every pad within i
                     Catch::Contains("fingertips") && Catch::Contains("pad_tilt"));
   CHECK_THROWS_WITH(parsePlanRequestText(request("hands/generic_three_finger.yaml", "fingertips: {pad_tilt_max_deg: 60}\n"), "test", "."),
                     Catch::Contains("fingertips.pad_tilt_max_deg") && Catch::Contains("fingertip_cloud"));
+}
+
+// config/scenarios/seed_cylinder_lift.yaml: the seed's lying cylinder planned as both worlds'
+// fingertips can make it. Its stored plan (test_reference_plans.cpp checks the planner makes it
+// again, bit for bit), checked at its posture from the forward kinematics, not from the plan's
+// own report: every pad within 70° of the inward normal (+1.4°, the probe's d²/(2R) at 70°:
+// 0.022 / sin 70°); every fingertip's contact sphere (mock_world.yaml's physics.contact_radius,
+// 3 mm, centred behind the pad as fingertip_sphere.hpp puts it) 2 mm above the table; every link
+// capsule 2 mm off the cylinder, sampled every 0.3 mm or less along it (a sample is never nearer
+// than the capsule's nearest point; between samples that point can be nearer by at most
+// (0.15 mm)²/(2 · 22.5 mm) < 1e-6 m on this cylinder); the contacts away from the end caps' rims.
+TEST_CASE("The seed's cylinder plans off its table with its pads facing, its fingertip spheres above the table and its links clear", "[planner][pad_tilt]") {
+  const auto request = graspd::config::readPlanRequest(configPath("scenarios/seed_cylinder_lift.yaml"));
+  REQUIRE(request.settings.problem.pad_tilt);
+  REQUIRE(request.settings.problem.support);
+  const auto plan = graspd::config::plannedGraspFromFile(
+      graspd::config::readDocumentFile(std::string(GRASPD_SOURCE_DIR) + "/tests/planner/reference_plans/seed_cylinder_lift.plan.json"),
+      request);
+  HandPosture posture(request.hand.model);
+  posture.update(plan.result.final().posture);
+  const auto& shape = *request.object.model;
+  const double contact_radius = 0.003, table_height = 0.2275, clearance = 0.002;  // m: mock_world.yaml, the scenario
+  for (int f = 0; f < posture.hand().fingerCount(); ++f) {
+    const Vector3 tip = posture.tip(f);
+    const Vector3 inward = -shape.outwardNormal(shape.project(tip));
+    const Vector3 pad = padNormalInObject(posture, f);
+    const double tilt = std::acos(std::clamp(pad.dot(inward), -1.0, 1.0)) * kDegreesPerRadian;
+    const Vector3 centre = request.object.pose * Vector3(tip - contact_radius * pad);
+    CAPTURE(f, tilt, centre.z() - contact_radius - table_height, tip.z());
+    CHECK(tilt <= 70.0 + 1.4);
+    CHECK(centre.z() - contact_radius >= table_height + clearance - 1e-6);
+    CHECK(std::abs(tip.z()) < 0.065 - 0.005);  // {O} z is the axis: 5 mm or more from a rim
+    for (const LinkCapsule& c : posture.hand().link_capsules[static_cast<std::size_t>(f)]) {
+      double nearest = 1e9;
+      for (int k = 0; k <= 200; ++k)
+        nearest = std::min(nearest, shape.signedDistance(posture.linkPoint(f, c.row, c.from + (c.to - c.from) * (k / 200.0))) - c.radius);
+      CAPTURE(c.row, nearest);
+      CHECK(nearest >= clearance - 2e-6);
+    }
+  }
 }

@@ -51,3 +51,7 @@ TEST_CASE("the seed cylinder scenario plans exactly as stored") {
 TEST_CASE("the seed cylinder task scenario plans exactly as stored") {
   requireSamePlan("seed_cylinder_task");
 }
+
+TEST_CASE("the seed cylinder lift scenario plans exactly as stored") {
+  requireSamePlan("seed_cylinder_lift");
+}

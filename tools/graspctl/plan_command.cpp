@@ -53,6 +53,23 @@ Json jointAnglesJson(const config::PlanRequest& r, const Eigen::VectorXd& v) {
   return out;
 }
 
+// task.torque_margin's check (planner/held_forces.hpp): null when no posture reached it (the
+// search ended before one was robust).
+Json heldForcesJson(const config::PlanRequest& r, const StageResult& fin) {
+  if (!fin.held) return Json(nullptr);
+  const HeldForcesVerdict& h = *fin.held;
+  Json out{{"held", h.held}, {"torque_margin", *r.task->torque_margin}, {"contact_uncertainty", r.task->contact_uncertainty}};
+  if (h.held) {
+    out["sum_normal_force"] = h.sum_normal_force;
+    out["torque_fraction"] = h.torque_fraction;  // of the limits times the margin
+    out["tightest_joint"] = h.tightest_joint;
+  } else {
+    out["failed_state"] = h.failed_state;
+    out["reason"] = h.reason;
+  }
+  return out;
+}
+
 }  // namespace
 
 config::PlanRequest readRequestArgument(const std::string& path) {
@@ -115,6 +132,7 @@ Json planJson(const config::PlanRequest& r, const PlannedGrasp& plan) {
                        {"disturbances", r.task->set.wrenches.cols()},
                        {"center_of_mass_uncertainty", r.task->center_of_mass_uncertainty},
                        {"held_by_grasp_force", fin.q_distance <= -1.0}};
+    if (r.task->torque_margin) out["task"]["held_forces"] = heldForcesJson(r, fin);
   }
   double stage2_seconds = res.stage2 ? res.stage2->seconds : 0.0;
   out["stage_times_s"] =

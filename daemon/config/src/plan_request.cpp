@@ -128,7 +128,8 @@ TaskRequest parseTask(const Json& t, double torque_scale) {
   requireObject(t, "task");
   rejectUnknownKeys(t, "task",
                     {"description", "mass", "gravity_states", "gravity", "rotation_axis",
-                     "rotation_deg", "center_of_mass_uncertainty", "grasp_force", "q_padding"});
+                     "rotation_deg", "center_of_mass_uncertainty", "grasp_force", "q_padding",
+                     "torque_margin", "contact_uncertainty"});
   TaskRequest task;
   task.mass = positive(t, "mass", "task");
   task.gravity = parseGravityStates(t);
@@ -146,7 +147,30 @@ TaskRequest parseTask(const Json& t, double torque_scale) {
                                          task.center_of_mass_uncertainty > 0.0 ? 2 : 1));
   task.set = taskWrenchSet(external, torque_scale, positive(t, "grasp_force", "task"),
                            numberOr(t, "q_padding", "task", 0.1));
+  if (t.contains("torque_margin")) {
+    task.torque_margin = readNumber(t["torque_margin"], "task.torque_margin");
+    if (!(*task.torque_margin > 0.0 && *task.torque_margin <= 1.0))
+      throw InvalidInput("task.torque_margin", "must be a fraction of the torque limits > 0 and ≤ 1");
+  }
+  task.contact_uncertainty = numberOr(t, "contact_uncertainty", "task", 0.0);
+  if (!(task.contact_uncertainty >= 0.0 && task.contact_uncertainty <= 0.01))
+    throw InvalidInput("task.contact_uncertainty", "must be ≥ 0 and ≤ 0.01 (m)");
+  if (t.contains("contact_uncertainty") && !task.torque_margin)
+    throw InvalidInput("task.contact_uncertainty", "is the force check's: it needs task.torque_margin");
   return task;
+}
+
+// task.torque_margin: the task held at the plan's contacts within the hand's torque limits.
+planner::HeldForces heldForces(const TaskRequest& task, const HandConfig& hand) {
+  planner::HeldForces held;
+  held.gravity = task.gravity;
+  held.mass = task.mass;
+  held.center_of_mass_uncertainty = task.center_of_mass_uncertainty;
+  held.contact_uncertainty = task.contact_uncertainty;
+  for (const auto& finger : hand.model.fingers)
+    for (int k = 0; k < finger.actuated_count; ++k)
+      held.torque_limits.push_back(*task.torque_margin * hand.joints[static_cast<std::size_t>(k)].torque_limit);
+  return held;
 }
 
 std::string resolveHand(const Json& doc, const std::string& base_dir) {
@@ -211,7 +235,9 @@ void parseUncertainty(const Json& doc, PlanRequest& r) {
 void parseFingertips(const Json& doc, PlanRequest& r) {
   if (!doc.contains("fingertips")) return;
   const Json& f = requireObject(doc["fingertips"], "fingertips");
-  rejectUnknownKeys(f, "fingertips", {"pad_tilt_max_deg"});
+  rejectUnknownKeys(f, "fingertips", {"pad_tilt_max_deg", "contact_radius"});
+  if (f.contains("contact_radius") && !f.contains("pad_tilt_max_deg"))
+    throw InvalidInput("fingertips.contact_radius", "is the pad's sphere: it needs fingertips.pad_tilt_max_deg");
   if (!f.contains("pad_tilt_max_deg")) return;
   const double tilt = readNumber(f["pad_tilt_max_deg"], "fingertips.pad_tilt_max_deg");
   if (!(tilt > 0.0 && tilt <= 180.0))
@@ -222,7 +248,21 @@ void parseFingertips(const Json& doc, PlanRequest& r) {
                                                             r.hand.model.finger_names[k] + "'s tip: its pad's normal is unknown");
   planner::PadTilt pad;
   pad.max_tilt = tilt * online::kRadiansPerDegree;
+  pad.contact_radius = numberOr(f, "contact_radius", "fingertips", 0.0);
+  if (!(pad.contact_radius >= 0.0 && pad.contact_radius <= 0.02))
+    throw InvalidInput("fingertips.contact_radius", "must be ≥ 0 and ≤ 0.02 (m)");
   r.settings.problem.pad_tilt = pad;
+}
+
+// `links.clearance`: the hand's links and palm keep this far off the object (posture_problem.hpp,
+// solid_clearance).
+void parseLinks(const Json& doc, PlanRequest& r) {
+  if (!doc.contains("links")) return;
+  const Json& l = requireObject(doc["links"], "links");
+  rejectUnknownKeys(l, "links", {"clearance"});
+  const double clearance = numberOr(l, "clearance", "links", 0.0);
+  if (!(clearance >= 0.0 && clearance <= 0.02)) throw InvalidInput("links.clearance", "must be ≥ 0 and ≤ 0.02 (m)");
+  r.settings.problem.solid_clearance = clearance;
 }
 
 void parseWeights(const Json& doc, PlanRequest& r) {
@@ -341,7 +381,8 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const
   requireObject(doc, "request");
   rejectUnknownKeys(doc, "",
                     {"description", "hand", "object", "friction", "cone_edges", "torque_scale",
-                     "uncertainty", "task", "weights", "seed", "optimizer", "workspace", "fingertips"});
+                     "uncertainty", "task", "weights", "seed", "optimizer", "workspace", "fingertips",
+                     "links"});
   PlanRequest r;
   r.hand_path = resolveHand(doc, base_dir);
   std::error_code ec;
@@ -361,6 +402,7 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const
                                                      : r.object.model->boundingRadius();
   parseUncertainty(doc, r);
   parseFingertips(doc, r);
+  parseLinks(doc, r);
   parseWeights(doc, r);
   parseOptimizer(doc, r);
   if (doc.contains("seed")) {
@@ -375,6 +417,7 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const
     r.task = parseTask(doc["task"], *wrench.torque_scale);
     r.settings.problem.q = r.task->set.q;
     r.settings.problem.task = r.task->set.wrenches;
+    if (r.task->torque_margin) r.settings.problem.held_forces = heldForces(*r.task, r.hand);
   }
   checkReach(doc, r);
   return r;

@@ -27,6 +27,8 @@ std::string_view toString(ConstraintFamily family) {
       return "force_closure";
     case ConstraintFamily::DeviatedContacts:
       return "deviated_contacts";
+    case ConstraintFamily::JointTorques:
+      return "joint_torques";
   }
   return "unknown";
 }
@@ -279,7 +281,7 @@ void PostureProblem::penetrationResiduals(const Eigen::VectorXd& v, Eigen::Vecto
   r.resize(penetrationCount());
   if (jac) jac->resize(penetrationCount(), variableCount());
   int row = 0;
-  // radius − sd(x*) ≤ 0, with ∂/∂v = −∇sd(x*)ᵀ ∂x*/∂v (x* held fixed in the solid).
+  // radius (+ solid_clearance) − sd(x*) ≤ 0, with ∂/∂v = −∇sd(x*)ᵀ ∂x*/∂v (x* held fixed in the solid).
   auto add = [&](const DeepestPoint& deepest, double radius, auto&& point_jacobian) {
     r[row] = radius - deepest.signed_distance;
     if (jac)
@@ -291,7 +293,7 @@ void PostureProblem::penetrationResiduals(const Eigen::VectorXd& v, Eigen::Vecto
       const DeepestPoint d = deepestPointOnSegment(shape_, posture_.linkPoint(f, c.row, c.from),
                                                    posture_.linkPoint(f, c.row, c.to));
       const Vector3 local = c.from + d.along * (c.to - c.from);
-      add(d, c.radius, [&] { return posture_.linkPointJacobian(f, c.row, local); });
+      add(d, c.radius + settings_.solid_clearance, [&] { return posture_.linkPointJacobian(f, c.row, local); });
     }
   }
   std::vector<Vector3> corners;
@@ -299,7 +301,7 @@ void PostureProblem::penetrationResiduals(const Eigen::VectorXd& v, Eigen::Vecto
     corners.clear();
     for (const Vector3& c : plate.corners) corners.push_back(posture_.handPoint(c));
     const DeepestPoint d = deepestPointOnPolygon(shape_, corners);
-    add(d, plate.half_thickness,
+    add(d, plate.half_thickness + settings_.solid_clearance,
         [&] { return posture_.handPointJacobian(posture_.toHand(d.point)); });
   }
   if (settings_.support) supportResiduals(*settings_.support, r, jac, row);
@@ -345,7 +347,17 @@ void PostureProblem::supportResiduals(const SupportPlane& plane, Eigen::VectorXd
       if (plane.normal.dot(posture_.handPoint(c)) < plane.normal.dot(posture_.handPoint(*lowest))) lowest = &c;
     add(plate.half_thickness, posture_.handPoint(*lowest), [&] { return posture_.handPointJacobian(*lowest); });
   }
-  for (int f = 0; f < hand.fingerCount(); ++f) add(0.0, posture_.tip(f), [&] { return posture_.tipJacobian(f); });
+  const double r_tip = settings_.pad_tilt ? settings_.pad_tilt->contact_radius : 0.0;
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    const FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
+    if (r_tip > 0.0 && !finger.pad_normal.isZero()) {  // the sphere's lowest point: its centre, less r
+      const int last = static_cast<int>(finger.rows.size()) - 1;
+      const Vector3 centre = finger.tip - r_tip * finger.pad_normal;
+      add(r_tip, posture_.linkPoint(f, last, centre), [&] { return posture_.linkPointJacobian(f, last, centre); });
+    } else {
+      add(0.0, posture_.tip(f), [&] { return posture_.tipJacobian(f); });
+    }
+  }
 }
 
 ConstraintReport PostureProblem::report(const Eigen::VectorXd& v, const Eigen::VectorXd& lower,

@@ -65,6 +65,11 @@ struct TaskRequest {
   std::vector<planner::Vector3> gravity;    // per task state, in {O}, m/s²
   double center_of_mass_uncertainty = 0.0;  // m, half-width of the box
   planner::TaskWrenchSet set;               // in the plan's wrench space
+  // task.torque_margin: the plan must hold the task at its contacts within this fraction of
+  // every joint's torque limit (planner/held_forces.hpp; graspd's limits.torque_margin). None:
+  // not checked. task.contact_uncertainty: δp of that force problem, m.
+  std::optional<double> torque_margin;
+  double contact_uncertainty = 0.0;
 };
 
 struct PlanRequest {

@@ -12,7 +12,8 @@
 //             stream of the same rng_seed), up to `rounds` rounds within `time_budget`.
 //
 // A plan is feasible when the final posture meets the RHC to `rhc_tolerance` (m, rad), is force
-// closed (d_Q⁻ < 0) and robust: D′ > 0 (or, for a task, every deviated point keeps the task) —
+// closed (d_Q⁻ < 0) and robust: D′ > 0 (or, for a task, every deviated point keeps the task),
+// and, when PostureProblemSettings::held_forces asks, holds the task within the torque limits —
 // also when stage 2 is switched off, in which case the most robust force-closed stage-1 posture
 // is the answer and `robust` says whether it is. A failed plan returns the best posture it
 // really reached (stage 2's best attempt, else stage 1's best) and names the constraint family
@@ -96,10 +97,13 @@ struct StageResult {
   double seconds = 0.0;
   int evaluations = 0;
   SolverStatus solver_status = SolverStatus::NotRun;
+  // Whether the task is held within the torque limits (PostureProblemSettings::held_forces):
+  // set on the postures that met everything else, when the request asks for it.
+  std::optional<HeldForcesVerdict> held;
 };
 
 struct PlanResult {
-  bool feasible = false;  // RHC, force closure and robustness (D′ > 0 or the task) all hold
+  bool feasible = false;  // RHC, force closure, robustness (D′ > 0 or the task) and, if asked, the torques
   bool robust = false;    // the final posture keeps D′ > 0 (or the task for every deviation)
   std::optional<ConstraintFamily> failed;  // set when not feasible
   std::string failure;                     // one line: what failed and by how much

@@ -9,7 +9,10 @@
 //             abduction ordering (eq. 5.4), every link capsule and palm plate outside the
 //             object (eq. 5.5, solid_clearance.hpp), when the object rests on a table, above
 //             it (SupportPlane), and, when asked, each tactile pad facing its contact (PadTilt,
-//             not in the seed: its point fingertips touch with any side).
+//             not in the seed: its point fingertips touch with any side);
+//   the plan: when asked, the task held at the planned contacts within the joint torque limits
+//             (HeldForces, held_forces.hpp: an LP per task state, checked on each posture that
+//             meets everything else, not a constraint of the stages).
 //
 // Gradients: d_Q exactly, from the optimal LP basis through the surface-contact wrenches and
 // the posture Jacobians (at kinks the basis's one-sided derivative, see q_distance.hpp); the
@@ -28,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "planner/held_forces.hpp"
 #include "planner/job_pool.hpp"
 #include "planner/object_shape.hpp"
 #include "planner/online_types.hpp"
@@ -46,6 +50,7 @@ enum class ConstraintFamily {
   NoPenetration,
   ForceClosure,
   DeviatedContacts,  // D′ > 0, or every deviated point keeps the task (§7.1.2)
+  JointTorques,      // the task held at the planned contacts within the torque limits (HeldForces)
 };
 std::string_view toString(ConstraintFamily family);
 
@@ -69,6 +74,11 @@ struct SupportPlane {
 struct PadTilt {
   double max_tilt = 1.0471975511965976;  // rad (60°)
   double probe_depth = 0.001;            // m: ≪ the object's curvature radius, ≫ the RHC tolerance
+  // m: the fingertip as both worlds model it (fingertip_sphere.hpp), a sphere of this radius
+  // whose surface passes through the tip with the pad's normal. > 0: with a support plane, that
+  // sphere keeps the table clearance, not the tip point (a pad facing down reaches 2r below its
+  // tip). 0: the tip point.
+  double contact_radius = 0.0;
 };
 
 struct PostureProblemSettings {
@@ -86,8 +96,13 @@ struct PostureProblemSettings {
   double weight_d_prime = 0.0;         // w₂ (D′ mode only)
   double force_closure_margin = 1e-3;  // m_fc
   double d_prime_margin = 1e-4;        // m_D
+  // m every link capsule and palm plate keeps off the object (eq. 5.5 with a margin; 0: the
+  // seed's, a link may touch). A link that touches at the plan meets the object before the pad
+  // does on the way in, where no sensel feels it, and leaves the approach no clearance.
+  double solid_clearance = 0.0;
   std::optional<SupportPlane> support;  // none: no table (the object held in the air, a fixture)
   std::optional<PadTilt> pad_tilt;      // none: the seed's point fingertips, any side may touch
+  std::optional<HeldForces> held_forces;  // none: the seed's plan, in wrench space with F_G alone
 };
 
 // Values of every constraint family at a posture (violations ≥ 0, 0 when satisfied).

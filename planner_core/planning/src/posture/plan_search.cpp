@@ -6,6 +6,7 @@
 
 #include "plan_verdict.hpp"
 #include "planner/closing_posture.hpp"
+#include "planner/held_forces.hpp"
 
 namespace graspd::planner {
 
@@ -131,7 +132,7 @@ bool PlanSearch::stage2Round(const std::vector<Attempt>& attempts, int round) {
     }
     for (int k = next; k < next + batch && !found; ++k) {
       ++result_.stage2_attempts;
-      if (meetsEverything(done[k])) {
+      if (accept(done[k])) {
         found = true;
         adopt(pending[k], done[k]);
       } else if (!best_stage2_ || closerToFeasible(done[k], *best_stage2_)) {
@@ -148,15 +149,29 @@ bool PlanSearch::stage2Round(const std::vector<Attempt>& attempts, int round) {
 // Stage 2 off: the best force-closed stage-1 posture that is also robust, if any.
 bool PlanSearch::pickStage1(const std::vector<Attempt>& attempts) {
   for (const Attempt& a : attempts) {
-    if (meetsEverything(a.stage1)) {
+    StageResult s = a.stage1;
+    if (accept(s)) {
       result_.start = a.start;
       result_.closing = a.closing;
-      result_.stage1 = a.stage1;
+      result_.stage1 = s;
       result_.feasible = true;
       return true;
     }
+    if (s.held) best_stage1_ = Attempt{a.start, a.closing, s};  // robust, but not held: say why
   }
   return false;
+}
+
+// On the calling thread, between the pool's batches: the first runner's posture is free then.
+bool PlanSearch::accept(StageResult& s) {
+  if (!meetsEverything(s)) return false;
+  const std::optional<HeldForces>& held = settings_.problem.held_forces;
+  if (!held) return true;
+  HandPosture& posture = runners_.front().problem().posture();
+  posture.update(s.posture);
+  const WrenchSpaceOptions& wrench = settings_.problem.wrench;
+  s.held = heldForcesAt(posture, shape_, wrench.center, wrench.friction, wrench.cone_edges, *held);
+  return s.held->held;
 }
 
 void PlanSearch::adopt(const Attempt& a, const StageResult& s2) {
@@ -212,6 +227,10 @@ void PlanSearch::describeFailure(bool task) {
          << result_.stage1.q_distance << ")";
   } else if (!settings_.run_stage2) {
     text << "stage 2 is off and no force-closed stage-1 posture is robust: " << detail;
+  } else if (family == ConstraintFamily::JointTorques) {
+    text << "no robust posture holds the task within the joint torque limits: the best of "
+         << result_.stage2_attempts << " stage-2 attempts in " << result_.rounds
+         << (result_.rounds == 1 ? " round" : " rounds") << " ends where " << detail;
   } else {
     text << "no posture " << (task ? "keeps the task for every deviated contact" : "keeps D' > 0")
          << ": the best of " << result_.stage2_attempts << " stage-2 attempts in " << result_.rounds

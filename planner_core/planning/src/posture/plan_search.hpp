@@ -5,6 +5,8 @@
 //   candidates:    the force-closed stage-1 postures within the hand constraints, largest D′
 //                  first, at most stage2_attempts;
 //   stage2Round:   stage 2 on them in batches, the first success in candidate order wins;
+//   accept:        a success meets everything and, when asked, holds the task within the
+//                  torque limits (held_forces.hpp; an LP per state, so checked last);
 //   pickStage1:    with stage 2 off, the best robust stage-1 posture;
 //   finish:        the verdict — the plan, or what the search really reached and why it fails.
 //
@@ -41,6 +43,7 @@ class PlanSearch {
   std::vector<Attempt> candidates(const std::vector<Attempt>& attempts) const;
   bool stage2Round(const std::vector<Attempt>& attempts, int round);
   bool pickStage1(const std::vector<Attempt>& attempts);
+  bool accept(StageResult& s);
   void adopt(const Attempt& a, const StageResult& s2);
   PlanResult finish();
   void describeFailure(bool task);

@@ -56,6 +56,13 @@ std::pair<ConstraintFamily, std::string> failureAt(const StageResult& s, double 
   if (!s.force_closed)
     return {ConstraintFamily::ForceClosure,
             "the posture is not force closed (d_Q = " + std::to_string(s.q_distance) + ")"};
+  if (s.d_prime > 0.0 && s.held && !s.held->held) {
+    const int k = s.held->failed_state;
+    return {ConstraintFamily::JointTorques,
+            "the planned contacts cannot hold the task within the joint torque limits " +
+                (k == 0 ? std::string("in the hold") : "on the turn to task state " + std::to_string(k)) + " (" +
+                s.held->reason + ")"};
+  }
   return {ConstraintFamily::DeviatedContacts,
           std::string(task ? "a deviated contact loses the task (task margin "
                            : "a deviated contact loses force closure (D' ") +
