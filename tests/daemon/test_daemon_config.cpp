@@ -130,6 +130,15 @@ TEST_CASE("Each configuration error names the file, the line and the key path", 
     REQUIRE(c.limits.pad_tilt_max);
     CHECK(*c.limits.pad_tilt_max == Approx(M_PI / 3).epsilon(1e-15));
   }
+  SECTION("the plan's force check is true or false, and off unless asked") {
+    CHECK_FALSE(loadDaemonConfig(variant(dir, "  # pad_tilt_max_deg: 90", "  # pad_tilt_max_deg: 90")).limits.plan_held_forces);
+    for (const char* value : {"yes", "1", "\"true\""}) {
+      const ConfigError e = errorOf(variant(dir, "  # pad_tilt_max_deg: 90", std::string("  plan_held_forces: ") + value));
+      CHECK(e.key() == "limits.plan_held_forces");
+      CHECK(std::string(e.what()).find("expected true or false") != std::string::npos);
+    }
+    CHECK(loadDaemonConfig(variant(dir, "  # pad_tilt_max_deg: 90", "  plan_held_forces: true")).limits.plan_held_forces);
+  }
   SECTION("an object pose that may be any age, or a negative one") {
     const std::string line = "object_pose_max_age: 1.0";
     for (const char* age : {"0", "-1", "61"}) {

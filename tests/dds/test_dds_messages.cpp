@@ -186,6 +186,29 @@ TEST_CASE("graspd's pad tilt (limits.pad_tilt_max_deg) bounds every goal's plan 
   CHECK(goal.request->settings.problem.pad_tilt->probe_depth == graspd::planner::PadTilt{}.probe_depth);
 }
 
+// The expected limits from the hand file's joints as written (1, 1 and 0.5 N·m, every finger).
+TEST_CASE("graspd's force check (limits.plan_held_forces) asks every goal's plan with a task to hold it within the torque margin", "[held_forces]") {
+  graspd::config::DaemonConfig c = daemonConfig();
+  graspd::GraspGoal seed = seedGoal();
+  auto intake = [&](const graspd::GraspGoal& g) { return graspd::service::parseGoal(graspd::dds::goalRequest(g, c), c); };
+  CHECK_FALSE(intake(seed).request->settings.problem.held_forces);  // off: the seed's plan
+  c.limits.plan_held_forces = true;
+  c.limits.torque_margin = 0.8;
+  c.uncertainty.contact_uncertainty = 0.002;
+  const auto goal = intake(seed);
+  REQUIRE(goal.request->settings.problem.held_forces);
+  const graspd::planner::HeldForces& held = *goal.request->settings.problem.held_forces;
+  REQUIRE(held.torque_limits.size() == 15);
+  for (std::size_t j = 0; j < 15; ++j) CHECK(held.torque_limits[j] == Approx(0.8 * (j % 3 == 2 ? 0.5 : 1.0)).epsilon(1e-15));
+  CHECK(held.contact_uncertainty == 0.002);
+  CHECK(held.mass == Approx(0.1).epsilon(1e-15));
+  CHECK(held.gravity.size() == 4);  // the seed's four task states
+  CHECK(held.center_of_mass_uncertainty == Approx(0.03).epsilon(1e-15));  // the task's own box…
+  seed.uncertainty().center_of_mass_given(true);
+  seed.uncertainty().center_of_mass_uncertainty(0.02);
+  CHECK(intake(seed).request->settings.problem.held_forces->center_of_mass_uncertainty == Approx(0.02).epsilon(1e-15));  // …or the goal's
+}
+
 TEST_CASE("A supplied plan is placed in the object frame by its world poses and checked against the fingertips") {
   const graspd::online::HandModel& hand = daemonConfig().hand.model;
   // A posture chosen directly in {O} (joints mid-range, a wrist off the object), with the

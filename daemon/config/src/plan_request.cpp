@@ -160,18 +160,6 @@ TaskRequest parseTask(const Json& t, double torque_scale) {
   return task;
 }
 
-// task.torque_margin: the task held at the plan's contacts within the hand's torque limits.
-planner::HeldForces heldForces(const TaskRequest& task, const HandConfig& hand) {
-  planner::HeldForces held;
-  held.gravity = task.gravity;
-  held.mass = task.mass;
-  held.center_of_mass_uncertainty = task.center_of_mass_uncertainty;
-  held.contact_uncertainty = task.contact_uncertainty;
-  for (const auto& finger : hand.model.fingers)
-    for (int k = 0; k < finger.actuated_count; ++k)
-      held.torque_limits.push_back(*task.torque_margin * hand.joints[static_cast<std::size_t>(k)].torque_limit);
-  return held;
-}
 
 std::string resolveHand(const Json& doc, const std::string& base_dir) {
   if (!doc.contains("hand")) throw InvalidInput("hand", "is required (a hand model file)");
@@ -417,10 +405,24 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const
     r.task = parseTask(doc["task"], *wrench.torque_scale);
     r.settings.problem.q = r.task->set.q;
     r.settings.problem.task = r.task->set.wrenches;
-    if (r.task->torque_margin) r.settings.problem.held_forces = heldForces(*r.task, r.hand);
+    if (r.task->torque_margin)
+      r.settings.problem.held_forces = heldForcesFor(*r.task, r.hand, *r.task->torque_margin, r.task->contact_uncertainty);
   }
   checkReach(doc, r);
   return r;
+}
+
+planner::HeldForces heldForcesFor(const TaskRequest& task, const HandConfig& hand, double torque_margin,
+                                  double contact_uncertainty) {
+  planner::HeldForces held;
+  held.gravity = task.gravity;
+  held.mass = task.mass;
+  held.center_of_mass_uncertainty = task.center_of_mass_uncertainty;
+  held.contact_uncertainty = contact_uncertainty;
+  for (const auto& finger : hand.model.fingers)
+    for (int k = 0; k < finger.actuated_count; ++k)
+      held.torque_limits.push_back(torque_margin * hand.joints[static_cast<std::size_t>(k)].torque_limit);
+  return held;
 }
 
 PlanRequest readPlanRequest(const std::string& path) {

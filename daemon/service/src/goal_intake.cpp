@@ -120,6 +120,13 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
     pad.max_tilt = *config.limits.pad_tilt_max;
     parsed->settings.problem.pad_tilt = pad;
   }
+  // The lab's force check, unless the request names its own: with the goal's centre-of-mass box.
+  if (config.limits.plan_held_forces && parsed->task && !parsed->settings.problem.held_forces) {
+    planner::HeldForces held = config::heldForcesFor(*parsed->task, parsed->hand, config.limits.torque_margin,
+                                                     config.uncertainty.contact_uncertainty);
+    if (request.center_of_mass_uncertainty) held.center_of_mass_uncertainty = *request.center_of_mass_uncertainty;
+    parsed->settings.problem.held_forces = std::move(held);
+  }
   sequencer::GraspGoal goal;
   goal.id = request.id;
   goal.skip_task = request.skip_task;

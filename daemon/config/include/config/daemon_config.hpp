@@ -81,6 +81,12 @@ struct LimitsConfig {
   // pad within this of its contact normal (planner/posture_problem.hpp, PadTilt). None: any tilt,
   // as the seed's point fingertips (docs/graspctl-plan.md says what that costs).
   std::optional<double> pad_tilt_max;
+  // A goal with a task whose request names no task.torque_margin is planned so that its task is
+  // held at the planned contacts within torque_margin of the torque limits, with the force LP's
+  // contact uncertainty (planner/held_forces.hpp): the check FORCE makes, before the approach.
+  // Off by default: at the seed task's planned contacts the turn to 60° is not held with the
+  // demo's 2 cm box, where the contacts the penalty world's fingers find are.
+  bool plan_held_forces = false;
   double object_mass = 1.0;        // kg: the heaviest object a goal may name (the hand's payload)
   double object_radius = 0.15;     // m: the largest bounding radius of an object a goal may name
                                    //   (the DLR/HIT II spans about 0.2 m)

@@ -111,6 +111,11 @@ ObjectRequest parseObjectRequest(const Json& object);
 
 // Reads a request file (YAML by extension, else JSON) and parses it, resolving paths against
 // the file's folder.
+// The force check of task.torque_margin (planner/held_forces.hpp) for this task and hand: the
+// weight in each state, its centre-of-mass box, every joint's torque limit times the margin, δp.
+planner::HeldForces heldForcesFor(const TaskRequest& task, const HandConfig& hand, double torque_margin,
+                                  double contact_uncertainty);
+
 PlanRequest readPlanRequest(const std::string& path);
 
 // A request given as text (JSON when it starts with '{', else YAML); `source` names it in
