@@ -42,15 +42,19 @@ SeedPlan seedTaskPlan() {
   return s;
 }
 
+// The limits both sides solve with: graspd's, the hand file's times its torque margin.
+std::vector<double> forceLimits(const SeedPlan& s) {
+  std::vector<double> limits = graspd::config::jointTorqueLimits(s.request.hand);
+  for (double& limit : limits) limit *= kTorqueMargin;
+  return limits;
+}
+
 // graspd's force problem for task state k at the plan's contacts: the snapshot the loop would
 // publish with the fingertips on their planned contacts and the wrist where state k−1 holds the
 // object (state 0: the hold), as the sequencer's ForceTask asks it.
 graspd::worker::ForceAnswer graspdsAnswer(const SeedPlan& s, double center_of_mass_uncertainty, int k) {
   const auto& hand = s.request.hand.model;
-  std::vector<double> limits;
-  for (const auto& finger : hand.fingers)
-    for (int j = 0; j < finger.actuated_count; ++j) limits.push_back(kTorqueMargin * s.request.hand.joints[static_cast<std::size_t>(j)].torque_limit);
-  graspd::worker::HeldGraspForces forces(hand, limits);
+  graspd::worker::HeldGraspForces forces(hand, forceLimits(s));
   const Eigen::VectorXd q = s.plan.result.final().posture.head(hand.jointCount());
   const Eigen::Isometry3d object_in_hand = s.plan.wrist_in_world.inverse() * s.request.object.pose;
   // The object turned by the task's angle about its axis: R_WO(k) = R_WO(0) R_z(a_k).
@@ -98,9 +102,7 @@ graspd::planner::HeldForcesVerdict planCheck(const SeedPlan& s, double center_of
   held.mass = s.request.task->mass;
   held.center_of_mass_uncertainty = center_of_mass_uncertainty;
   held.contact_uncertainty = kContactUncertainty;
-  for (const auto& finger : s.request.hand.model.fingers)
-    for (int j = 0; j < finger.actuated_count; ++j)
-      held.torque_limits.push_back(kTorqueMargin * s.request.hand.joints[static_cast<std::size_t>(j)].torque_limit);
+  held.torque_limits = forceLimits(s);
   const auto& wrench = s.request.settings.problem.wrench;
   return graspd::planner::heldForcesAt(posture, *s.request.object.model, wrench.center, wrench.friction, wrench.cone_edges, held);
 }

@@ -264,4 +264,11 @@ online::FingertipCloud loadFingertipCloud(const std::string& path) {
   return cloud;
 }
 
+std::vector<double> jointTorqueLimits(const HandConfig& hand) {
+  std::vector<double> out;
+  for (int f = 0; f < hand.model.fingerCount(); ++f)
+    for (int k = 0; k < hand.model.fingers[f].actuated_count; ++k) out.push_back(hand.joints[static_cast<std::size_t>(k)].torque_limit);
+  return out;
+}
+
 }  // namespace graspd::config

@@ -160,7 +160,6 @@ TaskRequest parseTask(const Json& t, double torque_scale) {
   return task;
 }
 
-
 std::string resolveHand(const Json& doc, const std::string& base_dir) {
   if (!doc.contains("hand")) throw InvalidInput("hand", "is required (a hand model file)");
   const std::string given = readString(doc["hand"], "hand");
@@ -405,23 +404,23 @@ PlanRequest parsePlanRequest(const Json& doc, const std::string& base_dir, const
     r.task = parseTask(doc["task"], *wrench.torque_scale);
     r.settings.problem.q = r.task->set.q;
     r.settings.problem.task = r.task->set.wrenches;
-    if (r.task->torque_margin)
-      r.settings.problem.held_forces = heldForcesFor(*r.task, r.hand, *r.task->torque_margin, r.task->contact_uncertainty);
+    if (r.task->torque_margin) {
+      std::vector<double> limits = jointTorqueLimits(r.hand);
+      for (double& limit : limits) limit *= *r.task->torque_margin;
+      r.settings.problem.held_forces = heldForcesFor(*r.task, std::move(limits), r.task->contact_uncertainty);
+    }
   }
   checkReach(doc, r);
   return r;
 }
 
-planner::HeldForces heldForcesFor(const TaskRequest& task, const HandConfig& hand, double torque_margin,
-                                  double contact_uncertainty) {
+planner::HeldForces heldForcesFor(const TaskRequest& task, std::vector<double> torque_limits, double contact_uncertainty) {
   planner::HeldForces held;
   held.gravity = task.gravity;
   held.mass = task.mass;
   held.center_of_mass_uncertainty = task.center_of_mass_uncertainty;
   held.contact_uncertainty = contact_uncertainty;
-  for (const auto& finger : hand.model.fingers)
-    for (int k = 0; k < finger.actuated_count; ++k)
-      held.torque_limits.push_back(torque_margin * hand.joints[static_cast<std::size_t>(k)].torque_limit);
+  held.torque_limits = std::move(torque_limits);
   return held;
 }
 

@@ -2,6 +2,7 @@
 #include "service/goal_intake.hpp"
 
 #include "config/table_plane.hpp"
+#include "service_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -122,8 +123,8 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
   }
   // The lab's force check, unless the request names its own: with the goal's centre-of-mass box.
   if (config.limits.plan_held_forces && parsed->task && !parsed->settings.problem.held_forces) {
-    planner::HeldForces held = config::heldForcesFor(*parsed->task, parsed->hand, config.limits.torque_margin,
-                                                     config.uncertainty.contact_uncertainty);
+    // The very limits FORCE solves with (service_settings.hpp).
+    planner::HeldForces held = config::heldForcesFor(*parsed->task, forceTorqueLimits(config), config.uncertainty.contact_uncertainty);
     if (request.center_of_mass_uncertainty) held.center_of_mass_uncertainty = *request.center_of_mass_uncertainty;
     parsed->settings.problem.held_forces = std::move(held);
   }

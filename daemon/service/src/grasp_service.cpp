@@ -61,7 +61,7 @@ GraspService::GraspService(config::DaemonConfig config, ServiceOptions options, 
   control::LoopChannels channels{&command_buffer_, &force_buffer_, &supervisor_snapshots_, &worker_snapshots_,
                                  &status_snapshots_, recorder_.get(), &rt_log_};
   loop_ = std::make_unique<control::ControlLoop>(
-      config_.hand.model, jointStiffness(config_.hand), jointTorqueLimits(config_.hand), *config_.hand.fingertip_cloud,
+      config_.hand.model, jointStiffness(config_.hand), config::jointTorqueLimits(config_.hand), *config_.hand.fingertip_cloud,
       loopSettings(config_), control::LoopDrivers{&devices_->hand(), &devices_->tactile(), &devices_->arm()}, channels);
   clock_ = std::make_unique<rt::PeriodicLoop>(static_cast<std::int64_t>(1e9 / config_.loop.rate_hz));
   worker_ = std::make_unique<worker::GraspWorker>(config_.hand.model, forceTorqueLimits(config_),

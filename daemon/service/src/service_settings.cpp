@@ -67,15 +67,8 @@ std::vector<double> jointStiffness(const config::HandConfig& hand) {
   return out;
 }
 
-std::vector<double> jointTorqueLimits(const config::HandConfig& hand) {
-  std::vector<double> out;
-  for (int f = 0; f < hand.model.fingerCount(); ++f)
-    for (int k = 0; k < hand.model.fingers[f].actuated_count; ++k) out.push_back(hand.joints[static_cast<std::size_t>(k)].torque_limit);
-  return out;
-}
-
 std::vector<double> forceTorqueLimits(const config::DaemonConfig& c) {
-  std::vector<double> out = jointTorqueLimits(c.hand);
+  std::vector<double> out = config::jointTorqueLimits(c.hand);
   for (double& limit : out) limit *= c.limits.torque_margin;
   return out;
 }

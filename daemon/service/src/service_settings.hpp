@@ -15,9 +15,9 @@ namespace graspd::service {
 control::ControlLoopSettings loopSettings(const config::DaemonConfig& c);
 rt::RealtimeSettings loopRealtime(const config::DaemonConfig& c);
 worker::WorkerSettings workerSettings(const config::DaemonConfig& c);
-// Per joint, JointLayout order: stiffness (N·m/rad) and torque limits (N·m) of the hand config.
+// Per joint, JointLayout order: stiffness (N·m/rad) of the hand config (its torque limits:
+// config::jointTorqueLimits).
 std::vector<double> jointStiffness(const config::HandConfig& hand);
-std::vector<double> jointTorqueLimits(const config::HandConfig& hand);
 // What the force problem may ask of each joint: the loop's own bound, limits.torque_margin times
 // the limit, so that forces the worker verified are never cut by the command limiter.
 std::vector<double> forceTorqueLimits(const config::DaemonConfig& c);

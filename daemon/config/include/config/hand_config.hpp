@@ -45,4 +45,7 @@ struct HandConfig {
 HandConfig loadHandConfig(const std::string& path);
 online::FingertipCloud loadFingertipCloud(const std::string& path);
 
+// Every actuated joint's torque limit (N·m), finger by finger in the hand's joint order.
+std::vector<double> jointTorqueLimits(const HandConfig& hand);
+
 }  // namespace graspd::config

@@ -109,13 +109,13 @@ void checkObjectInReach(const PlanRequest& request, const std::string& field);
 // The `object` entry alone (shape, dimensions, pose), with the same checks and messages.
 ObjectRequest parseObjectRequest(const Json& object);
 
+// The force check of task.torque_margin (planner/held_forces.hpp) for this task: the weight in
+// each state, its centre-of-mass box, the torque limit each joint may use (N·m, the hand's
+// joint order), δp (m).
+planner::HeldForces heldForcesFor(const TaskRequest& task, std::vector<double> torque_limits, double contact_uncertainty);
+
 // Reads a request file (YAML by extension, else JSON) and parses it, resolving paths against
 // the file's folder.
-// The force check of task.torque_margin (planner/held_forces.hpp) for this task and hand: the
-// weight in each state, its centre-of-mass box, every joint's torque limit times the margin, δp.
-planner::HeldForces heldForcesFor(const TaskRequest& task, const HandConfig& hand, double torque_margin,
-                                  double contact_uncertainty);
-
 PlanRequest readPlanRequest(const std::string& path);
 
 // A request given as text (JSON when it starts with '{', else YAML); `source` names it in
