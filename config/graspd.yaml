@@ -47,6 +47,7 @@ limits:
   approach_angular_speed_deg_s: 30
   workspace: {center: [0, 0, 0.3], radius: 0.9}
   # pad_tilt_max_deg: 90    # every pad within this of its contact normal (docs/configuration.md); none: any tilt
+  # fingertip_contact_radius: 0.003   # m, with pad_tilt_max_deg: plan with the fingertips' contact spheres; 0: tip points
   # plan_held_forces: true  # plan goals so FORCE holds their task within torque_margin (docs/configuration.md); off: the seed's plan
   object_mass: 1.0          # kg, the heaviest object a goal may name
   object_radius: 0.15       # m, the largest bounding radius of an object a goal may name

@@ -3,8 +3,9 @@
 # seed_cylinder_task.yaml with the table it rests on and only the weight to hold (one task
 # state, the centre of mass within 1 cm), and four things the seed's planner does not ask:
 #   - every tactile pad within 70° of its contact normal (fingertips.pad_tilt_max_deg);
-#   - each fingertip's contact sphere (3 mm behind the pad, as both worlds model it) 2 mm above
-#     the table, not only its tip point (fingertips.contact_radius);
+#   - each fingertip a 3 mm contact sphere behind the pad, as both worlds model it
+#     (fingertips.contact_radius): the contacts are where those spheres touch the cylinder, the
+#     pads' tilt is measured there, and the spheres keep 2 mm above the table;
 #   - every link and the palm 2 mm off the cylinder (links.clearance): a link that touches at
 #     the plan meets the object before the pad does;
 #   - the weight held at the planned contacts within 90 % of every joint's torque limit, with
@@ -39,7 +40,7 @@ task:
   contact_uncertainty: 0.001   # m, graspd's uncertainty.contact_uncertainty
 weights: {compatibility: 1.0}
 optimizer:
-  seed: 4                      # seed 1 finds no robust posture, 2 one on an end cap's rim, 3 none held
+  seed: 3                      # 1, 4–7, 9, 10: none robust or none held; 2, 8: a contact on an end cap's rim
 workspace: {center: [0, 0, 0.3], radius: 0.9, table_height: 0.2275, table_clearance: 0.002}
 fingertips: {pad_tilt_max_deg: 70, contact_radius: 0.003}
 links: {clearance: 0.002}

@@ -4,6 +4,7 @@
 add_library(planner
   src/closing_posture.cpp
   src/deviated_quality.cpp
+  src/fingertip_contact.cpp
   src/force_closure.cpp
   src/glpk_lp.cpp
   src/grasp_analysis.cpp

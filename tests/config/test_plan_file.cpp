@@ -47,6 +47,10 @@ TEST_CASE("The seed task's plan file reads back as the file says", "[config]") {
   CHECK(plan.deviated[0].cols() == 4);
   CHECK(plan.result.feasible);
   CHECK(plan.result.stage1.q_distance == file["q_distance"].get<double>());
+  CHECK(plan.contact_radius == 0.0);  // the seed's tip points, and so a file older than the key:
+  Json older = file;
+  older.erase("contact_radius");
+  CHECK(plannedGraspFromFile(older, seedRequest()).contact_radius == 0.0);
   // {H} in {O}, from the posture's last six, placed by the object's pose, is the file's wrist.
   const int n = seedRequest().hand.model.jointCount();
   Eigen::Isometry3d hand_in_object = Eigen::Isometry3d::Identity();
@@ -83,5 +87,8 @@ TEST_CASE("A broken or foreign plan file is refused by its field", "[config]") {
   for (int k = 0; k < 70; ++k) f["contacts"][3]["deviated"].push_back(Json::array({0.5, 0.0, 0.25}));
   expect(f, "contacts[3].deviated", "at most 64");
   f = seedPlan(); f.erase("q_distance"); expect(f, "q_distance", "missing");
+  for (const Json& radius : {Json(-0.001), Json(0.021), Json("3 mm")}) {
+    f = seedPlan(); f["contact_radius"] = radius; expect(f, "contact_radius", "");
+  }
   expect(Json::array(), "plan", "");
 }

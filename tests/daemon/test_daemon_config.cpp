@@ -130,6 +130,19 @@ TEST_CASE("Each configuration error names the file, the line and the key path", 
     REQUIRE(c.limits.pad_tilt_max);
     CHECK(*c.limits.pad_tilt_max == Approx(M_PI / 3).epsilon(1e-15));
   }
+  SECTION("a fingertip contact sphere: none unless asked, only with a pad tilt, at most 2 cm") {
+    CHECK(loadDaemonConfig(variant(dir, "  # pad_tilt_max_deg: 90", "  # pad_tilt_max_deg: 90")).limits.fingertip_contact_radius == 0.0);
+    const ConfigError alone = errorOf(variant(dir, "  # pad_tilt_max_deg: 90", "  fingertip_contact_radius: 0.003"));
+    CHECK(alone.key() == "limits.fingertip_contact_radius");
+    CHECK(std::string(alone.what()).find("needs limits.pad_tilt_max_deg") != std::string::npos);
+    for (const char* radius : {"-0.001", "0.021", "\"3 mm\""}) {
+      const ConfigError e = errorOf(variant(dir, "  # pad_tilt_max_deg: 90", std::string("  pad_tilt_max_deg: 70\n  fingertip_contact_radius: ") + radius));
+      CAPTURE(radius);
+      CHECK(e.key() == "limits.fingertip_contact_radius");
+    }
+    const auto c = loadDaemonConfig(variant(dir, "  # pad_tilt_max_deg: 90", "  pad_tilt_max_deg: 70\n  fingertip_contact_radius: 0.003"));
+    CHECK(c.limits.fingertip_contact_radius == 0.003);
+  }
   SECTION("the plan's force check is true or false, and off unless asked") {
     CHECK_FALSE(loadDaemonConfig(variant(dir, "  # pad_tilt_max_deg: 90", "  # pad_tilt_max_deg: 90")).limits.plan_held_forces);
     for (const char* value : {"yes", "1", "\"true\""}) {

@@ -1,5 +1,6 @@
 // The sequencer's geometry off the real-time path: each finger's pre-shape closes onto its
-// planned contact (checked by a finer brute-force walk along the closing line), the object's
+// planned contact (checked by a finer brute-force walk along the closing line, with the tip
+// point and with the worlds' contact sphere), the object's
 // position recovered from measured contacts (against a known displacement), the gravity a turn
 // sweeps kept inside three wrenches, and a turn's trajectory along the object's arc.
 #include <catch2/catch.hpp>
@@ -7,7 +8,11 @@
 #include <cmath>
 #include <span>
 
+#include "config/document_file.hpp"
 #include "config/hand_config.hpp"
+#include "config/plan_file.hpp"
+#include "config/plan_request.hpp"
+#include "planner_online/fingertip_mapping.hpp"
 #include "planner_online/finger_kinematics.hpp"
 #include "sequencer/approach_planner.hpp"
 #include "sequencer/closing_preshape.hpp"
@@ -96,6 +101,58 @@ TEST_CASE("Each finger's pre-shape closes onto its planned contact, where openin
     Eigen::VectorXd opened = g.planned;
     for (int k = 1; k < 3; ++k) opened[3 * f + k] = std::max(g.planned[3 * f + k] - s.opening, open[3 * f + k]);
     CHECK((firstTouch(g, f, opened) - g.tip(f, g.planned)).norm() > 0.02);
+  }
+}
+
+TEST_CASE("With the plan's contact spheres, each pre-shape's sphere first touches the cylinder within the tolerance of its contact", "[sequencer]") {
+  const auto request = graspd::config::readPlanRequest(graspd::testing::configPath("scenarios/seed_cylinder_lift.yaml"));
+  const auto plan = graspd::config::plannedGraspFromFile(
+      graspd::config::readDocumentFile(std::string(GRASPD_SOURCE_DIR) + "/tests/planner/reference_plans/seed_cylinder_lift.plan.json"),
+      request);
+  REQUIRE(plan.contact_radius == 0.003);
+  const auto& hand = request.hand;
+  const auto& shape = *request.object.model;
+  const Eigen::Isometry3d object_in_hand = plan.wrist_in_world.inverse() * request.object.pose;
+  const Eigen::VectorXd planned = plan.result.final().posture.head(hand.model.jointCount());
+  Eigen::VectorXd open(15);
+  for (int j = 0; j < 15; ++j) open[j] = j % 3 == 0 ? 0.0 : 5.0 * M_PI / 180.0;
+  graspd::sequencer::PreshapeSettings s;
+  s.opening = 30.0 * M_PI / 180.0;
+  s.contact_radius = plan.contact_radius;
+  const auto preshape = closingPreshape(hand.model, shape, object_in_hand, planned, open, s);
+  for (int f = 0; f < 5; ++f) {
+    const auto& got = preshape.fingers[static_cast<std::size_t>(f)];
+    CAPTURE(f, got.kind);
+    REQUIRE(got.kind != "planned");  // every finger has a clean closing
+    // The sphere as the worlds place it (mocks/fingertip_sphere.cpp): r inside the pad along
+    // the cloud's normal at the tip.
+    const graspd::online::FingerModel& finger = hand.model.fingers[static_cast<std::size_t>(f)];
+    const Eigen::Vector3d centre_local = finger.tip - plan.contact_radius * graspd::online::padNormalAt(*hand.fingertip_cloud, finger.tip);
+    graspd::online::FingerKinematics chain(finger);
+    const auto centre = [&](const Eigen::VectorXd& q) {
+      (void)chain.update(std::span<const double>(q.data() + 3 * f, 3));
+      return Eigen::Vector3d(object_in_hand.inverse() * chain.point(static_cast<int>(finger.rows.size()) - 1, centre_local));
+    };
+    const auto gap = [&](const Eigen::VectorXd& q) { return shape.signedDistance(centre(q)) - plan.contact_radius; };
+    CHECK(gap(preshape.posture) == Approx(got.gap).margin(1e-9));
+    CHECK(got.gap > 0.0);
+    // Brute force: walk the closing line in 10 µrad steps, bisect where the sphere first touches,
+    // and take the closest surface point to its centre there.
+    const Eigen::VectorXd travel = planned - preshape.posture;
+    const int steps = static_cast<int>(std::ceil(1.5 * travel.segment(3 * f, 3).cwiseAbs().maxCoeff() / 1e-5));
+    double before = 0.0, touched = -1.0;
+    for (int i = 1; i <= steps && touched < 0.0; ++i) {
+      const double at = 1.5 * i / steps;
+      if (gap(preshape.posture + at * travel) <= 0.0) {
+        double lo = before, hi = at;
+        for (int k = 0; k < 60; ++k) (gap(preshape.posture + 0.5 * (lo + hi) * travel) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+        touched = hi;
+      }
+      before = at;
+    }
+    REQUIRE(touched > 0.0);
+    const Eigen::Vector3d touch = request.object.pose * shape.project(centre(preshape.posture + touched * travel));
+    CHECK((touch - plan.contacts.col(f)).norm() < s.touch_tolerance + 1e-4);
   }
 }
 

@@ -184,6 +184,9 @@ TEST_CASE("graspd's pad tilt (limits.pad_tilt_max_deg) bounds every goal's plan 
   REQUIRE(goal.request->settings.problem.pad_tilt);
   CHECK(goal.request->settings.problem.pad_tilt->max_tilt == M_PI / 2);
   CHECK(goal.request->settings.problem.pad_tilt->probe_depth == graspd::planner::PadTilt{}.probe_depth);
+  CHECK(goal.request->settings.problem.pad_tilt->contact_radius == 0.0);  // the tip points…
+  c.limits.fingertip_contact_radius = 0.003;
+  CHECK(intake(seed).request->settings.problem.pad_tilt->contact_radius == 0.003);  // …or the lab's spheres
 }
 
 // The expected limits from the hand file's joints as written (1, 1 and 0.5 N·m, every finger).
@@ -279,6 +282,39 @@ TEST_CASE("A supplied plan is placed in the object frame by its world poses and 
   bad = m;
   bad.feasible(false);
   CHECK_THAT(refusal([&] { graspd::dds::plannedGrasp(bad, hand, object); }), Contains("options.plan.feasible"));
+
+  // A plan on 3 mm contact spheres (planner/fingertip_contact.hpp): each contact where its sphere
+  // meets a surface of the message's normal, the centre r behind the tip along the pad's normal
+  // (here from the hand file's pad normal turned by the fingertip frame's two points).
+  constexpr double kRadius = 0.003;
+  graspd::GraspPlan spheres = m;
+  spheres.contact_radius(kRadius);
+  for (int f = 0; f < hand.fingerCount(); ++f) {
+    const graspd::online::FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
+    REQUIRE(finger.pad_normal.norm() == Approx(1.0));
+    const int last = static_cast<int>(finger.rows.size()) - 1;
+    const Eigen::Vector3d pad = posture.linkPoint(f, last, finger.tip + finger.pad_normal) - posture.linkPoint(f, last, finger.tip);
+    const Eigen::Vector3d contact = object * (posture.tip(f) - kRadius * pad) + kRadius * Eigen::Vector3d::UnitZ();
+    spheres.contacts()[static_cast<std::size_t>(f)].position().x(contact.x());
+    spheres.contacts()[static_cast<std::size_t>(f)].position().y(contact.y());
+    spheres.contacts()[static_cast<std::size_t>(f)].position().z(contact.z());
+  }
+  CHECK(graspd::dds::plannedGrasp(spheres, hand, object)->contact_radius == kRadius);
+  // A contact 3 mm off its sphere, and radii out of range: refused by name.
+  bad = spheres;
+  bad.contacts()[1].position().y(bad.contacts()[1].position().y() - 3e-3);
+  CHECK_THAT(refusal([&] { graspd::dds::plannedGrasp(bad, hand, object); }),
+             Contains("options.plan.contacts[1].position") && Contains("3.0") && Contains("contact sphere"));
+  for (const double radius : {-1e-4, 0.021, std::nan("")}) {
+    bad = spheres;
+    bad.contact_radius(radius);
+    CAPTURE(radius);
+    CHECK_THAT(refusal([&] { graspd::dds::plannedGrasp(bad, hand, object); }), Contains("options.plan.contact_radius"));
+  }
+  // The planner's answer carries its sphere.
+  graspd::worker::PlanAnswer answer;
+  answer.plan = *graspd::dds::plannedGrasp(spheres, hand, object);
+  CHECK(graspd::dds::planMessage("g", answer, hand).contact_radius() == kRadius);
 }
 
 TEST_CASE("A force solution's margin is how far inside its reduced cone, its torques in joint order") {

@@ -6,7 +6,7 @@ graspd_test(test_planner_q_distance test_q_distance.cpp test_q_distance_gradient
 graspd_test(test_planner_quality_measures test_quality_measures.cpp)
 graspd_test(test_planner_objects test_object_shapes.cpp test_solid_clearance.cpp
             test_deviated_quality.cpp test_independent_contact_regions.cpp)
-graspd_test(test_planner_hand test_hand_model.cpp test_hand_posture.cpp)
+graspd_test(test_planner_hand test_hand_model.cpp test_hand_posture.cpp test_fingertip_contact.cpp)
 graspd_test(test_planner_posture_optimizer test_posture_optimizer.cpp test_reference_plans.cpp test_table_plane.cpp
             test_pad_tilt.cpp COST 600)
 target_link_libraries(test_planner_posture_optimizer PRIVATE graspctl_commands random_plan_requests)

@@ -207,7 +207,7 @@ TEST_CASE("RHC residual Jacobians and the d_Q gradient through the posture match
     }
 
     // d_Q: compare only where the LP reports a differentiable optimum.
-    const SurfaceContactWrenches w = surfaceContactWrenches(*shape, problem.tips(v), s.wrench);
+    const SurfaceContactWrenches w = surfaceContactWrenches(*shape, problem.contactPoints(v), s.wrench);
     QDistanceSolver solver(s.q);
     if (solver.distance(w.wrenches.wrenches, Vector6::Zero(), true).differentiability !=
         Differentiability::Differentiable)

@@ -189,27 +189,40 @@ TEST_CASE("A plan asked for fingertips.pad_tilt_max_deg keeps every pad within i
 // capsule 2 mm off the cylinder, sampled every 0.3 mm or less along it (a sample is never nearer
 // than the capsule's nearest point; between samples that point can be nearer by at most
 // (0.15 mm)²/(2 · 22.5 mm) < 1e-6 m on this cylinder); the contacts away from the end caps' rims.
-TEST_CASE("The seed's cylinder plans off its table with its pads facing, its fingertip spheres above the table and its links clear", "[planner][pad_tilt]") {
+TEST_CASE("The seed's cylinder plans off its table with its contact spheres on faces, its pads facing and its links clear", "[planner][pad_tilt]") {
   const auto request = graspd::config::readPlanRequest(configPath("scenarios/seed_cylinder_lift.yaml"));
   REQUIRE(request.settings.problem.pad_tilt);
   REQUIRE(request.settings.problem.support);
   const auto plan = graspd::config::plannedGraspFromFile(
       graspd::config::readDocumentFile(std::string(GRASPD_SOURCE_DIR) + "/tests/planner/reference_plans/seed_cylinder_lift.plan.json"),
       request);
+  CHECK(plan.contact_radius == 0.003);
   HandPosture posture(request.hand.model);
   posture.update(plan.result.final().posture);
   const auto& shape = *request.object.model;
-  const double contact_radius = 0.003, table_height = 0.2275, clearance = 0.002;  // m: mock_world.yaml, the scenario
+  // m: the worlds' sphere (config/sim/mock_world.yaml), the scenario's table and clearance, the
+  // cylinder's radius and half height.
+  const double contact_radius = 0.003, table_height = 0.2275, clearance = 0.002, big_r = 0.0225, half = 0.065;
   for (int f = 0; f < posture.hand().fingerCount(); ++f) {
-    const Vector3 tip = posture.tip(f);
-    const Vector3 inward = -shape.outwardNormal(shape.project(tip));
+    // The sphere from the fingertip frame: r behind the tip along the pad's normal.
     const Vector3 pad = padNormalInObject(posture, f);
+    const Vector3 centre = posture.tip(f) - contact_radius * pad;
+    // By hand on the cylinder: the centre r off the side (its foot on the side) or the cap.
+    const double rho = std::hypot(centre.x(), centre.y());
+    const bool on_side = std::abs(centre.z()) <= half;
+    const Vector3 foot = on_side ? Vector3(big_r * centre.x() / rho, big_r * centre.y() / rho, centre.z())
+                                 : Vector3(centre.x(), centre.y(), std::copysign(half, centre.z()));
+    const double gap = on_side ? rho - big_r : std::abs(centre.z()) - half;
+    const Vector3 inward = (foot - centre).normalized();
     const double tilt = std::acos(std::clamp(pad.dot(inward), -1.0, 1.0)) * kDegreesPerRadian;
-    const Vector3 centre = request.object.pose * Vector3(tip - contact_radius * pad);
-    CAPTURE(f, tilt, centre.z() - contact_radius - table_height, tip.z());
-    CHECK(tilt <= 70.0 + 1.4);
-    CHECK(centre.z() - contact_radius >= table_height + clearance - 1e-6);
-    CHECK(std::abs(tip.z()) < 0.065 - 0.005);  // {O} z is the axis: 5 mm or more from a rim
+    const double rim = on_side ? half - std::abs(foot.z()) : big_r - std::hypot(foot.x(), foot.y());
+    const Vector3 centre_w = request.object.pose * centre;
+    CAPTURE(f, on_side, gap, tilt, rim, centre_w.z() - contact_radius - table_height);
+    CHECK(gap == Approx(contact_radius).margin(1e-6));                                // the sphere touches
+    CHECK((request.object.pose * foot - plan.contacts.col(f)).norm() < 1e-6);         // where the plan says
+    CHECK(tilt <= 70.0 + 0.05);                                                       // exact at the contact
+    CHECK(rim >= 0.0015);                                                             // on a face, off the rim
+    CHECK(centre_w.z() - contact_radius >= table_height + clearance - 1e-6);
     for (const LinkCapsule& c : posture.hand().link_capsules[static_cast<std::size_t>(f)]) {
       double nearest = 1e9;
       for (int k = 0; k <= 200; ++k)

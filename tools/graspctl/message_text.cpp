@@ -123,6 +123,7 @@ config::Json planJson(const graspd::GraspPlan& p) {
           {"q_distance", p.q_distance()},
           {"margin", p.margin()},
           {"compatibility", p.compatibility()},
+          {"contact_radius", p.contact_radius()},
           {"stage1_time", p.stage1_time()},
           {"stage2_time", p.stage2_time()}};
 }

@@ -106,6 +106,7 @@ Json planJson(const config::PlanRequest& r, const PlannedGrasp& plan) {
     contacts.push_back(contact);
   }
   out["contacts"] = contacts;
+  out["contact_radius"] = plan.contact_radius;  // m: the fingertip sphere the contacts are on (0: tips)
   out["frame"] = "world: wrist pose, contacts, normals and deviated points; object pose as given";
   out["object"] = Json{{"shape", std::string(r.object.shape())},
                        {"dimensions", config::dimensionsJson(r.object.dimensions)},

@@ -9,6 +9,7 @@
 
 #include "config/document_file.hpp"
 #include "config/plan_request.hpp"
+#include "planner/fingertip_contact.hpp"
 #include "planner_online/degrees.hpp"
 #include "planner_online/invalid_input.hpp"
 
@@ -173,7 +174,7 @@ LimitsConfig readLimits(const Reader& r, const Json& doc) {
                            {"motor_speed_deg_s", "closing_speed_deg_s", "opening_speed_deg_s",
                             "torque_margin", "fingertip_force", "approach_speed", "transfer_speed",
                             "approach_angular_speed_deg_s", "workspace", "object_mass", "object_radius", "friction",
-                            "pad_tilt_max_deg", "plan_held_forces"});
+                            "pad_tilt_max_deg", "fingertip_contact_radius", "plan_held_forces"});
   c.motor_speed = r.number(l, p, "motor_speed_deg_s", c.motor_speed, 1.0, 1000.0, online::kRadiansPerDegree);
   c.closing_speed = r.number(l, p, "closing_speed_deg_s", c.closing_speed, 1.0, 500.0, online::kRadiansPerDegree);
   c.opening_speed = r.number(l, p, "opening_speed_deg_s", c.opening_speed, 1.0, 500.0, online::kRadiansPerDegree);
@@ -185,6 +186,9 @@ LimitsConfig readLimits(const Reader& r, const Json& doc) {
   c.object_mass = r.number(l, p, "object_mass", c.object_mass, 0.001, 50.0);
   if (l.contains("pad_tilt_max_deg"))
     c.pad_tilt_max = r.number(l, p, "pad_tilt_max_deg", 0.0, 1.0, 180.0, online::kRadiansPerDegree);
+  c.fingertip_contact_radius = r.number(l, p, "fingertip_contact_radius", c.fingertip_contact_radius, 0.0, planner::kMaxContactRadius);
+  if (c.fingertip_contact_radius > 0.0 && !c.pad_tilt_max)
+    r.fail(p + ".fingertip_contact_radius", "is the pad's sphere: it needs limits.pad_tilt_max_deg");
   c.plan_held_forces = r.boolean(l, p, "plan_held_forces", c.plan_held_forces);
   c.object_radius = r.number(l, p, "object_radius", c.object_radius, 0.005, 2.0);
   if (l.contains("friction")) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "planner/fingertip_contact.hpp"
 #include "planner_online/degrees.hpp"
 #include "planner_online/hand_posture.hpp"
 #include "planner_online/invalid_input.hpp"
@@ -114,6 +115,10 @@ PlannedGrasp plannedGraspFromFile(const Json& file, const PlanRequest& request) 
   v.segment<3>(request.hand.model.jointCount()) = hand_in_object.translation();
   v.tail<3>() = online::rotationVectorFrom(hand_in_object.linear());
   readContacts(file, request, plan);
+  // Older plans name no sphere: their contacts are the tip points.
+  plan.contact_radius = file.contains("contact_radius") ? readNumber(file["contact_radius"], "contact_radius") : 0.0;
+  if (!(plan.contact_radius >= 0.0 && plan.contact_radius <= planner::kMaxContactRadius))
+    throw InvalidInput("contact_radius", "must be ≥ 0 and ≤ " + std::to_string(planner::kMaxContactRadius) + " (m)");
   plan.result.feasible = true;
   plan.result.robust = flag(file, "robust");
   plan.result.stage1.posture = v;

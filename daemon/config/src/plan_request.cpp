@@ -8,6 +8,7 @@
 #include "config/table_plane.hpp"
 #include "planner/closing_posture.hpp"
 #include "planner/deviated_quality.hpp"
+#include "planner/fingertip_contact.hpp"
 #include "planner_online/degrees.hpp"
 #include "planner_online/external_wrench_set.hpp"
 #include "planner_online/invalid_input.hpp"
@@ -236,8 +237,8 @@ void parseFingertips(const Json& doc, PlanRequest& r) {
   planner::PadTilt pad;
   pad.max_tilt = tilt * online::kRadiansPerDegree;
   pad.contact_radius = numberOr(f, "contact_radius", "fingertips", 0.0);
-  if (!(pad.contact_radius >= 0.0 && pad.contact_radius <= 0.02))
-    throw InvalidInput("fingertips.contact_radius", "must be ≥ 0 and ≤ 0.02 (m)");
+  if (!(pad.contact_radius >= 0.0 && pad.contact_radius <= planner::kMaxContactRadius))
+    throw InvalidInput("fingertips.contact_radius", "must be ≥ 0 and ≤ " + std::to_string(planner::kMaxContactRadius) + " (m)");
   r.settings.problem.pad_tilt = pad;
 }
 

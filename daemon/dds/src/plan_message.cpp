@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dds/vector_message.hpp"
+#include "planner/fingertip_contact.hpp"
 #include "planner_online/hand_posture.hpp"
 #include "planner_online/invalid_input.hpp"
 
@@ -86,6 +87,7 @@ graspd::GraspPlan planMessage(const std::string& goal_id, const worker::PlanAnsw
         c.deviated().push_back(vectorMessage(p.deviated[static_cast<std::size_t>(f)].col(s)));
     m.contacts().push_back(c);
   }
+  m.contact_radius(p.contact_radius);
   m.q_distance(final.q_distance);
   m.margin(final.d_prime);
   m.compatibility(final.compatibility);
@@ -124,6 +126,7 @@ config::PlannedGrasp fill(const graspd::GraspPlan& m, const online::HandModel& h
   p.result.stage1.force_closed = m.q_distance() < 0.0;
   p.result.stage1.d_prime = m.margin();
   p.result.stage1.compatibility = m.compatibility();
+  p.contact_radius = m.contact_radius();
   p.seconds = m.stage1_time() + m.stage2_time();
   return p;
 }
@@ -151,6 +154,8 @@ std::shared_ptr<const config::PlannedGrasp> plannedGrasp(const graspd::GraspPlan
   if (static_cast<int>(m.contacts().size()) != hand.fingerCount())
     throw InvalidInput("options.plan.contacts", "expected one contact per finger (" +
                                                     std::to_string(hand.fingerCount()) + ")");
+  if (!(m.contact_radius() >= 0.0 && m.contact_radius() <= planner::kMaxContactRadius))
+    throw InvalidInput("options.plan.contact_radius", "must be ≥ 0 and ≤ " + std::to_string(planner::kMaxContactRadius) + " (m)");
   auto p = std::make_shared<config::PlannedGrasp>(fill(m, hand, q, wrist, object_in_world));
   online::HandPosture posture(hand);
   posture.update(p->result.stage1.posture);
@@ -164,10 +169,14 @@ std::shared_ptr<const config::PlannedGrasp> plannedGrasp(const graspd::GraspPlan
     const Eigen::Vector3d n = eigen(c.normal(), field + ".normal");
     if (std::abs(n.norm() - 1.0) > 1e-6) throw InvalidInput(field + ".normal", "expected a unit vector");
     for (const graspd::Vector3& d : c.deviated()) (void)eigen(d, field + ".deviated");
-    const double off = (object_in_world * posture.tip(f) - p->contacts.col(f)).norm();
+    // On its fingertip: the tip, or where the contact sphere meets a surface with this normal.
+    const double radius = planner::fingertipRadius(posture, f, m.contact_radius());
+    const Eigen::Vector3d expected = object_in_world * planner::contactSphereCentre(posture, f, radius) + radius * n;
+    const double off = (expected - p->contacts.col(f)).norm();
     if (off > kTipTolerance)
-      throw InvalidInput(field + ".position", "is " + std::to_string(off * 1e3) +
-                                                  " mm from the fingertip at the plan's joint angles and wrist pose");
+      throw InvalidInput(field + ".position", "is " + std::to_string(off * 1e3) + " mm from the fingertip" +
+                                                  (radius > 0.0 ? "'s contact sphere" : std::string()) +
+                                                  " at the plan's joint angles and wrist pose");
   }
   return p;
 }

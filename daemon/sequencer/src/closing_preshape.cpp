@@ -13,20 +13,30 @@ namespace graspd::sequencer {
 
 namespace {
 
-// One finger, its chain and the geometry it closes onto.
+// One finger, its chain and the geometry it closes onto. What closes is the fingertip's
+// contact sphere (radius r around `centre_local`, planner/fingertip_contact.hpp), for r = 0 the
+// tip point: "the tip" below is the sphere's centre, which touches at sd = r.
 struct FingerScene {
   online::FingerKinematics chain;
   const Eigen::VectorXd& lower;
   const Eigen::VectorXd& upper;
   const planner::ObjectShape& shape;
   Eigen::Isometry3d hand_in_object;
-  Eigen::Vector3d contact;  // the planned contact, {H}
+  Eigen::Vector3d contact;       // the planned contact, {H}
+  Eigen::Vector3d centre_local;  // the sphere's centre in the distal frame (the tip for r = 0)
+  double radius = 0.0;           // r, m
 
+  int distal() const { return static_cast<int>(chain.model().rows.size()) - 1; }
   Eigen::Vector3d tip(const Eigen::VectorXd& q) {
     (void)chain.update(std::span<const double>(q.data(), static_cast<std::size_t>(q.size())));
-    return chain.tipPosition();
+    return chain.point(distal(), centre_local);
   }
-  double gap(const Eigen::VectorXd& q) { return shape.signedDistance(hand_in_object * tip(q)); }
+  double gap(const Eigen::VectorXd& q) { return shape.signedDistance(hand_in_object * tip(q)) - radius; }
+  // Where the sphere centred at `centre` ({H}) meets the surface: c − r·∇sd(c), as the planner has it.
+  Eigen::Vector3d touch(const Eigen::Vector3d& centre) const {
+    return centre - radius * (hand_in_object.linear().transpose() * planner::signedDistanceGradient(shape, hand_in_object * centre));
+  }
+  void tipJacobian(Eigen::Matrix3Xd& out) const { chain.pointJacobian(distal(), chain.point(distal(), centre_local), out); }
 };
 
 // The closing line from `start` through `planned` and past it; a candidate is clean when it
@@ -44,8 +54,8 @@ bool cleanClosing(FingerScene& scene, const Eigen::VectorXd& start, const Eigen:
     const Eigen::VectorXd q = start + travel * (end * i / samples);
     const Eigen::Vector3d tip = scene.tip(q);
     const Eigen::Vector3d tip_o = scene.hand_in_object * tip;
-    if (scene.shape.signedDistance(tip_o) <= 0.0) {
-      out.first_touch_offset = (tip - scene.contact).norm();
+    if (scene.shape.signedDistance(tip_o) <= scene.radius) {
+      out.first_touch_offset = (scene.touch(tip) - scene.contact).norm();
       // Head-on: the tip moves into the surface, not along it (a grazing tip slides and pushes).
       const Eigen::Vector3d motion = scene.hand_in_object.linear() * (tip - previous);
       out.approach_angle = std::acos(std::clamp(-motion.normalized().dot(scene.shape.outwardNormal(tip_o)), -1.0, 1.0));
@@ -63,7 +73,7 @@ double solveTip(FingerScene& scene, Eigen::VectorXd& q, const Eigen::Vector3d& t
   for (int it = 0; it < s.ik_iterations; ++it) {
     const Eigen::Vector3d e = target - scene.tip(q);
     if (e.norm() < 1e-5) break;
-    scene.chain.tipJacobian(jacobian);
+    scene.tipJacobian(jacobian);
     const Eigen::Matrix3d jjt = jacobian * jacobian.transpose() + s.ik_damping * s.ik_damping * Eigen::Matrix3d::Identity();
     q = (q + jacobian.transpose() * jjt.ldlt().solve(e)).cwiseMax(scene.lower).cwiseMin(scene.upper);
   }
@@ -76,12 +86,13 @@ std::pair<Eigen::VectorXd, double> standoffPosture(FingerScene& scene, const Eig
                                                    const PreshapeSettings& s) {
   const Eigen::Vector3d normal =
       scene.hand_in_object.linear().transpose() * scene.shape.outwardNormal(scene.hand_in_object * scene.contact);
+  const Eigen::Vector3d start = scene.contact + scene.radius * normal;  // the sphere's centre at the plan
   Eigen::VectorXd q = planned, kept = planned;
   double reached = 0.0;
   constexpr int kSteps = 10;
   for (int k = 1; k <= kSteps; ++k) {
     const double d = s.standoff * k / kSteps;
-    if (solveTip(scene, q, scene.contact + d * normal, s) > 1e-3) break;
+    if (solveTip(scene, q, start + d * normal, s) > 1e-3) break;
     kept = q;
     reached = d;
   }
@@ -128,10 +139,13 @@ ClosingPreshape closingPreshape(const online::HandModel& hand, const planner::Ob
     const auto fi = static_cast<std::size_t>(f);
     const int n = hand.fingers[fi].actuated_count;
     const int offset = hand.jointOffset(f);
-    FingerScene scene{online::FingerKinematics(hand.fingers[fi]), hand.lower[fi], hand.upper[fi], shape,
-                      object_in_hand.inverse(), Eigen::Vector3d::Zero()};
+    const online::FingerModel& model = hand.fingers[fi];
+    const double radius = model.pad_normal.isZero() ? 0.0 : s.contact_radius;
+    FingerScene scene{online::FingerKinematics(model), hand.lower[fi], hand.upper[fi], shape,
+                      object_in_hand.inverse(), Eigen::Vector3d::Zero(),
+                      Eigen::Vector3d(model.tip - radius * model.pad_normal), radius};
     const Eigen::VectorXd q_plan = planned.segment(offset, n);
-    scene.contact = scene.tip(q_plan);
+    scene.contact = scene.touch(scene.tip(q_plan));
     std::vector<Candidate> candidates;
     char kind[48];
     for (int k = s.opening_steps; k >= 1; --k) {

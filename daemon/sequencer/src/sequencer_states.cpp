@@ -54,6 +54,7 @@ void GraspSequencer::startPlan(std::shared_ptr<const config::PlannedGrasp> plan,
   approach.preshape.opening = settings_.sequence.preshape_opening;
   approach.preshape.standoff = settings_.sequence.preshape_standoff;
   approach.preshape.overshoot = settings_.sequence.overshoot;
+  approach.preshape.contact_radius = plan_->contact_radius;
   approach.clearance = settings_.sequence.approach_clearance;
   approach.table_height = goal_.request->table_height;
   const Approach a = planApproach(hand_, *goal_.request->object.model, goal_.request->object.pose, grasp_, planned,

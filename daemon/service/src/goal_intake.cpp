@@ -119,6 +119,7 @@ sequencer::GraspGoal parseGoal(const GoalRequest& request, const config::DaemonC
   if (!parsed->settings.problem.pad_tilt && config.limits.pad_tilt_max) {
     planner::PadTilt pad;
     pad.max_tilt = *config.limits.pad_tilt_max;
+    pad.contact_radius = config.limits.fingertip_contact_radius;
     parsed->settings.problem.pad_tilt = pad;
   }
   // The lab's force check, unless the request names its own: with the goal's centre-of-mass box.

@@ -91,6 +91,10 @@ PointJacobian HandPosture::linkPointJacobian(int finger, int row, const Vector3&
   return attachedJacobian(finger, row, chains_[finger].point(row, local));
 }
 
+PointJacobian HandPosture::linkPointJacobianAt(int finger, int row, const Vector3& in_object) const {
+  return attachedJacobian(finger, row, toHand(in_object));
+}
+
 Vector3 HandPosture::handPoint(const Vector3& in_hand) const {
   return rotation_ * in_hand + translation_;
 }

@@ -14,7 +14,8 @@ namespace {
 
 // Contacts, centre, friction and limits: everything of the problem but its wrenches.
 online::RobustForceProblem plannedContactProblem(const HandPosture& posture, const ObjectShape& shape, const Vector3& centre,
-                                      double friction, int cone_edges, const HeldForces& held) {
+                                                 double friction, int cone_edges, const HeldForces& held,
+                                                 double contact_radius) {
   online::RobustForceProblem p;
   p.center_of_mass = centre;
   p.friction = friction;
@@ -24,10 +25,11 @@ online::RobustForceProblem plannedContactProblem(const HandPosture& posture, con
   const HandModel& hand = posture.hand();
   for (int f = 0; f < hand.fingerCount(); ++f) {
     online::FingerContact c;
-    const Vector3 on_surface = shape.project(posture.tip(f));
-    c.position = posture.tip(f);
-    c.normal = -shape.outwardNormal(on_surface);
-    c.jacobian = posture.fingerJacobianInObject(f);
+    const FingertipContact contact = fingertipContact(posture, shape, f, contact_radius, false);
+    const Vector3 on_surface = shape.project(contact.point);
+    c.position = contact.point;
+    c.normal = contact.radius > 0.0 ? Vector3(-contact.normal) : Vector3(-shape.outwardNormal(on_surface));
+    c.jacobian = contactFingerJacobian(posture, contact, f);
     const int n = hand.fingers[static_cast<std::size_t>(f)].actuated_count, offset = hand.jointOffset(f);
     c.torque_limits.resize(n);
     for (int k = 0; k < n; ++k)
@@ -59,9 +61,11 @@ Vector3 gravityArcApex(const Vector3& a, const Vector3& b) {
 }
 
 HeldForcesVerdict heldForcesAt(const HandPosture& posture, const ObjectShape& shape, const Vector3& centre,
-                               double friction, int cone_edges, const HeldForces& held) {
+                               double friction, int cone_edges, const HeldForces& held,
+                               double contact_radius) {
   HeldForcesVerdict v;
-  online::RobustForceProblem p = plannedContactProblem(posture, shape, centre, friction, cone_edges, held);
+  online::RobustForceProblem p =
+      plannedContactProblem(posture, shape, centre, friction, cone_edges, held, contact_radius);
   std::vector<Vector3> offsets{Vector3::Zero()};
   if (held.center_of_mass_uncertainty > 0.0)
     for (const Vector3& corner :

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner/deviated_quality.hpp"
+#include "planner/fingertip_contact.hpp"
 #include "planner/solid_clearance.hpp"
 #include "planner/surface_contact_wrenches.hpp"
 #include "planner_online/friction_cone.hpp"
@@ -65,15 +66,23 @@ void PostureProblem::bounds(double wrist_reach, Eigen::VectorXd& lower,
   upper.segment<3>(w + 3).setConstant(2 * std::numbers::pi);
 }
 
-Matrix3X PostureProblem::tips(const Eigen::VectorXd& v) {
+double PostureProblem::contactRadius() const {
+  return settings_.pad_tilt ? settings_.pad_tilt->contact_radius : 0.0;
+}
+
+FingertipContact PostureProblem::contactOf(int finger, bool jacobians) const {
+  return fingertipContact(posture_, shape_, finger, contactRadius(), jacobians);
+}
+
+Matrix3X PostureProblem::contactPoints(const Eigen::VectorXd& v) {
   posture_.update(v);
   Matrix3X t(3, fingerCount());
-  for (int f = 0; f < fingerCount(); ++f) t.col(f) = posture_.tip(f);
+  for (int f = 0; f < fingerCount(); ++f) t.col(f) = contactOf(f, false).point;
   return t;
 }
 
 double PostureProblem::qDistance(const Eigen::VectorXd& v, Eigen::VectorXd* gradient) {
-  const SurfaceContactWrenches sw = surfaceContactWrenches(shape_, tips(v), settings_.wrench);
+  const SurfaceContactWrenches sw = surfaceContactWrenches(shape_, contactPoints(v), settings_.wrench);
   const QDistanceResult r =
       solver_.distance(sw.wrenches.wrenches, Vector6::Zero(), gradient != nullptr);
   if (gradient) {
@@ -81,7 +90,7 @@ double PostureProblem::qDistance(const Eigen::VectorXd& v, Eigen::VectorXd* grad
     if (r.wrench_gradient.cols() > 0) {
       const Matrix3X g = contactPositionGradient(sw, r.wrench_gradient);
       for (int f = 0; f < fingerCount(); ++f)
-        *gradient += posture_.tipJacobian(f).transpose() * g.col(f);
+        *gradient += contactOf(f, true).point_jacobian.transpose() * g.col(f);
     }
   }
   // An LP that fails (it should not: co(W) is bounded) reads as "far from force closure".
@@ -93,11 +102,11 @@ double PostureProblem::compatibilityAt(const Eigen::VectorXd& v) {
   double c = 0.0;
   const auto& weights = settings_.finger_weights;
   for (int f = 0; f < fingerCount(); ++f) {
-    const Eigen::Matrix3Xd j = posture_.fingerJacobianInObject(f);
+    const FingertipContact contact = contactOf(f, false);
+    const Eigen::Matrix3Xd j = contactFingerJacobian(posture_, contact, f);
     const double lambda = settings_.compatibility_damping;
     const Matrix3 m = j * j.transpose() + lambda * lambda * Matrix3::Identity();
-    const Vector3 tip = posture_.tip(f);
-    const FrictionCone cone(ContactFrame::fromNormal(-shape_.outwardNormal(tip)),
+    const FrictionCone cone(ContactFrame::fromNormal(-contact.normal),
                             settings_.wrench.friction, settings_.wrench.cone_edges,
                             EdgeNormalization::UnitLength);
     double ci = 0.0;
@@ -158,7 +167,7 @@ Eigen::VectorXd PostureProblem::marginTermsAt(const Matrix3X& t, SimplicialHull&
 }
 
 Eigen::VectorXd PostureProblem::marginTerms(const Eigen::VectorXd& v, Eigen::MatrixXd* jacobian) {
-  const Matrix3X t = tips(v);
+  const Matrix3X t = contactPoints(v);
   const Eigen::VectorXd value = marginTermsAt(t, hull_);
   if (!jacobian) return value;
   // Forward differences along each contact's tangent plane: the fingertips are held on the
@@ -187,8 +196,10 @@ Eigen::VectorXd PostureProblem::marginTerms(const Eigen::VectorXd& v, Eigen::Mat
   }
   posture_.update(v);
   jacobian->setZero(terms, variableCount());
-  for (int k = 0; k < 2 * contacts; ++k)
-    *jacobian += slopes[k] * directions[k].transpose() * posture_.tipJacobian(k / 2);
+  for (int f = 0; f < contacts; ++f) {
+    const PointJacobian moves = contactOf(f, true).point_jacobian;
+    for (int k = 2 * f; k < 2 * f + 2; ++k) *jacobian += slopes[k] * directions[k].transpose() * moves;
+  }
   return value;
 }
 
@@ -228,9 +239,13 @@ std::string PostureProblem::solidName(int row) const {
   const int pads = penetrationCount() - (settings_.pad_tilt ? hand.fingerCount() : 0);
   if (row >= pads) {
     std::ostringstream name;
-    name << hand.finger_names[static_cast<std::size_t>(row - pads)] << " pad's probe ("
-         << settings_.pad_tilt->probe_depth * 1e3 << " mm behind the pad: the pad tilted more than "
-         << std::lround(settings_.pad_tilt->max_tilt * 180.0 / std::numbers::pi) << "° off its contact normal)";
+    const long degrees = std::lround(settings_.pad_tilt->max_tilt * 180.0 / std::numbers::pi);
+    const std::string& finger = hand.finger_names[static_cast<std::size_t>(row - pads)];
+    if (settings_.pad_tilt->contact_radius > 0.0)
+      name << finger << " pad (its contact sphere touches more than " << degrees << "° off the pad's centre)";
+    else
+      name << finger << " pad's probe (" << settings_.pad_tilt->probe_depth * 1e3
+           << " mm behind the pad: the pad tilted more than " << degrees << "° off its contact normal)";
     return name.str();
   }
   if (row >= 2 * solids) return hand.finger_names[static_cast<std::size_t>(row - 2 * solids)] + " fingertip below the table";
@@ -250,10 +265,10 @@ void PostureProblem::surfaceResiduals(const Eigen::VectorXd& v, Eigen::VectorXd&
   posture_.update(v);
   r.resize(fingerCount());
   if (jac) jac->resize(fingerCount(), variableCount());
-  for (int f = 0; f < fingerCount(); ++f) {
-    const Vector3 p = posture_.tip(f);
-    r[f] = shape_.signedDistance(p);
-    if (jac) jac->row(f) = signedDistanceGradient(shape_, p).transpose() * posture_.tipJacobian(f);
+  for (int f = 0; f < fingerCount(); ++f) {  // sd(c) − r: the contact sphere on the surface
+    const FingertipContact c = contactOf(f, jac != nullptr);
+    r[f] = shape_.signedDistance(c.centre) - c.radius;
+    if (jac) jac->row(f) = signedDistanceGradient(shape_, c.centre).transpose() * c.centre_jacobian;
   }
 }
 
@@ -317,6 +332,10 @@ void PostureProblem::padTiltResiduals(const PadTilt& pad, Eigen::VectorXd& r, Ei
       if (jac) jac->row(row).setZero();
       continue;
     }
+    if (pad.contact_radius > 0.0) {
+      rollingPadTiltRow(pad, f, r, jac, row);
+      continue;
+    }
     // depth·cos θ − sd(x) ≤ 0 at x fixed in the fingertip frame, ∂/∂v = −∇sd(x)ᵀ ∂x/∂v.
     const int last = static_cast<int>(finger.rows.size()) - 1;
     const Vector3 local = finger.tip - pad.probe_depth * finger.pad_normal;
@@ -324,6 +343,18 @@ void PostureProblem::padTiltResiduals(const PadTilt& pad, Eigen::VectorXd& r, Ei
     r[row] = pad.probe_depth * std::cos(pad.max_tilt) - shape_.signedDistance(x);
     if (jac) jac->row(row) = -signedDistanceGradient(shape_, x).transpose() * posture_.linkPointJacobian(f, last, local);
   }
+}
+
+void PostureProblem::rollingPadTiltRow(const PadTilt& pad, int f, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row) {
+  // The sphere touches at −r·n(c) from its centre and the pad's centre is at +r·n_pad = tip − c:
+  // cos θ = −n_pad·n(c), so r·cos θ_max − r·cos θ = r·cos θ_max + (tip − c)·n(c) ≤ 0, with
+  // ∂/∂v = n(c)ᵀ(∂tip/∂v − ∂c/∂v) + (tip − c)ᵀ ∂n/∂c ∂c/∂v (the normal turns as c moves).
+  const FingertipContact c = contactOf(f, jac != nullptr);
+  const Vector3 arm = c.tip - c.centre;
+  r[row] = c.radius * std::cos(pad.max_tilt) + arm.dot(c.normal);
+  if (jac)
+    jac->row(row) = c.normal.transpose() * (c.tip_jacobian - c.centre_jacobian) +
+                    arm.transpose() * sphereNormalJacobian(shape_, c.centre) * c.centre_jacobian;
 }
 
 void PostureProblem::supportResiduals(const SupportPlane& plane, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row) {

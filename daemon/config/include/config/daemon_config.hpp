@@ -81,6 +81,10 @@ struct LimitsConfig {
   // pad within this of its contact normal (planner/posture_problem.hpp, PadTilt). None: any tilt,
   // as the seed's point fingertips (docs/graspctl-plan.md says what that costs).
   std::optional<double> pad_tilt_max;
+  // m: with pad_tilt_max, such a goal is planned with this fingertip contact sphere instead of
+  // the seed's tip points (planner/fingertip_contact.hpp; both worlds' fingertips are 3 mm
+  // spheres). 0: the tip points.
+  double fingertip_contact_radius = 0.0;
   // A goal with a task whose request names no task.torque_margin is planned so that its task is
   // held at the planned contacts within torque_margin of the torque limits, with the force LP's
   // contact uncertainty (planner/held_forces.hpp): the check FORCE makes, before the approach.

@@ -25,6 +25,9 @@ struct PlannedGrasp {
   // pad faces its contact; > 90°: the finger touches with the back of its tip). Empty for a
   // plan read from a file; NaN for a finger whose hand names no pad (posture_problem.hpp, PadTilt).
   std::vector<double> pad_tilt;
+  // m: the fingertip contact sphere the contacts lie on (the request's fingertips.contact_radius,
+  // planner/fingertip_contact.hpp); 0: each contact is its finger's tip point.
+  double contact_radius = 0.0;
   double seconds = 0.0;                     // wall time of the planner
 };
 

@@ -14,7 +14,9 @@
 // is within `touch_tolerance` of the planned contact, the tip moving into the surface within
 // `max_approach_angle` of its normal (a grazing tip slides along the object and pushes it). The
 // clean candidate with the largest gap wins; a finger without one keeps its planned angles
-// (gap 0, which the approach then rejects).
+// (gap 0, which the approach then rejects). With the plan's contact radius r > 0 (PlannedGrasp::
+// contact_radius) "the tip" is the fingertip's contact sphere: its centre c = tip − r·n_pad is
+// what moves and backs off, its gap is sd(c) − r, and it touches at c − r·∇sd(c).
 //
 // Frames and units: the hand frame {H} (the plan's wrist), the object's shape in {O}; m, rad.
 // Supervisor thread (allocates, never throws for a finger it cannot place).
@@ -38,6 +40,9 @@ struct PreshapeSettings {
   double touch_tolerance = 0.002; // m: a first touch this close to the planned contact is clean…
   double max_approach_angle = 0.79; // rad (45°) …and no more oblique to the surface normal
   double path_step = 0.002;       // rad between checks along the closing line (largest joint)
+  // m: the plan's fingertip contact sphere (PlannedGrasp::contact_radius): what closes is that
+  // sphere, touching where it meets the surface; 0, or a finger without a pad normal: the tip.
+  double contact_radius = 0.0;
   int ik_iterations = 40;         // damped least-squares iterations per standoff step
   double ik_damping = 0.01;       // λ, m
 };

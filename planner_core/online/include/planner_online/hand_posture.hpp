@@ -49,6 +49,9 @@ class HandPosture {
   // A point fixed in the frame after DH row `row` of finger f (`local` in that frame), in {O}.
   Vector3 linkPoint(int finger, int row, const Vector3& local) const;
   PointJacobian linkPointJacobian(int finger, int row, const Vector3& local) const;
+  // The same for the point of that link which is at `in_object` ({O}) now: a contact on a
+  // rolling fingertip is no fixed point of its link, but the force acts on the one under it.
+  PointJacobian linkPointJacobianAt(int finger, int row, const Vector3& in_object) const;
   // A point fixed in the hand frame {H} (the palm), in {O}; and back from {O} to {H}.
   Vector3 handPoint(const Vector3& in_hand) const;
   Vector3 toHand(const Vector3& in_object) const;

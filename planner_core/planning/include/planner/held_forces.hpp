@@ -5,8 +5,9 @@
 // cylinder's lift, docs/online-control.md: the thumb's distal flexion needs 0.49 N·m of its
 // 0.45). This is the force problem graspd solves in FORCE (seed §6.2, §7.2.2; ForceOptimizer of
 // planner_online), posed at the plan's fingertips instead of the tactile contacts:
-//   contacts   the tips on the surface, the object's inward normals there, each finger's
-//              contact Jacobian at the planned posture (HandPosture::fingerJacobianInObject);
+//   contacts   where the fingertips touch (the tips, or their contact spheres' contacts:
+//              fingertip_contact.hpp), the object's inward normals there, each finger's
+//              Jacobian of the link point under its contact at the planned posture;
 //   wrenches   the weight m·g_k about the centre, with the centre of mass at the nominal centre
 //              and the corners of its box (capped at the object as graspd caps it), for the
 //              hold (g_0 alone) and each turn k = 1 … n−1 as graspd holds it: g_{k−1} (where it
@@ -24,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/fingertip_contact.hpp"
 #include "planner/object_shape.hpp"
 #include "planner_online/hand_posture.hpp"
 
@@ -47,9 +49,11 @@ struct HeldForcesVerdict {
 };
 
 // `posture` at the plan (updated); `centre`: the nominal centre of mass in {O}; μ and the cone's
-// edges as the plan's wrench space has them.
+// edges as the plan's wrench space has them; `contact_radius` (m) the fingertips' contact
+// sphere as the plan has it (PadTilt::contact_radius, 0: the tip points).
 HeldForcesVerdict heldForcesAt(const HandPosture& posture, const ObjectShape& shape, const Vector3& centre,
-                               double friction, int cone_edges, const HeldForces& held);
+                               double friction, int cone_edges, const HeldForces& held,
+                               double contact_radius = 0.0);
 
 // The great-circle apex of the arc from a to b (|a| = |b|, the angle between them < π).
 Vector3 gravityArcApex(const Vector3& a, const Vector3& b);

@@ -9,7 +9,8 @@
 //             abduction ordering (eq. 5.4), every link capsule and palm plate outside the
 //             object (eq. 5.5, solid_clearance.hpp), when the object rests on a table, above
 //             it (SupportPlane), and, when asked, each tactile pad facing its contact (PadTilt,
-//             not in the seed: its point fingertips touch with any side);
+//             not in the seed: its point fingertips touch with any side) and the fingertip a
+//             sphere that rolls on the object (PadTilt::contact_radius, fingertip_contact.hpp);
 //   the plan: when asked, the task held at the planned contacts within the joint torque limits
 //             (HeldForces, held_forces.hpp: an LP per task state, checked on each posture that
 //             meets everything else, not a constraint of the stages).
@@ -31,6 +32,7 @@
 #include <string_view>
 #include <vector>
 
+#include "planner/fingertip_contact.hpp"
 #include "planner/held_forces.hpp"
 #include "planner/job_pool.hpp"
 #include "planner/object_shape.hpp"
@@ -74,10 +76,12 @@ struct SupportPlane {
 struct PadTilt {
   double max_tilt = 1.0471975511965976;  // rad (60°)
   double probe_depth = 0.001;            // m: ≪ the object's curvature radius, ≫ the RHC tolerance
-  // m: the fingertip as both worlds model it (fingertip_sphere.hpp), a sphere of this radius
-  // whose surface passes through the tip with the pad's normal. > 0: with a support plane, that
-  // sphere keeps the table clearance, not the tip point (a pad facing down reaches 2r below its
-  // tip). 0: the tip point.
+  // m: the fingertip as both worlds model it, a sphere of this radius whose surface passes
+  // through the tip with the pad's normal (fingertip_contact.hpp). > 0: that sphere touches the
+  // object (sd(c) = r replaces eq. 5.3), the contact, its wrenches and its deviated points are
+  // where it meets the surface, the tilt is the angle there (r·cos θ_max + (tip − c)·n(c) ≤ 0,
+  // exact on every surface), and with a support plane the sphere keeps the table clearance (a
+  // pad facing down reaches 2r below its tip). 0: the seed's tip point.
   double contact_radius = 0.0;
 };
 
@@ -160,14 +164,19 @@ class PostureProblem {
   ConstraintReport report(const Eigen::VectorXd& v, const Eigen::VectorXd& lower,
                           const Eigen::VectorXd& upper, double tolerance);
 
-  // Contacts at the posture: fingertip positions (3 × n_f) and what the plan output shows.
-  Matrix3X tips(const Eigen::VectorXd& v);
+  // Contacts at the posture (3 × n_f): where each fingertip touches, the tip point or where its
+  // contact sphere meets the surface (fingertip_contact.hpp); what the plan output shows.
+  Matrix3X contactPoints(const Eigen::VectorXd& v);
+  // m: the contact sphere's radius (PadTilt::contact_radius; 0: the seed's point fingertips).
+  double contactRadius() const;
   std::vector<std::vector<Contact>> deviatedContactsAt(const Matrix3X& tips) const;
 
  private:
   Eigen::VectorXd marginTermsAt(const Matrix3X& tips, SimplicialHull& hull) const;
   void supportResiduals(const SupportPlane& plane, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row);
   void padTiltResiduals(const PadTilt& pad, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row);
+  void rollingPadTiltRow(const PadTilt& pad, int finger, Eigen::VectorXd& r, Eigen::MatrixXd* jac, int row);
+  FingertipContact contactOf(int finger, bool jacobians) const;
   double compatibilityAt(const Eigen::VectorXd& v);
 
   HandPosture posture_;

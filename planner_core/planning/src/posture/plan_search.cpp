@@ -170,7 +170,8 @@ bool PlanSearch::accept(StageResult& s) {
   HandPosture& posture = runners_.front().problem().posture();
   posture.update(s.posture);
   const WrenchSpaceOptions& wrench = settings_.problem.wrench;
-  s.held = heldForcesAt(posture, shape_, wrench.center, wrench.friction, wrench.cone_edges, *held);
+  s.held = heldForcesAt(posture, shape_, wrench.center, wrench.friction, wrench.cone_edges, *held,
+                        runners_.front().problem().contactRadius());
   return s.held->held;
 }
 
