@@ -43,6 +43,33 @@ Eigen::VectorXd randomPosture(const PostureProblem& problem, std::mt19937& rng) 
   return v;
 }
 
+// Slides the wrist of v so that finger f's sphere centre is at `want` ({O}: c moves with the
+// wrist's translation one to one), and updates the posture there.
+void placeSphereCentre(HandPosture& p, Eigen::VectorXd& v, int f, const Vector3& want) {
+  p.update(v);
+  v.segment<3>(p.wristIndex()) += want - contactSphereCentre(p, f, kRadius);
+  p.update(v);
+}
+
+// ∂p/∂v of finger f's contact at v against central differences of its position, every variable.
+void checkRollingJacobian(HandPosture& p, const ObjectShape& shape, int f, const Eigen::VectorXd& v) {
+  p.update(v);
+  const FingertipContact c = fingertipContact(p, shape, f, kRadius, true);
+  constexpr double kStep = 1e-7;
+  for (int k = 0; k < v.size(); ++k) {
+    Eigen::VectorXd plus = v, minus = v;
+    plus[k] += kStep;
+    minus[k] -= kStep;
+    p.update(plus);
+    const Vector3 up = fingertipContact(p, shape, f, kRadius, false).point;
+    p.update(minus);
+    const Vector3 down = fingertipContact(p, shape, f, kRadius, false).point;
+    CAPTURE(f, k);
+    CHECK((c.point_jacobian.col(k) - (up - down) / (2 * kStep)).norm() < 1e-6);
+  }
+  p.update(v);
+}
+
 PostureProblemSettings sphereSettings(double radius) {
   PostureProblemSettings s;
   s.wrench.friction = 0.3;
@@ -84,11 +111,8 @@ TEST_CASE("The contact sphere touches a flat face at its foot, and the problem's
     Eigen::VectorXd v = randomPosture(problem, rng);
     const int f = trial % hand.fingerCount();
     HandPosture& p = problem.posture();
-    p.update(v);
     // Slide the wrist so finger f's sphere rests on the face: its centre r above z = 0.05.
-    const Vector3 centre = contactSphereCentre(p, f, kRadius);
-    v.segment<3>(p.wristIndex()) += Vector3(0.0, 0.0, 0.05 + kRadius) - centre;
-    p.update(v);
+    placeSphereCentre(p, v, f, Vector3(0.0, 0.0, 0.05 + kRadius));
     const Vector3 c = contactSphereCentre(p, f, kRadius);
     REQUIRE(c.z() == Approx(0.05 + kRadius).margin(1e-12));
     // By hand: a sphere on a plane touches straight below its centre.
@@ -118,30 +142,17 @@ TEST_CASE("On the cylinder's side the sphere's contact, its motion and the rows'
     Eigen::VectorXd v = randomPosture(problem, rng);
     const int f = trial % hand.fingerCount();
     HandPosture& p = problem.posture();
-    p.update(v);
     // Put finger f's sphere on the side: its centre R + r from the axis at a height within it.
-    const Vector3 c0 = contactSphereCentre(p, f, kRadius);
     const double azimuth = 0.7 * trial;
     const Vector3 want((big_r + kRadius) * std::cos(azimuth), (big_r + kRadius) * std::sin(azimuth), 0.01 * trial - 0.02);
-    v.segment<3>(p.wristIndex()) += want - c0;
-    p.update(v);
-    const FingertipContact c = fingertipContact(p, *cylinder, f, kRadius, true);
+    placeSphereCentre(p, v, f, want);
+    const FingertipContact c = fingertipContact(p, *cylinder, f, kRadius, false);
     // By hand: the side's contact is the centre's foot on the axis' circle of radius R.
     CHECK((c.point - Vector3(big_r * std::cos(azimuth), big_r * std::sin(azimuth), want.z())).norm() < 1e-12);
-
-    // How the contact rolls: central differences of p over every variable.
+    // How the contact rolls.
+    CAPTURE(trial);
+    checkRollingJacobian(p, *cylinder, f, v);
     constexpr double kStep = 1e-7;
-    for (int k = 0; k < v.size(); ++k) {
-      Eigen::VectorXd plus = v, minus = v;
-      plus[k] += kStep;
-      minus[k] -= kStep;
-      p.update(plus);
-      const Vector3 up = fingertipContact(p, *cylinder, f, kRadius, false).point;
-      p.update(minus);
-      const Vector3 down = fingertipContact(p, *cylinder, f, kRadius, false).point;
-      CAPTURE(trial, f, k);
-      CHECK((c.point_jacobian.col(k) - (up - down) / (2 * kStep)).norm() < 1e-6);
-    }
 
     // The surface and pad rows' Jacobians.
     Eigen::VectorXd rs, rp;
@@ -209,30 +220,18 @@ TEST_CASE("A sphere on an end cap's rim touches the rim's circle, along its own 
   std::mt19937 rng(41);
   Eigen::VectorXd v = randomPosture(problem, rng);
   HandPosture& p = problem.posture();
-  p.update(v);
   const int f = 1;
   // By hand: a centre r from the rim's circle, 40° up from the side, at azimuth 1 rad.
   const double alpha = 40.0 / kDegreesPerRadian;
   const Vector3 radial(std::cos(1.0), std::sin(1.0), 0.0);
   const Vector3 want = (big_r + kRadius * std::cos(alpha)) * radial + Vector3(0.0, 0.0, half + kRadius * std::sin(alpha));
-  v.segment<3>(p.wristIndex()) += want - contactSphereCentre(p, f, kRadius);
-  p.update(v);
-  const FingertipContact c = fingertipContact(p, *cylinder, f, kRadius, true);
+  placeSphereCentre(p, v, f, want);
+  const FingertipContact c = fingertipContact(p, *cylinder, f, kRadius, false);
   CHECK((c.point - (big_r * radial + Vector3(0.0, 0.0, half))).norm() < 1e-12);
   CHECK((c.normal - (std::cos(alpha) * radial + std::sin(alpha) * Vector3::UnitZ())).norm() < 1e-12);
   Eigen::VectorXd r;
   problem.surfaceResiduals(v, r, nullptr);
   CHECK(r[f] == Approx(0.0).margin(1e-12));
   // The rim's circle turns the normal too: the contact's motion against central differences.
-  for (int k = 0; k < v.size(); ++k) {
-    Eigen::VectorXd plus = v, minus = v;
-    plus[k] += 1e-7;
-    minus[k] -= 1e-7;
-    p.update(plus);
-    const Vector3 up = fingertipContact(p, *cylinder, f, kRadius, false).point;
-    p.update(minus);
-    const Vector3 down = fingertipContact(p, *cylinder, f, kRadius, false).point;
-    CAPTURE(k);
-    CHECK((c.point_jacobian.col(k) - (up - down) / 2e-7).norm() < 1e-6);
-  }
+  checkRollingJacobian(p, *cylinder, f, v);
 }

@@ -117,8 +117,7 @@ PlannedGrasp plannedGraspFromFile(const Json& file, const PlanRequest& request) 
   readContacts(file, request, plan);
   // Older plans name no sphere: their contacts are the tip points.
   plan.contact_radius = file.contains("contact_radius") ? readNumber(file["contact_radius"], "contact_radius") : 0.0;
-  if (!(plan.contact_radius >= 0.0 && plan.contact_radius <= planner::kMaxContactRadius))
-    throw InvalidInput("contact_radius", "must be ≥ 0 and ≤ " + std::to_string(planner::kMaxContactRadius) + " (m)");
+  planner::requireContactRadius(plan.contact_radius, "contact_radius");
   plan.result.feasible = true;
   plan.result.robust = flag(file, "robust");
   plan.result.stage1.posture = v;

@@ -237,8 +237,7 @@ void parseFingertips(const Json& doc, PlanRequest& r) {
   planner::PadTilt pad;
   pad.max_tilt = tilt * online::kRadiansPerDegree;
   pad.contact_radius = numberOr(f, "contact_radius", "fingertips", 0.0);
-  if (!(pad.contact_radius >= 0.0 && pad.contact_radius <= planner::kMaxContactRadius))
-    throw InvalidInput("fingertips.contact_radius", "must be ≥ 0 and ≤ " + std::to_string(planner::kMaxContactRadius) + " (m)");
+  planner::requireContactRadius(pad.contact_radius, "fingertips.contact_radius");
   r.settings.problem.pad_tilt = pad;
 }
 

@@ -47,7 +47,7 @@ PlannedGrasp planRequest(const PlanRequest& request, const CancelToken& cancel) 
   PostureProblemSettings problem = request.settings.problem;
   PostureProblem evaluation(HandPosture(request.hand.model), *request.object.model, problem);
   const Eigen::VectorXd& v = plan.result.final().posture;
-  const Matrix3X tips = evaluation.contactPoints(v);
+  const Matrix3X contacts = evaluation.contactPoints(v);
   HandPosture& posture = evaluation.posture();
   Eigen::Isometry3d hand_in_object = Eigen::Isometry3d::Identity();
   hand_in_object.linear() = posture.rotation();
@@ -55,13 +55,13 @@ PlannedGrasp planRequest(const PlanRequest& request, const CancelToken& cancel) 
   const Eigen::Isometry3d& object = request.object.pose;
   plan.wrist_in_world = object * hand_in_object;
   plan.contact_radius = evaluation.contactRadius();
-  plan.contacts = (object * tips).eval();
-  plan.normals.resize(3, tips.cols());
-  for (int f = 0; f < tips.cols(); ++f)  // the sphere's normal, also on an edge (fingertip_contact.hpp)
+  plan.contacts = (object * contacts).eval();
+  plan.normals.resize(3, contacts.cols());
+  for (int f = 0; f < contacts.cols(); ++f)  // the sphere's normal, also on an edge (fingertip_contact.hpp)
     plan.normals.col(f) = -(object.linear() *
                             fingertipContact(posture, *request.object.model, f, plan.contact_radius, false).normal);
   plan.pad_tilt = padTilts(request.hand.model, posture, plan.normals, object);
-  for (const auto& points : evaluation.deviatedContactsAt(tips)) {
+  for (const auto& points : evaluation.deviatedContactsAt(contacts)) {
     Matrix3X world(3, static_cast<Eigen::Index>(points.size()));
     for (std::size_t s = 0; s < points.size(); ++s)
       world.col(static_cast<Eigen::Index>(s)) = object * points[s].position;

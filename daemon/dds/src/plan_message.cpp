@@ -154,8 +154,7 @@ std::shared_ptr<const config::PlannedGrasp> plannedGrasp(const graspd::GraspPlan
   if (static_cast<int>(m.contacts().size()) != hand.fingerCount())
     throw InvalidInput("options.plan.contacts", "expected one contact per finger (" +
                                                     std::to_string(hand.fingerCount()) + ")");
-  if (!(m.contact_radius() >= 0.0 && m.contact_radius() <= planner::kMaxContactRadius))
-    throw InvalidInput("options.plan.contact_radius", "must be ≥ 0 and ≤ " + std::to_string(planner::kMaxContactRadius) + " (m)");
+  planner::requireContactRadius(m.contact_radius(), "options.plan.contact_radius");
   auto p = std::make_shared<config::PlannedGrasp>(fill(m, hand, q, wrist, object_in_world));
   online::HandPosture posture(hand);
   posture.update(p->result.stage1.posture);
@@ -170,7 +169,7 @@ std::shared_ptr<const config::PlannedGrasp> plannedGrasp(const graspd::GraspPlan
     if (std::abs(n.norm() - 1.0) > 1e-6) throw InvalidInput(field + ".normal", "expected a unit vector");
     for (const graspd::Vector3& d : c.deviated()) (void)eigen(d, field + ".deviated");
     // On its fingertip: the tip, or where the contact sphere meets a surface with this normal.
-    const double radius = planner::fingertipRadius(posture, f, m.contact_radius());
+    const double radius = planner::fingertipRadius(hand.fingers[static_cast<std::size_t>(f)], m.contact_radius());
     const Eigen::Vector3d expected = object_in_world * planner::contactSphereCentre(posture, f, radius) + radius * n;
     const double off = (expected - p->contacts.col(f)).norm();
     if (off > kTipTolerance)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <span>
 
+#include "planner/fingertip_contact.hpp"
 #include "planner_online/degrees.hpp"
 #include "planner_online/finger_kinematics.hpp"
 
@@ -140,10 +141,9 @@ ClosingPreshape closingPreshape(const online::HandModel& hand, const planner::Ob
     const int n = hand.fingers[fi].actuated_count;
     const int offset = hand.jointOffset(f);
     const online::FingerModel& model = hand.fingers[fi];
-    const double radius = model.pad_normal.isZero() ? 0.0 : s.contact_radius;
+    const double radius = planner::fingertipRadius(model, s.contact_radius);
     FingerScene scene{online::FingerKinematics(model), hand.lower[fi], hand.upper[fi], shape,
-                      object_in_hand.inverse(), Eigen::Vector3d::Zero(),
-                      Eigen::Vector3d(model.tip - radius * model.pad_normal), radius};
+                      object_in_hand.inverse(), Eigen::Vector3d::Zero(), planner::sphereCentreInDistal(model, radius), radius};
     const Eigen::VectorXd q_plan = planned.segment(offset, n);
     scene.contact = scene.touch(scene.tip(q_plan));
     std::vector<Candidate> candidates;

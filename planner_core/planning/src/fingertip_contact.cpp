@@ -1,6 +1,8 @@
 // The fingertip's contact sphere; see fingertip_contact.hpp.
 #include "planner/fingertip_contact.hpp"
 
+#include "planner_online/invalid_input.hpp"
+
 namespace graspd::planner {
 
 namespace {
@@ -21,20 +23,30 @@ Matrix3 sphereNormalJacobian(const ObjectShape& shape, const Vector3& centre) {
   return d;
 }
 
-double fingertipRadius(const HandPosture& posture, int finger, double radius) {
-  return posture.hand().fingers[static_cast<std::size_t>(finger)].pad_normal.isZero() ? 0.0 : radius;
+void requireContactRadius(double radius, const std::string& field) {
+  if (!(radius >= 0.0 && radius <= kMaxContactRadius))
+    throw online::InvalidInput(field, "must be ≥ 0 and ≤ " + std::to_string(kMaxContactRadius) + " (m)");
+}
+
+double fingertipRadius(const online::FingerModel& finger, double radius) {
+  return finger.pad_normal.isZero() ? 0.0 : radius;
+}
+
+Vector3 sphereCentreInDistal(const online::FingerModel& finger, double radius) {
+  return finger.tip - radius * finger.pad_normal;
 }
 
 Vector3 contactSphereCentre(const HandPosture& posture, int finger, double radius) {
   if (radius == 0.0) return posture.tip(finger);
   const online::FingerModel& model = posture.hand().fingers[static_cast<std::size_t>(finger)];
-  return posture.linkPoint(finger, distalRow(posture, finger), model.tip - radius * model.pad_normal);
+  return posture.linkPoint(finger, distalRow(posture, finger), sphereCentreInDistal(model, radius));
 }
 
 FingertipContact fingertipContact(const HandPosture& posture, const ObjectShape& shape, int finger,
                                   double radius, bool jacobians) {
   FingertipContact c;
-  c.radius = fingertipRadius(posture, finger, radius);
+  const online::FingerModel& model = posture.hand().fingers[static_cast<std::size_t>(finger)];
+  c.radius = fingertipRadius(model, radius);
   c.tip = posture.tip(finger);
   if (jacobians) c.tip_jacobian = posture.tipJacobian(finger);
   if (c.radius == 0.0) {  // the seed's point: the same numbers as before the sphere existed
@@ -43,8 +55,7 @@ FingertipContact fingertipContact(const HandPosture& posture, const ObjectShape&
     if (jacobians) c.centre_jacobian = c.point_jacobian = c.tip_jacobian;
     return c;
   }
-  const online::FingerModel& model = posture.hand().fingers[static_cast<std::size_t>(finger)];
-  const Vector3 local = model.tip - c.radius * model.pad_normal;
+  const Vector3 local = sphereCentreInDistal(model, c.radius);
   const int row = distalRow(posture, finger);
   c.centre = posture.linkPoint(finger, row, local);
   c.normal = signedDistanceGradient(shape, c.centre);

@@ -378,16 +378,9 @@ void PostureProblem::supportResiduals(const SupportPlane& plane, Eigen::VectorXd
       if (plane.normal.dot(posture_.handPoint(c)) < plane.normal.dot(posture_.handPoint(*lowest))) lowest = &c;
     add(plate.half_thickness, posture_.handPoint(*lowest), [&] { return posture_.handPointJacobian(*lowest); });
   }
-  const double r_tip = settings_.pad_tilt ? settings_.pad_tilt->contact_radius : 0.0;
-  for (int f = 0; f < hand.fingerCount(); ++f) {
-    const FingerModel& finger = hand.fingers[static_cast<std::size_t>(f)];
-    if (r_tip > 0.0 && !finger.pad_normal.isZero()) {  // the sphere's lowest point: its centre, less r
-      const int last = static_cast<int>(finger.rows.size()) - 1;
-      const Vector3 centre = finger.tip - r_tip * finger.pad_normal;
-      add(r_tip, posture_.linkPoint(f, last, centre), [&] { return posture_.linkPointJacobian(f, last, centre); });
-    } else {
-      add(0.0, posture_.tip(f), [&] { return posture_.tipJacobian(f); });
-    }
+  for (int f = 0; f < hand.fingerCount(); ++f) {  // the sphere's lowest point: its centre, less r (the tip for r = 0)
+    const FingertipContact c = contactOf(f, jac != nullptr);
+    add(c.radius, c.centre, [&] { return c.centre_jacobian; });
   }
 }
 

@@ -16,6 +16,8 @@
 // Frames and units: the object frame {O}, m. Planner thread (allocates).
 #pragma once
 
+#include <string>
+
 #include "planner/object_shape.hpp"
 #include "planner_online/hand_posture.hpp"
 
@@ -47,9 +49,14 @@ FingertipContact fingertipContact(const HandPosture& posture, const ObjectShape&
 // ∂n/∂c = ∇²sd at a point outside the object (3 × 3, m⁻¹), by central differences of ∇sd.
 Matrix3 sphereNormalJacobian(const ObjectShape& shape, const Vector3& centre);
 
+// Throws InvalidInput naming `field` unless 0 ≤ radius ≤ kMaxContactRadius (NaN fails).
+void requireContactRadius(double radius, const std::string& field);
+
 // The sphere radius `finger` touches with: r when its pad normal is known, else 0 (its tip).
-double fingertipRadius(const HandPosture& posture, int finger, double radius);
-// c = tip − r·n_pad at the posture's last update(), {O} (the tip for r = 0).
+double fingertipRadius(const online::FingerModel& finger, double radius);
+// c = tip − r·n_pad in the finger's distal frame (its last DH row), for that radius.
+Vector3 sphereCentreInDistal(const online::FingerModel& finger, double radius);
+// c at the posture's last update(), {O} (the tip for r = 0).
 Vector3 contactSphereCentre(const HandPosture& posture, int finger, double radius);
 
 // The finger's own 3 × n_a Jacobian of the link point under p, in {O}: τ = Jᵀ f for a force f
