@@ -11,6 +11,7 @@ add_library(graspd_sequencer STATIC
   src/grasp_state.cpp
   src/sequencer_object_placement.cpp
   src/sequencer_put_down.cpp
+  src/sequencer_turn_back.cpp
   src/sequencer_regrasp.cpp
   src/sequencer_states.cpp
 )

@@ -54,8 +54,9 @@ TEST_CASE("A goal goes through every state of the grasp in order and succeeds", 
   REQUIRE(rig.records.size() == 1);
   CHECK(rig.records[0]["goal"] == "rig");
   CHECK(rig.records[0]["contacts"].size() == 5);
-  // One force task at contact and one per task state after the first (the seed's four states).
-  CHECK(rig.force_tasks.size() == 4);
+  // One force task at contact, one per task state after the first (the seed's four states) and
+  // one per leg of RELEASE's way back through them.
+  CHECK(rig.force_tasks.size() == 7);
 }
 
 TEST_CASE("The arm turns high, comes down to the pre-grasp, grasps, lifts, turns through each task state, and backs out", "[sequencer]") {
@@ -65,9 +66,10 @@ TEST_CASE("The arm turns high, comes down to the pre-grasp, grasps, lifts, turns
   REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle && rig.seq.outcome() != Outcome::None; }));
   const Eigen::Isometry3d& grasp = rig.plan->wrist_in_world;
   const auto& cfg = graspd::testing::rigSettings().sequence;
-  // turn, above, pre-grasp, grasp, lift, 3 task states, back to the lift, put down, pre-grasp, above
-  REQUIRE(rig.arm_targets.size() == 12);
-  REQUIRE(rig.arm_trajectories.size() == 4);  // the task's three turns and the turn back
+  // turn, above, pre-grasp, grasp, lift, 3 task states, back through states 2 and 1 to the lift,
+  // put down, pre-grasp, above
+  REQUIRE(rig.arm_targets.size() == 14);
+  REQUIRE(rig.arm_trajectories.size() == 6);  // the task's three turns and the three back
   const auto& t = rig.arm_targets;
   // The turn happens where the arm started (raised, never lowered), in the final orientation.
   CHECK((t[0].translation().head<2>() - start.translation().head<2>()).norm() < 1e-12);
@@ -90,17 +92,19 @@ TEST_CASE("The arm turns high, comes down to the pre-grasp, grasps, lifts, turns
     CHECK((g_object - rig.request->task->gravity[static_cast<std::size_t>(k)]).norm() < 1e-9);
     CHECK((object_k.translation() - object_lifted.translation()).norm() < 1e-12);  // turned about its centre
   }
-  CHECK(t[8].isApprox(t[4], 1e-12));
+  CHECK(t[8].isApprox(t[6], 1e-12));
+  CHECK(t[9].isApprox(t[5], 1e-12));
+  CHECK(t[10].isApprox(t[4], 1e-12));
   // Put down where the object rested (it did not move in this hand), put_down_clearance higher.
-  CHECK(t[9].linear().isApprox(grasp.linear(), 1e-12));
-  CHECK((t[9].translation() - grasp.translation()).isApprox(Eigen::Vector3d(0, 0, cfg.put_down_clearance), 1e-9));
-  CHECK(t[10].isApprox(t[2], 1e-12));
-  CHECK(t[11].isApprox(t[1], 1e-12));
+  CHECK(t[11].linear().isApprox(grasp.linear(), 1e-12));
+  CHECK((t[11].translation() - grasp.translation()).isApprox(Eigen::Vector3d(0, 0, cfg.put_down_clearance), 1e-9));
+  CHECK(t[12].isApprox(t[2], 1e-12));
+  CHECK(t[13].isApprox(t[1], 1e-12));
   // Each task state's forces hold the object where it is, where it goes, and on the way: the
   // gravity of the pose it turns to ({H}), and the apex of the arc between (longer than g).
   int task_tasks = 0;
   for (const auto& task : rig.force_tasks) {
-    if (task->extra_gravity_hand.empty()) continue;
+    if (task->extra_gravity_hand.empty() || task->task_state == 0) continue;  // the hold, the way back
     REQUIRE(task->extra_gravity_hand.size() == 2);
     const Eigen::Isometry3d& target = t[static_cast<std::size_t>(5 + task_tasks)];
     CHECK((task->extra_gravity_hand[0] - target.linear().transpose() * Eigen::Vector3d(0, 0, -9.81)).norm() < 1e-9);
@@ -121,12 +125,89 @@ TEST_CASE("RELEASE puts the object down where it rested, located in the hand aga
   for (auto& f : rig.snap.fingers)
     for (int k = 0; k < 3; ++k) f.point[static_cast<std::size_t>(k)] += sink[k];
   const std::size_t before = rig.arm_targets.size();
-  REQUIRE(rig.runUntil([&] { return rig.arm_targets.size() >= before + 2; }));  // back to the lift, then down
+  REQUIRE(rig.runUntil([&] { return rig.arm_targets.size() >= before + 4; }));  // back through 2 and 1 to the lift, then down
   const Eigen::Isometry3d& grasp = rig.plan->wrist_in_world;
-  const double raised = rig.arm_targets[before + 1].translation().z() - grasp.translation().z();
+  const double raised = rig.arm_targets[before + 3].translation().z() - grasp.translation().z();
   CHECK(raised == Approx(0.003 + graspd::testing::rigSettings().sequence.put_down_clearance).margin(1e-4));
   REQUIRE(rig.runUntil([&] { return rig.seq.state() == GraspState::Idle; }));
   CHECK(rig.seq.outcome() == Outcome::Succeeded);
+}
+
+// The last task state's forces were verified for its own turn only. RELEASE turns the object
+// back to the lifted pose the way the task turned it, leg by leg through the task states' poses
+// in reverse, each leg's forces (gravity where it ends and at the apex of its arc) solved and
+// answered before the arm turns; a leg without verified forces within timeouts_s.force sets the
+// object down where that leg began, as it is turned there.
+TEST_CASE("RELEASE turns the object back from the task leg by leg, each leg only on forces verified for it", "[sequencer]") {
+  SequencerRig rig;
+  REQUIRE(rig.seq.submit(rig.goal(), rig.now).empty());
+  REQUIRE(rig.runUntilState(GraspState::Task));
+  std::vector<Eigen::Isometry3d> poses{graspd::sequencer::fromWristPose(rig.snap.arm.pose)};  // lifted, then states 1–3
+  REQUIRE(rig.runUntil([&] { return rig.arm_trajectories.size() == 3; }));  // state 3's forces taken: its turn
+  for (int k = 0; k < 3; ++k) poses.push_back(graspd::sequencer::fromWristPose(rig.arm_trajectories[static_cast<std::size_t>(k)].back().pose));
+  const int first_leg = static_cast<int>(rig.force_tasks.back()->id) + 1;
+  int legs_verified = 3;  // the legs turned back: 3 → 2, 2 → 1, 1 → lifted
+  bool answered = true;
+  SECTION("every leg verified") {}
+  SECTION("the first leg refused") {
+    rig.fail_force_from_task = first_leg;
+    legs_verified = 0;
+  }
+  SECTION("the second leg refused") {
+    rig.fail_force_from_task = first_leg + 1;
+    legs_verified = 1;
+  }
+  SECTION("the first leg never answered") {
+    rig.answer_forces = false;
+    legs_verified = 0;
+    answered = false;
+  }
+  REQUIRE(rig.runUntilState(GraspState::Release));
+  const std::size_t at = rig.actions.size();
+  const std::int64_t released = rig.now;
+  REQUIRE(rig.runUntilState(GraspState::Idle));
+  CHECK(rig.seq.outcome() == Outcome::Succeeded);
+  std::vector<int> tasks, moves;
+  bool told = false;
+  for (std::size_t k = at; k < rig.actions.size(); ++k) {
+    const auto& a = rig.actions[k];
+    if (a.force_task) tasks.push_back(static_cast<int>(k));
+    if (a.arm.kind != graspd::sequencer::ArmRequest::Kind::None) moves.push_back(static_cast<int>(k));
+    for (const auto& e : a.events) told = told || e.find("RELEASE: no verified forces to turn the object back with") != std::string::npos;
+  }
+  CHECK(told == (legs_verified < 3));
+  REQUIRE(tasks.size() == static_cast<std::size_t>(std::min(legs_verified + 1, 3)));
+  REQUIRE(moves.size() >= static_cast<std::size_t>(legs_verified + 1));
+  for (int leg = 0; leg < static_cast<int>(tasks.size()); ++leg) {
+    // Leg `leg` turns from state 3 − leg to 2 − leg (0: lifted), an arc of 30°: its force task
+    // is the hold's (no task state), with gravity where it ends ({H}) and at the arc's apex,
+    // g / cos(15°) for the chord midpoint of a circular arc of 30°.
+    const auto& task = *rig.actions[static_cast<std::size_t>(tasks[static_cast<std::size_t>(leg)])].force_task;
+    const Eigen::Isometry3d& from = poses[static_cast<std::size_t>(3 - leg)];
+    const Eigen::Isometry3d& to = poses[static_cast<std::size_t>(2 - leg)];
+    const double arc = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
+    CHECK(arc == Approx(30.0 * M_PI / 180.0).margin(1e-6));
+    CHECK(task.id == static_cast<std::uint64_t>(first_leg + leg));
+    CHECK(task.task_state == 0);
+    REQUIRE(task.extra_gravity_hand.size() == 2);
+    CHECK((task.extra_gravity_hand[0] - to.linear().transpose() * Eigen::Vector3d(0, 0, -9.81)).norm() < 1e-9);
+    CHECK(task.extra_gravity_hand[1].norm() == Approx(9.81 / std::cos(arc / 2.0)).epsilon(1e-3));
+    // The arm waits for the answer (the rig answers at the step after the task is set); on
+    // verified forces it turns along the arc, to where the leg ends.
+    const auto& move = rig.actions[static_cast<std::size_t>(moves[static_cast<std::size_t>(leg)])].arm;
+    if (answered) CHECK(moves[static_cast<std::size_t>(leg)] == tasks[static_cast<std::size_t>(leg)] + 1);
+    if (leg < legs_verified) {
+      CHECK(move.kind == graspd::sequencer::ArmRequest::Kind::Trajectory);
+      CHECK(graspd::sequencer::fromWristPose(move.pose).isApprox(to, 1e-9));
+    }
+  }
+  // Then down: in the grasp's orientation when turned all the way back, else as it is turned
+  // where the refused leg began.
+  const auto& down = rig.actions[static_cast<std::size_t>(moves[static_cast<std::size_t>(legs_verified)])].arm;
+  CHECK(down.kind == graspd::sequencer::ArmRequest::Kind::MoveTo);
+  const Eigen::Isometry3d& from = poses[static_cast<std::size_t>(3 - legs_verified)];
+  CHECK(Eigen::AngleAxisd(graspd::sequencer::fromWristPose(down.pose).linear().transpose() * from.linear()).angle() < 1e-9);
+  if (!answered) CHECK(static_cast<double>(rig.now - released) * 1e-9 >= rigSettings().timeouts.force);
 }
 
 TEST_CASE("A plan supplied with the goal skips PLANNING", "[sequencer]") {

@@ -53,6 +53,8 @@ GoalRefusal GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   replanned_.reset();
   record_attempts_ = config::Json::array();
   relief_generation_ = 0;
+  relief_task_ = 0;
+  turned_through_.clear();
   held_object_.reset();
   preshape_.resize(0);
   approach_.clear();
@@ -183,6 +185,7 @@ void GraspSequencer::enter(GraspState next, std::int64_t now_ns, SequencerAction
   state_ = next;
   entered_ns_ = now_ns;
   phase_ = 0;
+  way_back_task_ = 0;
   state_times_.emplace_back(std::string(toString(next)), static_cast<double>(now_ns - goal_start_ns_) * 1e-9);
 }
 
@@ -285,8 +288,8 @@ void GraspSequencer::commandArmTurn(const Eigen::Isometry3d& from, const Eigen::
   out.arm.trajectory = turnTrajectory(from, to, centre, settings_.turn_step, out.arm.angular_speed, out.arm.speed);
 }
 
-bool GraspSequencer::turnedFromGrasp(const control::LoopSnapshot& s) const {
-  return held_ && poseError(fromWristPose(s.arm.pose), grasp_).angle > settings_.arrive_angle;
+bool GraspSequencer::turnedFromGrasp() const {
+  return held_ && poseError(wrist_, grasp_).angle > settings_.arrive_angle;
 }
 
 GraspSequencer::PutDown GraspSequencer::putDownPose(const control::LoopSnapshot& s, SequencerActions& out,

@@ -13,22 +13,13 @@ namespace graspd::sequencer {
 
 void GraspSequencer::putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what) {
   const control::LoopSnapshot& s = *in.loop;
+  takeWayBackForces(in, out);
   if (phase_ == 0) {
-    // A task left the object turned: back to the lifted pose first, still held and watched, on
-    // verified forces only. A torque relief waits for its forces (at most timeouts_s.force); with
-    // none verified the object is set down as it is turned: turning it moves its weight across
-    // the fingers, and the forces in force are not known to hold it there.
-    const bool turned = turnedFromGrasp(s);
-    const bool relief_turned = turned && relief_generation_ != 0;
-    if (relief_turned && !relief_reported_ && seconds(in.now_ns - entered_ns_) <= settings_.timeouts.force) return;
-    if (relief_turned && !relief_verified_) {
-      out.events.push_back("torque relief: no verified forces to turn the object back with: it is set down as it is turned");
-      return beginPutDown(s, out, true);
-    }
-    phase_ = 1;
-    if (turned) commandArmTurn(wrist_, lifted_, lifted_centre_, out);
-  } else if (phase_ == 1 && (armAt(lifted_, s) || !turnedFromGrasp(s))) {
-    beginPutDown(s, out, false);
+    // A task left the object turned: back to the lifted pose first, leg by leg on verified
+    // forces (sequencer_turn_back.cpp); a leg without them sets the object down as it is turned.
+    const TurnBack back = turnBack(in, out, what);
+    if (back == TurnBack::NoForces) return beginPutDown(s, out, true);
+    if (back == TurnBack::Back) beginPutDown(s, out, false);
   } else if (phase_ == 2 && armAt(put_down_, s)) {
     beginLetGo(s, out);
   } else if (phase_ == 3 && handAt(unloaded_, s)) {
@@ -137,7 +128,6 @@ void GraspSequencer::onRelease(const SequencerInputs& in, SequencerActions& out)
 }
 
 void GraspSequencer::onAbort(const SequencerInputs& in, SequencerActions& out) {
-  if (relief_generation_ != 0) reportRelief(in, out);
   if (put_down_on_abort_) return putDownAndBackOut(in, out, "ABORT");
   // Nothing in the hand: stop the arm where it is, open, and back out the way the hand came.
   const control::LoopSnapshot& s = *in.loop;
@@ -170,31 +160,19 @@ void GraspSequencer::relieveTorque(const std::string& cause, std::int64_t now_ns
   out.dump_flight_recorder = true;
   put_down_on_abort_ = true;
   enter(GraspState::Abort, now_ns, out);
-  // The hold's force problem for the object as it is, and, when a task left it turned, on its
-  // way back to the lifted pose (no task state's gravity beyond that): the least forces that
-  // hold it there, solved afresh. Until a verified answer comes the last verified setpoint stays
+  // The hold's force problem for the object as it is, and, when a task left it turned, on the
+  // first leg of its way back (to the task state's pose it last reached, or the lifted pose): the
+  // least forces that hold it there, solved afresh. Until a verified answer comes the last verified setpoint stays
   // in force: the force LP bounds its torques at the posture it was solved for, so the overload
   // came from the link pushed off that posture (a load, the object moving), not from the forces.
   // Holding the motors instead kept the index's motor where the clamp had dragged it open, and
   // once the load went the finger no longer gripped: the turned object slipped in the air.
-  startForceTask(out);
+  if (turnedFromGrasp()) startWayBackLeg(now_ns, out);  // its answer turns the first leg back
+  else startForceTask(out);
+  relief_task_ = task_->id;
   commandLoop(control::HandMode::Force, Eigen::VectorXd(), 0.0, out, false);
   out.loop->clear_fault = true;
   relief_generation_ = out.loop->generation;
-  relief_reported_ = relief_verified_ = false;
-}
-
-void GraspSequencer::reportRelief(const SequencerInputs& in, SequencerActions& out) {
-  if (relief_reported_ || in.forces == nullptr || !task_ || in.forces->task_id != task_->id) return;
-  relief_reported_ = true;
-  relief_verified_ = in.forces->applied;
-  char text[200];
-  if (in.forces->applied)
-    std::snprintf(text, sizeof text, "torque relief: the least forces that hold the object, %.1f N of normal force (the grasp's: %.1f N)",
-                  in.forces->sum_normal_force, forces_ ? forces_->sum_normal_force : 0.0);
-  else
-    std::snprintf(text, sizeof text, "torque relief: not verified, the grasp's last verified forces hold: %.120s", in.forces->reason.c_str());
-  out.events.push_back(text);
 }
 
 void GraspSequencer::onFault(const SequencerInputs& in, SequencerActions& out) {

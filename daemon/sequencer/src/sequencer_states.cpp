@@ -233,7 +233,7 @@ void GraspSequencer::locateObject(const std::vector<Eigen::Vector3d>& contacts, 
   out.events.push_back(text);
 }
 
-void GraspSequencer::startForceTask(SequencerActions& out) {
+void GraspSequencer::startForceTask(SequencerActions& out, const Eigen::Isometry3d* turning_to) {
   auto task = std::make_shared<worker::ForceTask>();
   task->id = ++force_task_counter_;
   task->goal_id = goal_.id;
@@ -253,10 +253,10 @@ void GraspSequencer::startForceTask(SequencerActions& out) {
     // The forces of a task state hold the object where it is, where it goes, and on the way.
     task->extra_gravity_hand.push_back(task_pose_.linear().transpose() * gravity);
     task->extra_gravity_hand.push_back(gravityArcApex(task_from_.linear(), task_pose_.linear(), gravity));
-  } else if (state_ == GraspState::Abort && poseError(wrist_, lifted_).angle > settings_.arrive_angle) {
-    // ABORT's put-down turns a turned object back first: its forces hold it on that way too.
-    task->extra_gravity_hand.push_back(lifted_.linear().transpose() * gravity);
-    task->extra_gravity_hand.push_back(gravityArcApex(wrist_.linear(), lifted_.linear(), gravity));
+  } else if (turning_to != nullptr) {
+    // A leg of a put-down's way back: the forces hold the object there and on the way.
+    task->extra_gravity_hand.push_back(turning_to->linear().transpose() * gravity);
+    task->extra_gravity_hand.push_back(gravityArcApex(wrist_.linear(), turning_to->linear(), gravity));
   }
   task_ = task;
   out.set_force_task = true;
@@ -351,6 +351,7 @@ void GraspSequencer::onHolding(const SequencerInputs& in, SequencerActions& out)
     if (!task) return enter(GraspState::Release, in.now_ns, out);
     enter(GraspState::Task, in.now_ns, out);
     task_index_ = 0;
+    turned_through_.assign(1, lifted_);
     nextTaskState(in.now_ns, out);
     return;
   }
@@ -392,6 +393,7 @@ void GraspSequencer::onTask(const SequencerInputs& in, SequencerActions& out) {
   }
   if (phase_ == 1 && armAt(task_pose_, s)) {
     phase_ = 2;
+    turned_through_.push_back(task_pose_);  // a put-down turns it back through here
     settled_since_ = in.now_ns;
   } else if (phase_ == 2 &&
              seconds(in.now_ns - settled_since_) >= settings_.sequence.settle_time + goal_.hold_time.value_or(settings_.sequence.hold_time)) {

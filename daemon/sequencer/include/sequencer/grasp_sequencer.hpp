@@ -8,7 +8,8 @@
 //   hand re-opened and backed out while the goal is re-planned there (sequencer_regrasp.cpp).
 //
 // A held object is never let go in the air (docs/faults.md, "Reactions by state"): ABORT with an
-// object in the hand puts it down the way RELEASE does; torque_limit with it lifted puts it down
+// object in the hand puts it down the way RELEASE does, turned back from a task leg by leg on
+// verified forces only; torque_limit with it lifted puts it down
 // through ABORT with the hold's least forces; a reset after a fault that left it in the hand
 // goes to HELD, not IDLE. Every counter (goal, force task, loop command) only grows, across
 // reconfigure() too, so no setpoint of an earlier grasp is ever taken for a later one's.
@@ -187,8 +188,9 @@ class GraspSequencer {
   // instead of swinging along the chord the arm would take to a single pose.
   void commandArmTurn(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, const Eigen::Vector3d& centre,
                       SequencerActions& out);
-  // Whether a held object is turned away from its grasp orientation (the task left it turned).
-  bool turnedFromGrasp(const control::LoopSnapshot& s) const;
+  // Whether a held object is turned away from its grasp orientation (the task left it turned),
+  // with the wrist as measured at this step.
+  bool turnedFromGrasp() const;
   bool armAt(const Eigen::Isometry3d& pose, const control::LoopSnapshot& s) const;
   bool handAt(const Eigen::VectorXd& target, const control::LoopSnapshot& s) const;
 
@@ -217,6 +219,18 @@ class GraspSequencer {
   // RELEASE, and ABORT with an object in the hand: turned back, put down where it was taken
   // (contact watching off), the hand opened, the arm back out; `what` names the state in a time-out.
   void putDownAndBackOut(const SequencerInputs& in, SequencerActions& out, const char* what);
+  // Its phase 0 (sequencer_turn_back.cpp): a turned object back to the lifted pose through the
+  // task states' poses it was turned through, in reverse, each leg on forces solved and verified
+  // for it before the arm turns, as the task turned it forward. NoForces: a leg's forces were not
+  // verified within timeouts_s.force (the object is then set down as it is turned).
+  enum class TurnBack { Turning, Back, NoForces };
+  TurnBack turnBack(const SequencerInputs& in, SequencerActions& out, const char* what);
+  // The next leg: from the wrist to the newest pose of turned_through_ it is not at (the lifted
+  // pose when none is left), its force task started.
+  void startWayBackLeg(std::int64_t now_ns, SequencerActions& out);
+  // A force answer for the way back's leg (or the torque relief's first answer), taken and told
+  // (turnBack's caller takes it first, in every phase: the relief's answer may come after).
+  void takeWayBackForces(const SequencerInputs& in, SequencerActions& out);
   // Its phase 2: forces kept, contact watching off, the arm down to putDownPose(as_turned).
   void beginPutDown(const control::LoopSnapshot& s, SequencerActions& out, bool as_turned);
   void onReleaseFromHeld(const SequencerInputs& in, SequencerActions& out);
@@ -224,12 +238,12 @@ class GraspSequencer {
   // torque_limit with the object in the hand: the hold's force problem (the least forces that
   // hold it as it is) and ABORT's put-down instead of opening in the air.
   void relieveTorque(const std::string& cause, std::int64_t now_ns, SequencerActions& out);
-  // The relief's first force answer, as an event: the forces it lowered to, or why none came.
-  void reportRelief(const SequencerInputs& in, SequencerActions& out);
   void reactToFault(const SequencerInputs& in, SequencerActions& out);
   HeldObject heldHere() const;  // the grasp of this process as a HeldObject
   void startPlan(std::shared_ptr<const config::PlannedGrasp> plan, std::int64_t now_ns, SequencerActions& out);
-  void startForceTask(SequencerActions& out);
+  // The force task of the state (a task state: gravity where it turns to and on the way); with
+  // `turning_to`, a way-back leg's from the wrist to there.
+  void startForceTask(SequencerActions& out, const Eigen::Isometry3d* turning_to = nullptr);
   // The wrist pose that sets the object down where it rested (plus put_down_clearance), with the
   // object located in the hand again from the contacts of `s`: in the grasp's orientation, or
   // `as_turned` in the wrist's present one (its lowest point where that rested).
@@ -291,8 +305,18 @@ class GraspSequencer {
   bool put_down_on_abort_ = false;    // ABORT puts the held object down first
   bool releasing_held_ = false;       // RELEASE from HELD (held_object_'s poses)
   std::uint64_t relief_generation_ = 0;  // the torque relief's loop command (its clear_fault)
-  bool relief_reported_ = false;         // the relief's first force answer was reported…
-  bool relief_verified_ = false;         // …and it was verified (applied)
+  std::uint64_t relief_task_ = 0;         // the relief's force task, until its first answer is told
+  // {W}: the wrist poses a task turned the object through, the lifted pose first; a put-down's
+  // way back turns it back through them, newest first, and drops each it reaches.
+  std::vector<Eigen::Isometry3d> turned_through_;
+  // The way back's leg under way: its force task (0: none; each state starts without), its
+  // first answer, whether that was verified, whether the arm turns, and where to.
+  std::uint64_t way_back_task_ = 0;
+  std::int64_t way_back_since_ns_ = 0;
+  bool way_back_answered_ = false;
+  bool way_back_verified_ = false;
+  bool way_back_turning_ = false;
+  Eigen::Isometry3d way_back_to_ = Eigen::Isometry3d::Identity();
   std::optional<HeldObject> held_object_;  // HELD: what may be in the hand
   bool reached_grasp_ = false;        // the arm reached the grasp pose
   int attempt_ = 1;                   // the closing this goal is at (1 … sequence.grasp_attempts)
