@@ -208,6 +208,15 @@ TEST_CASE("RELEASE turns the object back from the task leg by leg, each leg only
   const Eigen::Isometry3d& from = poses[static_cast<std::size_t>(3 - legs_verified)];
   CHECK(Eigen::AngleAxisd(graspd::sequencer::fromWristPose(down.pose).linear().transpose() * from.linear()).angle() < 1e-9);
   if (!answered) CHECK(static_cast<double>(rig.now - released) * 1e-9 >= rigSettings().timeouts.force);
+  // The grasp record lists each leg answered: where it turned back to, and whether it was verified.
+  REQUIRE_FALSE(rig.records.empty());
+  const auto& legs = rig.records.back()["way_back"];
+  REQUIRE(legs.size() == (answered ? tasks.size() : 0u));
+  for (std::size_t leg = 0; leg < legs.size(); ++leg) {
+    CHECK(legs[leg]["to_task_state"] == static_cast<int>(2 - leg));
+    CHECK(legs[leg]["applied"] == (static_cast<int>(leg) < legs_verified));
+    CHECK(legs[leg].contains("reason") == (static_cast<int>(leg) >= legs_verified));
+  }
 }
 
 TEST_CASE("A plan supplied with the goal skips PLANNING", "[sequencer]") {

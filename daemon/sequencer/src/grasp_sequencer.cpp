@@ -68,6 +68,7 @@ GoalRefusal GraspSequencer::submit(GraspGoal goal, std::int64_t now_ns) {
   record_forces_ = config::Json::array();
   record_object_fit_ = config::Json();
   record_put_down_ = config::Json();
+  record_way_back_ = config::Json::array();
   goal_start_ns_ = now_ns;
   pending_start_ = true;
   return {};

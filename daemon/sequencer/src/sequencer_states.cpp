@@ -449,6 +449,7 @@ config::Json GraspSequencer::recordJson(std::int64_t now_ns) const {
                                {"solve_seconds", forces_->solve_seconds}};
   }
   r["force_solutions"] = record_forces_;
+  r["way_back"] = record_way_back_;
   if (last_failed_answer_)
     r["failed_force_solve"] = config::Json{
         {"reason", last_failed_answer_->reason},

@@ -5,6 +5,7 @@
 // task's 90° way back in one leg, with its apex at g / cos 45°, is infeasible where each 30° leg
 // is not), and the last task state's forces were verified for its own leg only. See
 // grasp_sequencer.hpp and docs/faults.md, "Reactions by state".
+#include <algorithm>
 #include <cstdio>
 
 #include "sequencer/grasp_motion.hpp"
@@ -43,6 +44,7 @@ void GraspSequencer::startWayBackLeg(std::int64_t now_ns, SequencerActions& out)
   while (!turned_through_.empty() && poseError(wrist_, turned_through_.back()).angle <= settings_.arrive_angle)
     turned_through_.pop_back();
   way_back_to_ = turned_through_.empty() ? lifted_ : turned_through_.back();
+  way_back_to_state_ = std::max(0, static_cast<int>(turned_through_.size()) - 1);
   startForceTask(out, &way_back_to_);
   way_back_task_ = task_->id;
   way_back_since_ns_ = now_ns;
@@ -59,6 +61,10 @@ void GraspSequencer::takeWayBackForces(const SequencerInputs& in, SequencerActio
   if (leg) {
     way_back_answered_ = true;
     way_back_verified_ = in.forces->applied;
+    config::Json entry{{"to_task_state", way_back_to_state_}, {"applied", in.forces->applied},
+                       {"sum_normal_force_n", in.forces->sum_normal_force}};
+    if (!in.forces->applied) entry["reason"] = in.forces->reason;
+    record_way_back_.push_back(entry);
   }
   const char* what = relief ? "torque relief" : "the way back";
   char text[240];

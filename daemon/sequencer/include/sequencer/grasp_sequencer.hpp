@@ -317,6 +317,7 @@ class GraspSequencer {
   bool way_back_verified_ = false;
   bool way_back_turning_ = false;
   Eigen::Isometry3d way_back_to_ = Eigen::Isometry3d::Identity();
+  int way_back_to_state_ = 0;  // the task state whose pose that is (0: the lifted pose)
   std::optional<HeldObject> held_object_;  // HELD: what may be in the hand
   bool reached_grasp_ = false;        // the arm reached the grasp pose
   int attempt_ = 1;                   // the closing this goal is at (1 … sequence.grasp_attempts)
@@ -353,6 +354,7 @@ class GraspSequencer {
   config::Json record_forces_ = config::Json::array();
   config::Json record_object_fit_;
   config::Json record_put_down_;  // where the object was set down ({W} pose), when it was
+  config::Json record_way_back_ = config::Json::array();  // each leg of a put-down's way back
 };
 
 }  // namespace graspd::sequencer
