@@ -161,10 +161,11 @@ void GraspSequencer::relieveTorque(const std::string& cause, std::int64_t now_ns
   put_down_on_abort_ = true;
   enter(GraspState::Abort, now_ns, out);
   // The hold's force problem for the object as it is, and, when a task left it turned, on the
-  // first leg of its way back (to the task state's pose it last reached, or the lifted pose): the
-  // least forces that hold it there, solved afresh. Until a verified answer comes the last verified setpoint stays
-  // in force: the force LP bounds its torques at the posture it was solved for, so the overload
-  // came from the link pushed off that posture (a load, the object moving), not from the forces.
+  // first leg of its way back (to the task state's pose it last reached, or the lifted pose):
+  // the least forces that hold it there, solved afresh. Until a verified answer comes the last
+  // verified setpoint stays in force: the force LP bounds its torques at the posture it was
+  // solved for, so the overload came from the link pushed off that posture (a load, the object
+  // moving), not from the forces.
   // Holding the motors instead kept the index's motor where the clamp had dragged it open, and
   // once the load went the finger no longer gripped: the turned object slipped in the air.
   if (turnedFromGrasp()) startWayBackLeg(now_ns, out);  // its answer turns the first leg back

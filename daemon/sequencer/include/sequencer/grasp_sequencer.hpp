@@ -9,10 +9,10 @@
 //
 // A held object is never let go in the air (docs/faults.md, "Reactions by state"): ABORT with an
 // object in the hand puts it down the way RELEASE does, turned back from a task leg by leg on
-// verified forces only; torque_limit with it lifted puts it down
-// through ABORT with the hold's least forces; a reset after a fault that left it in the hand
-// goes to HELD, not IDLE. Every counter (goal, force task, loop command) only grows, across
-// reconfigure() too, so no setpoint of an earlier grasp is ever taken for a later one's.
+// verified forces only; torque_limit with it lifted puts it down through ABORT with the hold's
+// least forces; a reset after a fault that left it in the hand goes to HELD, not IDLE. Every
+// counter (goal, force task, loop command) only grows, across reconfigure() too, so no setpoint
+// of an earlier grasp is ever taken for a later one's.
 //
 // It owns no thread, socket or clock: step() takes the newest loop snapshot, any answer of the
 // worker and the time, and returns what to do — a LoopCommand for the control loop, an arm
