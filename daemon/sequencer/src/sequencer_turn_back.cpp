@@ -39,8 +39,8 @@ GraspSequencer::TurnBack GraspSequencer::turnBack(const SequencerInputs& in, Seq
 }
 
 void GraspSequencer::startWayBackLeg(std::int64_t now_ns, SequencerActions& out) {
-  // A task state's pose is in the list once the arm reached it; turned part-way to the next, the
-  // newest is the leg's start, and the arm goes back there first.
+  // A task state's pose is in the list once the arm reached it: turned part-way to the next
+  // state, the arm goes back to the newest first; at a pose, that pose is dropped.
   while (!turned_through_.empty() && poseError(wrist_, turned_through_.back()).angle <= settings_.arrive_angle)
     turned_through_.pop_back();
   way_back_to_ = turned_through_.empty() ? lifted_ : turned_through_.back();
